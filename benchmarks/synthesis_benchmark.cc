@@ -1,0 +1,61 @@
+// Wall time of the default synthesis (H = 1.75 m) and of its pieces.
+//   build/benchmarks/synth_benchmarks --benchmark_min_time=1
+// BM_OrderedMatch is the baseline: ratios are reported against it.
+#include <benchmark/benchmark.h>
+
+#include "geometry/ordered_match.h"
+#include "problems/path_synthesis_search.h"
+#include "synth/linkage_command.h"
+
+namespace {
+
+using namespace synth;
+
+const problems::SynthesisSpec& default_spec() {
+  static const problems::SynthesisSpec spec = linkage_spec(LinkageCommandOptions{}, nullptr);
+  return spec;
+}
+
+const problems::LinkageState& default_design() {
+  static const problems::LinkageState design = [] {
+    problems::SearchOptions o;
+    o.starts = 30;
+    o.refine = 1;
+    return problems::synthesize_path(default_spec(), o).design;
+  }();
+  return design;
+}
+
+void BM_OrderedMatch(benchmark::State& state) {
+  problems::LinkageState s = default_design();
+  for (auto _ : state) benchmark::DoNotOptimize(problems::match_targets(default_spec(), 720, &s));
+}
+BENCHMARK(BM_OrderedMatch)->Unit(benchmark::kMillisecond);
+
+void BM_LocalSolveAllConstraints(benchmark::State& state) {
+  const problems::Backend backend = state.range(0) ? problems::Backend::kIpopt : problems::Backend::kCeres;
+  for (auto _ : state) {
+    problems::LinkageState s = default_design();
+    s.linkage.p[geometry::kCrank] *= 1.03;
+    benchmark::DoNotOptimize(problems::solve_local(default_spec(), problems::Objective::kDistance,
+                                                   problems::ConstraintSet::kAll, backend, &s));
+  }
+  state.SetLabel(backend == problems::Backend::kIpopt ? "ipopt" : "ceres");
+}
+BENCHMARK(BM_LocalSolveAllConstraints)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_DefaultSynthesis(benchmark::State& state) {
+  const LinkageCommandOptions defaults;
+  for (auto _ : state) {
+    problems::SearchOptions o;
+    o.seed = defaults.seed;
+    o.starts = defaults.starts;
+    o.refine = defaults.refine;
+    benchmark::DoNotOptimize(problems::synthesize_path(default_spec(), o));
+  }
+}
+BENCHMARK(BM_DefaultSynthesis)->Unit(benchmark::kSecond)->Iterations(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,31 @@
+#pragma once
+// Ankle path relative to the hip (dissertation §2.4, Eq. 2.5) and the
+// per-sample joint bands that a synthesized path must respect.
+#include <vector>
+
+#include "geometry/leg.h"
+#include "geometry/ordered_match.h"
+#include "problems/gait_data.h"
+
+namespace synth::problems {
+
+// Winter's segment ratios: thigh 0.245 H, shank 0.246 H.
+geometry::LegLengths leg_from_height(double height_m);
+
+struct GaitSample {
+  geometry::Point2 ankle;            // m, hip at the origin
+  double hip_mean = 0, hip_sd = 0;   // rad
+  double knee_mean = 0, knee_sd = 0; // rad
+};
+
+struct AnklePath {
+  geometry::LegLengths leg;
+  // The distinct samples of a closed table (its last sample equals the
+  // first and is left out): 50 for the dissertation's 51-sample table.
+  std::vector<GaitSample> samples;
+};
+
+// Requires a closed table (see close_cycle).
+AnklePath ankle_path(const GaitTable& table, const geometry::LegLengths& leg);
+
+}  // namespace synth::problems

@@ -1,0 +1,153 @@
+#include "problems/linkage_evaluation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "common/units.h"
+#include "geometry/leg.h"
+
+namespace synth::problems {
+namespace {
+
+constexpr double kLengthTol = 1e-9;  // m
+constexpr double kAngleTol = 1e-9;   // rad
+constexpr int kBranchCheckSamples = 3600;
+
+void require_at_most(std::vector<Violation>* out, const std::string& check, const std::string& where,
+                     double value, double bound, double tol) {
+  if (!(value <= bound + tol)) out->push_back({check, where, value, bound});
+}
+void require_at_least(std::vector<Violation>* out, const std::string& check, const std::string& where,
+                      double value, double bound, double tol) {
+  if (!(value >= bound - tol)) out->push_back({check, where, value, bound});
+}
+
+}  // namespace
+
+std::string describe(const Violation& v) {
+  std::ostringstream s;
+  s << v.check << " at " << v.where << ": " << v.value << " (bound " << v.bound << ")";
+  return s.str();
+}
+
+std::vector<Violation> check_linkage(const SynthesisSpec& spec, const geometry::FourBar& fb) {
+  std::vector<Violation> out;
+  const geometry::GrashofClass g = geometry::grashof_class(fb.crank(), fb.coupler(), fb.rocker(), fb.frame());
+  if (g != geometry::GrashofClass::kCrankRocker) {
+    out.push_back({std::string("crank_rocker (is ") + geometry::to_string(g) + ")", "linkage",
+                   fb.crank(), std::min({fb.coupler(), fb.rocker(), fb.frame()})});
+  }
+  const std::vector<geometry::CurveSample> curve = geometry::sample_coupler_curve(fb, kBranchCheckSamples);
+  const long closed = std::count_if(curve.begin(), curve.end(), [](const auto& s) { return s.valid; });
+  if (closed != kBranchCheckSamples) {
+    out.push_back({"full_turn_on_branch", "linkage", static_cast<double>(closed), kBranchCheckSamples});
+  }
+  double mu_lo = 0, mu_hi = 0;
+  if (geometry::transmission_range(fb, &mu_lo, &mu_hi)) {
+    require_at_least(&out, "transmission_angle_min", "linkage", mu_lo, spec.min_transmission, kAngleTol);
+    require_at_most(&out, "transmission_angle_max", "linkage", mu_hi, kPi - spec.min_transmission, kAngleTol);
+  }
+  const char* names[] = {"crank", "coupler", "rocker", "frame", "coupler_point_distance"};
+  const double lengths[] = {fb.crank(), fb.coupler(), fb.rocker(), fb.frame(), fb.p[geometry::kPointDistance]};
+  for (int k = 0; k < 5; ++k) {
+    require_at_most(&out, std::string(names[k]) + "_max_length", "linkage", lengths[k], spec.max_link, kLengthTol);
+    require_at_least(&out, std::string(names[k]) + "_min_length", "linkage", lengths[k], spec.min_link, kLengthTol);
+  }
+  const double px[] = {fb.pivot_x(), fb.rocker_pivot_x()};
+  const double py[] = {fb.pivot_y(), fb.rocker_pivot_y()};
+  const char* pivot[] = {"crank_pivot", "rocker_pivot"};
+  for (int k = 0; k < 2; ++k) {
+    require_at_most(&out, "pivot_distance", pivot[k],
+                    std::hypot(px[k] - spec.size_center.x, py[k] - spec.size_center.y), spec.max_pivot_radius, kLengthTol);
+    const PivotRegion& r = spec.region;
+    require_at_least(&out, "pivot_region_x_min", pivot[k], px[k], r.x_min, kLengthTol);
+    require_at_most(&out, "pivot_region_x_max", pivot[k], px[k], r.x_max, kLengthTol);
+    require_at_least(&out, "pivot_region_y_min", pivot[k], py[k], r.y_min, kLengthTol);
+    require_at_most(&out, "pivot_region_y_max", pivot[k], py[k], r.y_max, kLengthTol);
+  }
+  return out;
+}
+
+LinkageEvaluation evaluate_linkage(const SynthesisSpec& spec, const LinkageState& s) {
+  LinkageEvaluation ev;
+  const geometry::FourBar& fb = s.linkage;
+  const size_t n = spec.targets.size();
+  ev.violations = check_linkage(spec, fb);
+  ev.grashof = geometry::grashof_class(fb.crank(), fb.coupler(), fb.rocker(), fb.frame());
+  ev.closes_full_turn = std::none_of(ev.violations.begin(), ev.violations.end(),
+                                     [](const Violation& v) { return v.check == "full_turn_on_branch"; });
+  if (!geometry::transmission_range(fb, &ev.transmission_min, &ev.transmission_max)) {
+    ev.transmission_min = ev.transmission_max = std::nan("");
+  }
+
+  double wsum = 0, wsq = 0, sq = 0;
+  for (size_t i = 0; i < n; ++i) {
+    geometry::FourBarPose<double> pose;
+    if (!geometry::fourbar_pose(fb.p.data(), fb.branch, s.theta[i], &pose)) {
+      ev.violations.push_back({"loop_closes", "target " + std::to_string(i + 1), s.theta[i], 0.0});
+      pose.px = pose.py = std::nan("");
+    }
+    ev.matched.push_back({pose.px, pose.py});
+    const double d = std::hypot(pose.px - spec.targets[i].x, pose.py - spec.targets[i].y);
+    ev.distance.push_back(d);
+    ev.sum_distance += d;
+    ev.max_distance = std::max(ev.max_distance, d);
+    sq += d * d;
+    wsq += spec.weights[i] * d * d;
+    wsum += spec.weights[i];
+  }
+  ev.rms_distance = std::sqrt(sq / static_cast<double>(n));
+  ev.mean_square_distance = wsq / wsum;
+
+  // Order: strictly monotone in the crank's sense, less than one turn in all.
+  ev.in_order = true;
+  for (size_t i = 0; i + 1 < n; ++i) {
+    const double step = s.direction * (s.theta[i + 1] - s.theta[i]);
+    if (!(step > 0.0)) {
+      ev.in_order = false;
+      ev.violations.push_back({"crank_order", "targets " + std::to_string(i + 1) + "-" + std::to_string(i + 2), step, 0.0});
+    }
+  }
+  const double span = s.direction * (s.theta[n - 1] - s.theta[0]);
+  if (!(span < kTwoPi)) {
+    ev.in_order = false;
+    ev.violations.push_back({"crank_once_round", "all targets", span, kTwoPi});
+  }
+
+  if (spec.leg) {
+    const LegConditions& L = *spec.leg;
+    ev.has_leg = true;
+    double zsum = 0;
+    for (size_t i = 0; i < n; ++i) {
+      double hip = std::nan(""), knee = std::nan("");
+      const std::string where = "gait sample " + std::to_string(i + 1);
+      if (!geometry::leg_inverse(L.leg, ev.matched[i].x, ev.matched[i].y, &hip, &knee)) {
+        ++ev.ik_failures;
+        ev.violations.push_back({"leg_reach", where, std::hypot(ev.matched[i].x, ev.matched[i].y),
+                                 L.leg.thigh + L.leg.shank});
+        hip = knee = std::nan("");
+      } else {
+        const double zh = (hip - L.hip_mean[i]) / L.hip_sd[i];
+        const double zk = (knee - L.knee_mean[i]) / L.knee_sd[i];
+        zsum += zh * zh + zk * zk;
+        if (std::abs(hip - L.hip_mean[i]) > L.hip_sd[i] + kAngleTol ||
+            std::abs(knee - L.knee_mean[i]) > L.knee_sd[i] + kAngleTol) {
+          ++ev.outside_one_sd;
+        }
+        const size_t before = ev.violations.size();
+        require_at_least(&ev.violations, "hip_band", where, hip, L.hip_lower(i), kAngleTol);
+        require_at_most(&ev.violations, "hip_band", where, hip, L.hip_upper(i), kAngleTol);
+        require_at_least(&ev.violations, "knee_band", where, knee, L.knee_mean[i] - L.band_sd * L.knee_sd[i], kAngleTol);
+        require_at_most(&ev.violations, "knee_band", where, knee, L.knee_mean[i] + L.band_sd * L.knee_sd[i], kAngleTol);
+        if (ev.violations.size() != before) ++ev.outside_band;
+      }
+      ev.hip.push_back(hip);
+      ev.knee.push_back(knee);
+    }
+    ev.joint_z_mean_square = zsum / (2.0 * static_cast<double>(n));
+  }
+  return ev;
+}
+
+}  // namespace synth::problems

@@ -1,0 +1,50 @@
+#pragma once
+// Exact checks and figures of merit of a synthesized linkage (issue item 5/7):
+// every condition is re-evaluated on the design itself, independently of
+// the solver that produced it.
+#include <string>
+#include <vector>
+
+#include "geometry/fourbar.h"
+#include "problems/path_synthesis_problem.h"
+
+namespace synth::problems {
+
+struct Violation {
+  std::string check;   // e.g. "transmission_angle_min", "knee_band"
+  std::string where;   // e.g. "target 17", "linkage"
+  double value = 0.0;  // what was found (SI: m, rad)
+  double bound = 0.0;  // the bound it missed
+};
+
+struct LinkageEvaluation {
+  // Fit at the design's own crank angles.
+  std::vector<geometry::Point2> matched;
+  std::vector<double> distance;
+  double sum_distance = 0, rms_distance = 0, max_distance = 0;
+  double mean_square_distance = 0;  // Eq. 2.16, m^2
+  // Legs (gait paths only).
+  bool has_leg = false;
+  std::vector<double> hip, knee;  // rad; NaN where IK fails
+  int ik_failures = 0;
+  int outside_one_sd = 0;   // hip or knee samples outside mean +- 1 SD
+  int outside_band = 0;     // ... outside mean +- band_sd SD
+  double joint_z_mean_square = 0;
+  // Linkage.
+  geometry::GrashofClass grashof = geometry::GrashofClass::kNonGrashof;
+  bool closes_full_turn = false;  // on its branch, at every crank angle
+  double transmission_min = 0, transmission_max = 0;
+  bool in_order = false;
+  std::vector<Violation> violations;
+  bool feasible() const { return violations.empty(); }
+};
+
+LinkageEvaluation evaluate_linkage(const SynthesisSpec& spec, const LinkageState& state);
+
+// Checks of the linkage alone (no targets): crank-rocker, full turn on one
+// branch, transmission angle, link sizes, pivot placement.
+std::vector<Violation> check_linkage(const SynthesisSpec& spec, const geometry::FourBar& fb);
+
+std::string describe(const Violation& v);
+
+}  // namespace synth::problems

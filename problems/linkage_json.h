@@ -1,0 +1,17 @@
+#pragma once
+// JSON form of linkages and synthesized designs (degrees at this edge only).
+#include <nlohmann/json.hpp>
+
+#include "geometry/fourbar.h"
+#include "problems/path_synthesis_search.h"
+
+namespace synth::problems {
+
+nlohmann::json linkage_to_json(const geometry::FourBar& fb);
+// Inverse of linkage_to_json; throws synth::InputError naming the field.
+geometry::FourBar linkage_from_json(const nlohmann::json& j, const std::string& where);
+
+// The whole result of `synth linkage` (fields documented in README.md).
+nlohmann::json design_to_json(const SynthesisSpec& spec, const SearchResult& result);
+
+}  // namespace synth::problems

@@ -1,0 +1,83 @@
+#pragma once
+// Four-bar path synthesis as a constrained least-squares problem
+// (dissertation §2.7, Eq. 2.14-2.17, with the feasibility conditions as
+// constraints). Variables: the linkage (9 parameters) and one crank angle
+// theta_i per target: at target i the coupler point is P(theta_i), so the
+// theta_i are the design's timing and must go once round the crank in order.
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "geometry/fourbar.h"
+#include "geometry/leg.h"
+#include "geometry/ordered_match.h"
+#include "solvers/constrained_lsq.h"
+
+namespace synth::problems {
+
+struct PivotRegion {
+  std::string name = "any";  // any | floor | box
+  double x_min = -std::numeric_limits<double>::infinity();
+  double x_max = std::numeric_limits<double>::infinity();
+  double y_min = -std::numeric_limits<double>::infinity();
+  double y_max = std::numeric_limits<double>::infinity();
+  bool contains(double x, double y) const {
+    return x >= x_min && x <= x_max && y >= y_min && y <= y_max;
+  }
+};
+
+// Hip and knee conditions for an ankle path (absent for a plain --points path).
+struct LegConditions {
+  geometry::LegLengths leg;
+  std::vector<double> hip_mean, hip_sd, knee_mean, knee_sd;  // rad, one per target
+  double band_sd = 1.0;   // hip and knee within mean +- band_sd * SD
+  double knee_min = 0.0;  // rad: the knee may not straighten beyond this (reach margin)
+  double hip_lower(size_t i) const { return hip_mean[i] - band_sd * hip_sd[i]; }
+  double hip_upper(size_t i) const { return hip_mean[i] + band_sd * hip_sd[i]; }
+  double knee_lower(size_t i) const;
+  double knee_upper(size_t i) const;
+};
+
+struct SynthesisSpec {
+  std::vector<geometry::Point2> targets;  // visiting order
+  std::vector<double> weights;            // w_i of Eq. 2.16 (all 1 by default)
+  bool closed = true;
+  std::optional<LegConditions> leg;
+  double min_transmission = 0.0;          // rad
+  double min_link = 0.0, max_link = 0.0;  // m, bounds on a, b, c, d, e
+  geometry::Point2 size_center;           // fixed pivots within max_pivot_radius of it
+  double max_pivot_radius = 0.0;
+  PivotRegion region;
+  double min_crank_step = 0.0;            // rad between consecutive targets
+  double length_scale = 1.0;              // m, scales distance residuals (path diagonal)
+};
+
+enum class Objective { kDistance, kJoints };
+const char* to_string(Objective o);
+
+// A linkage with the crank angle of every target; `direction` is the sense
+// in which the crank turns while the targets are visited (+1 CCW, -1 CW).
+struct LinkageState {
+  geometry::FourBar linkage;
+  std::vector<double> theta;
+  int direction = 1;
+};
+
+enum class ConstraintSet {
+  kLinkageAndOrder,  // crank-rocker, transmission, size, region, order
+  kAll,              // plus reach and hip/knee bands at every target
+};
+
+// Builds the problem over `state`'s storage (which must outlive it and
+// receives the solution). The objective is Eq. 2.16 scaled by 1/length_scale^2
+// (kDistance) or the mean squared hip/knee z-score (kJoints, needs leg).
+solvers::ConstrainedLeastSquares build_path_problem(const SynthesisSpec& spec, Objective objective,
+                                                    ConstraintSet constraints, LinkageState* state);
+
+// Eq. 2.16: weighted mean squared distance, m^2. NaN if the loop fails to close.
+double weighted_mean_square_distance(const SynthesisSpec& spec, const LinkageState& state);
+// Mean squared z-score of hip and knee at the targets (NaN if any IK fails).
+double mean_square_joint_z(const SynthesisSpec& spec, const LinkageState& state);
+
+}  // namespace synth::problems

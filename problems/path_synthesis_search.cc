@@ -1,0 +1,308 @@
+#include "problems/path_synthesis_search.h"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <sstream>
+
+#include "common/units.h"
+#include "geometry/cognates.h"
+#include "geometry/ordered_match.h"
+
+namespace synth::problems {
+namespace {
+
+using geometry::FourBar;
+using geometry::Point2;
+
+// splitmix64: a fixed, portable stream so that a seed means the same design everywhere.
+class Rng {
+ public:
+  explicit Rng(uint64_t seed) : s_(seed) {}
+  uint64_t next() {
+    uint64_t z = (s_ += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+  double uniform(double lo, double hi) { return lo + (hi - lo) * (static_cast<double>(next() >> 11) * 0x1.0p-53); }
+  double log_uniform(double lo, double hi) { return std::exp(uniform(std::log(lo), std::log(hi))); }
+
+ private:
+  uint64_t s_;
+};
+
+// A random crank-rocker with unit crank whose transmission angle stays in range.
+FourBar random_shape(Rng& rng, double min_transmission) {
+  const double cmu = std::cos(min_transmission);
+  for (;;) {
+    FourBar fb;
+    fb.p[geometry::kCrank] = 1.0;
+    fb.p[geometry::kCoupler] = rng.log_uniform(1.2, 8.0);
+    fb.p[geometry::kRocker] = rng.log_uniform(1.2, 8.0);
+    fb.p[geometry::kFrame] = rng.log_uniform(1.2, 8.0);
+    fb.p[geometry::kPointDistance] = rng.log_uniform(0.3, 12.0);
+    fb.p[geometry::kPointAngle] = rng.uniform(-kPi, kPi);
+    fb.branch = rng.uniform(0.0, 1.0) < 0.5 ? 1 : -1;
+    double lo = 0, hi = 0;
+    if (geometry::transmission_range(fb, &lo, &hi) && std::cos(lo) <= cmu && std::cos(hi) >= -cmu) return fb;
+  }
+}
+
+// Applies x -> z x + t (complex z: rotation and scale) to a linkage.
+FourBar transformed(const FourBar& fb, std::complex<double> z, std::complex<double> t) {
+  FourBar out = fb;
+  const std::complex<double> a = z * std::complex<double>(fb.pivot_x(), fb.pivot_y()) + t;
+  out.p[geometry::kPivotX] = a.real();
+  out.p[geometry::kPivotY] = a.imag();
+  for (int k : {geometry::kCrank, geometry::kCoupler, geometry::kRocker, geometry::kFrame, geometry::kPointDistance}) {
+    out.p[static_cast<size_t>(k)] *= std::abs(z);
+  }
+  out.p[geometry::kFrameAngle] += std::arg(z);
+  return out;
+}
+
+struct Sampled {
+  std::vector<Point2> pts;
+  std::vector<bool> valid;
+  std::vector<double> theta;
+};
+
+Sampled sample(const FourBar& fb, int m) {
+  Sampled s;
+  for (const geometry::CurveSample& c : geometry::sample_coupler_curve(fb, m)) {
+    s.pts.push_back({c.x, c.y});
+    s.valid.push_back(c.valid);
+    s.theta.push_back(c.theta);
+  }
+  return s;
+}
+
+// Best similarity z, t mapping matched curve points onto the targets.
+void similarity_fit(const std::vector<Point2>& from, const std::vector<Point2>& to, std::complex<double>* z,
+                    std::complex<double>* t) {
+  using Cx = std::complex<double>;
+  Cx mf = 0, mt = 0;
+  for (size_t i = 0; i < from.size(); ++i) {
+    mf += Cx(from[i].x, from[i].y);
+    mt += Cx(to[i].x, to[i].y);
+  }
+  mf /= static_cast<double>(from.size());
+  mt /= static_cast<double>(from.size());
+  Cx num = 0;
+  double den = 0;
+  for (size_t i = 0; i < from.size(); ++i) {
+    const Cx f = Cx(from[i].x, from[i].y) - mf, g = Cx(to[i].x, to[i].y) - mt;
+    num += g * std::conj(f);
+    den += std::norm(f);
+  }
+  *z = den > 0 ? num / den : Cx(1, 0);
+  *t = mt - *z * mf;
+}
+
+// Places a unit shape on the targets: several initial rotations, each
+// refined by ordered matching and similarity fits; returns the best.
+bool place_on_targets(const SynthesisSpec& spec, const FourBar& shape, FourBar* placed) {
+  using Cx = std::complex<double>;
+  constexpr int kCoarse = 120, kRotations = 8, kRefits = 2;
+  const Sampled curve = sample(shape, kCoarse);
+  Cx cc = 0, tc = 0;
+  double cs = 0, ts = 0;
+  int nv = 0;
+  for (size_t k = 0; k < curve.pts.size(); ++k) {
+    if (!curve.valid[k]) continue;
+    cc += Cx(curve.pts[k].x, curve.pts[k].y);
+    ++nv;
+  }
+  if (nv < static_cast<int>(spec.targets.size())) return false;
+  cc /= static_cast<double>(nv);
+  for (const Point2& q : spec.targets) tc += Cx(q.x, q.y);
+  tc /= static_cast<double>(spec.targets.size());
+  for (size_t k = 0; k < curve.pts.size(); ++k) {
+    if (curve.valid[k]) cs += std::norm(Cx(curve.pts[k].x, curve.pts[k].y) - cc);
+  }
+  for (const Point2& q : spec.targets) ts += std::norm(Cx(q.x, q.y) - tc);
+  const double scale = std::sqrt((ts / static_cast<double>(spec.targets.size())) / (cs / nv));
+  double best = std::numeric_limits<double>::infinity();
+  for (int r = 0; r < kRotations; ++r) {
+    Cx z = std::polar(scale, kTwoPi * r / kRotations);
+    Cx t = tc - z * cc;
+    for (int it = 0; it <= kRefits; ++it) {
+      std::vector<Point2> moved(curve.pts.size());
+      for (size_t k = 0; k < curve.pts.size(); ++k) {
+        const Cx p = z * Cx(curve.pts[k].x, curve.pts[k].y) + t;
+        moved[k] = {p.real(), p.imag()};
+      }
+      const geometry::OrderedMatch m = geometry::match_in_order(moved, curve.valid, spec.targets, 10);
+      if (!m.ok) break;
+      if (it == kRefits) {
+        if (m.cost < best) {
+          best = m.cost;
+          *placed = transformed(shape, z, t);
+        }
+        break;
+      }
+      std::vector<Point2> from;
+      for (int k : m.sample) from.push_back(curve.pts[static_cast<size_t>(k)]);
+      similarity_fit(from, spec.targets, &z, &t);
+    }
+  }
+  return std::isfinite(best);
+}
+
+// Pulls a start into the variable bounds (Ceres requires a feasible start).
+void clamp_to_bounds(const SynthesisSpec& spec, FourBar* fb) {
+  for (int k : {geometry::kCrank, geometry::kCoupler, geometry::kRocker, geometry::kFrame, geometry::kPointDistance}) {
+    fb->p[static_cast<size_t>(k)] = std::clamp(fb->p[static_cast<size_t>(k)], spec.min_link, spec.max_link);
+  }
+  const double r = spec.max_pivot_radius;
+  fb->p[geometry::kPivotX] = std::clamp(fb->p[geometry::kPivotX], std::max(spec.region.x_min, spec.size_center.x - r),
+                                        std::min(spec.region.x_max, spec.size_center.x + r));
+  fb->p[geometry::kPivotY] = std::clamp(fb->p[geometry::kPivotY], std::max(spec.region.y_min, spec.size_center.y - r),
+                                        std::min(spec.region.y_max, spec.size_center.y + r));
+}
+
+struct Candidate {
+  LinkageState state;
+  double score = 0;  // stage-1 objective (Eq. 2.16 plus leftover penalty)
+};
+
+bool distinct(const std::vector<Candidate>& kept, const Candidate& c) {
+  for (const Candidate& k : kept) {
+    if (std::abs(k.score - c.score) <= 1e-6 * std::max(k.score, 1e-12) &&
+        std::abs(k.state.linkage.crank() - c.state.linkage.crank()) < 1e-6) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+const char* to_string(Backend b) { return b == Backend::kIpopt ? "ipopt" : "ceres"; }
+
+bool match_targets(const SynthesisSpec& spec, int samples, LinkageState* state) {
+  const Sampled curve = sample(state->linkage, samples);
+  const geometry::OrderedMatch m = geometry::match_in_order(curve.pts, curve.valid, spec.targets, 24);
+  if (!m.ok) return false;
+  state->direction = m.direction;
+  state->theta.assign(spec.targets.size(), 0.0);
+  state->theta[0] = curve.theta[static_cast<size_t>(m.sample[0])];
+  for (size_t i = 1; i < spec.targets.size(); ++i) {
+    double step = curve.theta[static_cast<size_t>(m.sample[i])] - curve.theta[static_cast<size_t>(m.sample[i - 1])];
+    step = m.direction > 0 ? std::fmod(step + 2 * kTwoPi, kTwoPi) : -std::fmod(-step + 2 * kTwoPi, kTwoPi);
+    state->theta[i] = state->theta[i - 1] + step;
+  }
+  return true;
+}
+
+solvers::SolveResult solve_local(const SynthesisSpec& spec, Objective objective, ConstraintSet constraints,
+                                 Backend backend, LinkageState* state, int max_iterations) {
+  solvers::ConstrainedLeastSquares problem = build_path_problem(spec, objective, constraints, state);
+  if (backend == Backend::kIpopt) {
+    solvers::IpoptOptions o;
+    o.max_iterations = max_iterations * 5;
+    return solvers::solve_with_ipopt(problem, o);
+  }
+  solvers::CeresOptions o;
+  o.max_iterations = max_iterations;
+  return solvers::solve_with_ceres(problem, o);
+}
+
+SearchResult synthesize_path(const SynthesisSpec& spec, const SearchOptions& options) {
+  SearchResult result;
+  Rng rng(options.seed);
+  auto say = [&](const std::string& s) {
+    if (options.progress) options.progress(s);
+  };
+
+  // Stage 1: explore.
+  std::vector<Candidate> pool;
+  for (int s = 0; s < options.starts; ++s) {
+    FourBar placed;
+    if (!place_on_targets(spec, random_shape(rng, spec.min_transmission), &placed)) continue;
+    clamp_to_bounds(spec, &placed);
+    Candidate c;
+    c.state.linkage = placed;
+    if (!match_targets(spec, 240, &c.state)) continue;
+    solvers::ConstrainedLeastSquares problem =
+        build_path_problem(spec, Objective::kDistance, ConstraintSet::kLinkageAndOrder, &c.state);
+    solvers::CeresOptions o;
+    o.max_iterations = 60;
+    o.penalty_rounds = 3;
+    const solvers::SolveResult r = solvers::solve_with_ceres(problem, o);
+    ++result.local_solves;
+    if (!r.converged) continue;
+    c.score = weighted_mean_square_distance(spec, c.state) + r.max_violation * spec.length_scale * spec.length_scale;
+    if (std::isfinite(c.score)) pool.push_back(std::move(c));
+    if ((s + 1) % 50 == 0) {
+      std::ostringstream m;
+      m << "stage 1: " << (s + 1) << "/" << options.starts << " starts";
+      say(m.str());
+    }
+  }
+  result.starts = options.starts;
+  std::stable_sort(pool.begin(), pool.end(), [](const Candidate& a, const Candidate& b) { return a.score < b.score; });
+  std::vector<Candidate> chosen;
+  for (const Candidate& c : pool) {
+    if (static_cast<int>(chosen.size()) >= options.refine) break;
+    if (distinct(chosen, c)) chosen.push_back(c);
+  }
+
+  // Stage 2: refine with every constraint, from each design and its crank cognate.
+  bool have_any = false;
+  double best_value = std::numeric_limits<double>::infinity();
+  size_t best_violations = std::numeric_limits<size_t>::max();
+  auto objective_value = [&](const LinkageState& st) {
+    return options.objective == Objective::kJoints ? mean_square_joint_z(spec, st)
+                                                   : weighted_mean_square_distance(spec, st);
+  };
+  for (size_t k = 0; k < chosen.size(); ++k) {
+    std::vector<std::pair<LinkageState, bool>> starts{{chosen[k].state, false}};
+    const geometry::CognatePair cog = geometry::roberts_cognates(chosen[k].state.linkage, chosen[k].state.theta[0]);
+    LinkageState alt = chosen[k].state;
+    alt.linkage = cog.crank_cognate.linkage;
+    for (double& t : alt.theta) t += cog.crank_cognate.phase;
+    if (check_linkage(spec, alt.linkage).size() <= check_linkage(spec, chosen[k].state.linkage).size()) {
+      clamp_to_bounds(spec, &alt.linkage);
+      starts.push_back({alt, true});
+    }
+    for (auto& [st, cognate] : starts) {
+      solvers::SolveResult r = solve_local(spec, Objective::kDistance, ConstraintSet::kAll, options.backend, &st);
+      ++result.local_solves;
+      if (options.objective == Objective::kJoints && evaluate_linkage(spec, st).feasible()) {
+        LinkageState j = st;
+        const solvers::SolveResult rj = solve_local(spec, Objective::kJoints, ConstraintSet::kAll, options.backend, &j);
+        ++result.local_solves;
+        if (evaluate_linkage(spec, j).feasible()) {
+          st = j;
+          r = rj;
+        }
+      }
+      LinkageEvaluation ev = evaluate_linkage(spec, st);
+      const double value = objective_value(st);
+      if (ev.feasible()) ++result.feasible_designs;
+      const bool better = ev.feasible()
+                              ? (!result.found || value < best_value)
+                              : (!result.found && (ev.violations.size() < best_violations ||
+                                                   (ev.violations.size() == best_violations && value < best_value)));
+      if (!have_any || better) {
+        have_any = true;
+        result.found = result.found || ev.feasible();
+        best_value = value;
+        best_violations = ev.violations.size();
+        result.design = st;
+        result.evaluation = std::move(ev);
+        result.solver_status = r.status;
+        result.from_cognate = cognate;
+      }
+    }
+    std::ostringstream m;
+    m << "stage 2: " << (k + 1) << "/" << chosen.size() << " refined, " << result.feasible_designs
+      << " feasible, best J = " << (result.found ? result.evaluation.sum_distance : std::nan(""));
+    say(m.str());
+  }
+  return result;
+}
+
+}  // namespace synth::problems

@@ -1,0 +1,49 @@
+#pragma once
+// Seeded multistart global search for the path synthesis problem: no atlas
+// and no user guess. Stage 1 explores: random crank-rocker shapes, placed on
+// the targets by ordered matching + similarity fit, then a local fit with
+// the linkage and order constraints. Stage 2 refines the best distinct
+// stage-1 designs, and their crank cognates, with every constraint.
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "problems/linkage_evaluation.h"
+#include "problems/path_synthesis_problem.h"
+#include "solvers/constrained_lsq.h"
+
+namespace synth::problems {
+
+enum class Backend { kCeres, kIpopt };
+const char* to_string(Backend b);
+
+struct SearchOptions {
+  uint64_t seed = 1;
+  int starts = 300;        // stage-1 random starts
+  int refine = 12;         // distinct stage-1 designs refined in stage 2
+  Backend backend = Backend::kCeres;
+  Objective objective = Objective::kDistance;
+  int match_samples = 720; // coupler-curve samples for ordered matching
+  std::function<void(const std::string&)> progress;  // stderr lines; may be empty
+};
+
+struct SearchResult {
+  bool found = false;          // a design passing every check
+  LinkageState design;         // the best feasible design, else the least infeasible
+  LinkageEvaluation evaluation;
+  std::string solver_status;   // of the local solve that produced `design`
+  bool from_cognate = false;   // stage 2 started from a stage-1 design's crank cognate
+  int starts = 0, local_solves = 0, feasible_designs = 0;
+};
+
+SearchResult synthesize_path(const SynthesisSpec& spec, const SearchOptions& options);
+
+// Crank angles for a given linkage by ordered matching on its sampled curve.
+// Returns false if no ordered assignment exists.
+bool match_targets(const SynthesisSpec& spec, int samples, LinkageState* state);
+
+// One local solve of the problem with the chosen backend.
+solvers::SolveResult solve_local(const SynthesisSpec& spec, Objective objective, ConstraintSet constraints,
+                                 Backend backend, LinkageState* state, int max_iterations = 200);
+
+}  // namespace synth::problems

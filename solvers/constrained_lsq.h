@@ -1,0 +1,95 @@
+#pragma once
+// A constrained nonlinear least-squares problem, stated independently of how
+// it is solved:
+//   minimize    1/2 sum_k |r_k(x)|^2
+//   subject to  lo_j <= g_j(x) <= hi_j,   bounds on each variable.
+// Residual and constraint terms are ceres::CostFunction objects (so Ceres
+// autodiff supplies exact Jacobians) over caller-owned parameter blocks.
+// Backends: solve_with_ceres (penalty method, Levenberg-Marquardt with a
+// Schur solver) and solve_with_ipopt (interior point, explicit constraints).
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ceres {
+class CostFunction;
+}
+
+namespace synth::solvers {
+
+constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+
+struct ParameterBlock {
+  double* data = nullptr;
+  int size = 0;
+  std::vector<double> lower, upper;
+  int offset = 0;  // position in the stacked variable vector
+};
+
+struct Term {
+  std::shared_ptr<ceres::CostFunction> function;
+  std::vector<int> blocks;            // indices into ConstrainedLeastSquares::blocks()
+  std::vector<double> lower, upper;   // constraints only: bounds of each output
+};
+
+class ConstrainedLeastSquares {
+ public:
+  // Registers caller-owned storage as a block; returns its index. A block is
+  // registered once; its values are the starting point and receive the result.
+  int add_block(double* data, int size);
+  void set_bounds(int block, int index, double lower, double upper);
+  void add_residual(ceres::CostFunction* f, std::vector<int> blocks);
+  void add_constraint(ceres::CostFunction* g, std::vector<int> blocks, std::vector<double> lower,
+                      std::vector<double> upper);
+
+  const std::vector<ParameterBlock>& blocks() const { return blocks_; }
+  const std::vector<Term>& residuals() const { return residuals_; }
+  const std::vector<Term>& constraints() const { return constraints_; }
+  int num_variables() const { return num_variables_; }
+  int num_constraint_rows() const { return num_constraint_rows_; }
+
+  // Evaluations at the current block values (for checks and reports).
+  // Returns false if any term fails to evaluate.
+  bool objective(double* value) const;
+  // Largest violation of any constraint or variable bound (0 if feasible).
+  bool max_violation(double* value) const;
+
+ private:
+  std::vector<ParameterBlock> blocks_;
+  std::vector<Term> residuals_;
+  std::vector<Term> constraints_;
+  int num_variables_ = 0;
+  int num_constraint_rows_ = 0;
+};
+
+struct SolveResult {
+  bool converged = false;       // the backend reports a (local) solution
+  bool feasible = false;        // max_violation <= the backend's tolerance
+  std::string status;           // backend's own words
+  int iterations = 0;
+  double objective = 0.0;
+  double max_violation = 0.0;
+};
+
+struct CeresOptions {
+  int max_iterations = 200;           // per penalty round
+  int penalty_rounds = 6;
+  double initial_penalty = 1e2;       // weight of squared constraint violations
+  double penalty_growth = 10.0;
+  double feasibility_tolerance = 1e-7;
+  double function_tolerance = 1e-12;
+  bool use_schur = true;              // DENSE_SCHUR, eliminating small independent blocks
+};
+
+struct IpoptOptions {
+  int max_iterations = 1000;
+  double tolerance = 1e-9;
+  double feasibility_tolerance = 1e-7;
+  int print_level = 0;
+};
+
+SolveResult solve_with_ceres(ConstrainedLeastSquares& problem, const CeresOptions& options);
+SolveResult solve_with_ipopt(ConstrainedLeastSquares& problem, const IpoptOptions& options);
+
+}  // namespace synth::solvers

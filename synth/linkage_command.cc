@@ -1,0 +1,242 @@
+#include "synth/linkage_command.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <sstream>
+
+#include "common/input_error.h"
+#include "common/units.h"
+#include "problems/ankle_trajectory.h"
+#include "problems/gait_data.h"
+#include "problems/linkage_json.h"
+#include "synth/atomic_file.h"
+#include "synth/points_file.h"
+
+namespace synth {
+namespace {
+
+constexpr double kFloorClearance = 0.05;  // m below the lowest ankle point
+constexpr size_t kMinPoints = 5;
+
+std::string str(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+void require_finite(const char* field, double v) {
+  if (!std::isfinite(v)) throw InputError(field, str(v), "must be a finite number");
+}
+
+problems::PivotRegion parse_region(const std::string& text, double lowest_y) {
+  problems::PivotRegion r;
+  if (text == "any") return r;
+  if (text == "floor") {
+    r.name = "floor";
+    r.y_max = lowest_y - kFloorClearance;
+    return r;
+  }
+  std::vector<double> v;
+  std::stringstream ss(text);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) {
+    size_t used = 0;
+    double x = 0;
+    try {
+      x = std::stod(cell, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != cell.size() || !std::isfinite(x)) {
+      throw InputError("--pivot-region", text, "expected any, floor or XMIN,XMAX,YMIN,YMAX in metres");
+    }
+    v.push_back(x);
+  }
+  if (v.size() != 4) throw InputError("--pivot-region", text, "expected any, floor or XMIN,XMAX,YMIN,YMAX in metres");
+  if (!(v[0] < v[1]) || !(v[2] < v[3])) throw InputError("--pivot-region", text, "needs XMIN < XMAX and YMIN < YMAX");
+  r.name = "box";
+  r.x_min = v[0];
+  r.x_max = v[1];
+  r.y_min = v[2];
+  r.y_max = v[3];
+  return r;
+}
+
+}  // namespace
+
+problems::SynthesisSpec linkage_spec(const LinkageCommandOptions& o, std::string* description) {
+  if (o.starts < 1) throw InputError("--starts", std::to_string(o.starts), "must be at least 1");
+  if (o.refine < 1) throw InputError("--refine", std::to_string(o.refine), "must be at least 1");
+  require_finite("--min-transmission", o.min_transmission_deg);
+  if (o.min_transmission_deg <= 0.0 || o.min_transmission_deg >= 90.0) {
+    throw InputError("--min-transmission", str(o.min_transmission_deg), "must be in (0, 90) degrees");
+  }
+  require_finite("--band-sd", o.band_sd);
+  if (o.band_sd <= 0.0) throw InputError("--band-sd", str(o.band_sd), "must be > 0");
+  require_finite("--knee-margin", o.knee_margin_deg);
+  if (o.knee_margin_deg < 0.0 || o.knee_margin_deg > 10.0) {
+    throw InputError("--knee-margin", str(o.knee_margin_deg), "must be in [0, 10] degrees");
+  }
+
+  problems::SynthesisSpec spec;
+  spec.min_transmission = deg_to_rad(o.min_transmission_deg);
+  spec.min_crank_step = deg_to_rad(0.5);
+  std::ostringstream what;
+
+  if (!o.points_file.empty()) {
+    if (o.height_m || o.thigh_m || o.shank_m || !o.gait_file.empty()) {
+      throw InputError("--points", o.points_file, "cannot be combined with --height, --thigh, --shank or --gait");
+    }
+    if (o.objective == problems::Objective::kJoints) {
+      throw InputError("--objective", "joints", "needs a gait path (not --points)");
+    }
+    std::vector<geometry::Point2> pts = load_points_file(o.points_file);
+    if (!o.open_path && pts.size() > 1 && pts.front().x == pts.back().x && pts.front().y == pts.back().y) pts.pop_back();
+    if (pts.size() < kMinPoints) {
+      throw InputError(o.points_file, std::to_string(pts.size()) + " points",
+                       "at least " + std::to_string(kMinPoints) + " distinct target points are needed");
+    }
+    spec.targets = pts;
+    spec.closed = !o.open_path;
+    what << pts.size() << " target points from " << o.points_file << (o.open_path ? " (open path)" : " (closed path)");
+  } else {
+    if (o.open_path) throw InputError("--open", "", "applies to --points only");
+    geometry::LegLengths leg;
+    if (o.thigh_m || o.shank_m) {
+      if (o.height_m) throw InputError("--height", str(*o.height_m), "give either --height or --thigh and --shank");
+      if (!o.thigh_m || !o.shank_m) throw InputError(o.thigh_m ? "--shank" : "--thigh", "", "--thigh and --shank go together");
+      for (auto [name, v] : {std::pair{"--thigh", *o.thigh_m}, std::pair{"--shank", *o.shank_m}}) {
+        require_finite(name, v);
+        if (v < 0.1 || v > 1.0) throw InputError(name, str(v), "must be between 0.1 and 1.0 m");
+      }
+      leg = {*o.thigh_m, *o.shank_m};
+      what << "thigh " << leg.thigh << " m, shank " << leg.shank << " m";
+    } else {
+      const double h = o.height_m.value_or(1.75);
+      require_finite("--height", h);
+      if (h < 0.5 || h > 2.5) throw InputError("--height", str(h), "must be between 0.5 and 2.5 m");
+      leg = problems::leg_from_height(h);
+      what << "height " << h << " m (thigh 0.245 H = " << leg.thigh << " m, shank 0.246 H = " << leg.shank << " m)";
+    }
+    problems::GaitTable table = o.gait_file.empty() ? problems::default_gait_table() : problems::load_gait_file(o.gait_file);
+    problems::close_cycle(&table);
+    const problems::AnklePath path = problems::ankle_path(table, leg);
+    problems::LegConditions cond;
+    cond.leg = leg;
+    cond.band_sd = o.band_sd;
+    cond.knee_min = deg_to_rad(o.knee_margin_deg);
+    for (const problems::GaitSample& s : path.samples) {
+      spec.targets.push_back(s.ankle);
+      cond.hip_mean.push_back(s.hip_mean);
+      cond.hip_sd.push_back(s.hip_sd);
+      cond.knee_mean.push_back(s.knee_mean);
+      cond.knee_sd.push_back(s.knee_sd);
+    }
+    for (size_t i = 0; i < path.samples.size(); ++i) {
+      if (cond.knee_lower(i) > cond.knee_upper(i)) {
+        throw InfeasibleError("gait sample " + std::to_string(i + 1) + ": knee band [" +
+                              str(rad_to_deg(cond.knee_mean[i] - o.band_sd * cond.knee_sd[i])) + ", " +
+                              str(rad_to_deg(cond.knee_upper(i))) + "] deg lies below the knee margin " +
+                              str(o.knee_margin_deg) + " deg: no reachable ankle position satisfies it");
+      }
+    }
+    spec.leg = cond;
+    const double height_equiv = (leg.thigh + leg.shank) / 0.491;
+    spec.size_center = {0.0, 0.0};
+    spec.max_link = 1.2 * height_equiv;
+    spec.max_pivot_radius = 1.2 * height_equiv;
+    what << "; gait " << table.source << ", " << table.samples() << " samples, cycle closed (sample "
+         << table.samples() << " set equal to sample 1: hip " << table.replaced_hip_deg << " -> "
+         << table.hip.mean_deg.back() << " deg, knee " << table.replaced_knee_deg << " -> "
+         << table.knee.mean_deg.back() << " deg)";
+  }
+  spec.weights.assign(spec.targets.size(), 1.0);
+  double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin, ymin = xmin, ymax = -xmin;
+  for (const geometry::Point2& q : spec.targets) {
+    xmin = std::min(xmin, q.x);
+    xmax = std::max(xmax, q.x);
+    ymin = std::min(ymin, q.y);
+    ymax = std::max(ymax, q.y);
+  }
+  const double diag = std::hypot(xmax - xmin, ymax - ymin);
+  if (!(diag > 0.0)) throw InputError("targets", "", "all target points coincide");
+  spec.length_scale = diag;
+  if (!spec.leg) {
+    spec.size_center = {(xmin + xmax) / 2, (ymin + ymax) / 2};
+    spec.max_link = 10.0 * diag;
+    spec.max_pivot_radius = 10.0 * diag;
+  }
+  spec.min_link = 0.01 * diag;
+  spec.region = parse_region(o.pivot_region, ymin);
+  if (description) *description = what.str();
+  return spec;
+}
+
+int run_linkage(const LinkageCommandOptions& o, std::ostream& out, std::ostream& err) {
+  std::string description;
+  const problems::SynthesisSpec spec = linkage_spec(o, &description);
+  problems::SearchOptions so;
+  so.seed = o.seed;
+  so.starts = o.starts;
+  so.refine = o.refine;
+  so.backend = o.backend;
+  so.objective = o.objective;
+  if (!o.quiet) {
+    err << "synth linkage: " << description << "\n";
+    so.progress = [&err](const std::string& s) { err << "  " << s << "\n"; };
+  }
+  const problems::SearchResult result = problems::synthesize_path(spec, so);
+  nlohmann::json doc;
+  doc["synth_version"] = SYNTH_VERSION;
+  doc["input"] = {{"description", description},
+                  {"seed", o.seed},
+                  {"starts", o.starts},
+                  {"refine", o.refine},
+                  {"objective", problems::to_string(o.objective)},
+                  {"backend", problems::to_string(o.backend)},
+                  {"min_transmission_deg", o.min_transmission_deg},
+                  {"band_sd", o.band_sd},
+                  {"knee_margin_deg", o.knee_margin_deg},
+                  {"pivot_region", o.pivot_region},
+                  {"max_link_m", spec.max_link},
+                  {"max_pivot_radius_m", spec.max_pivot_radius},
+                  {"points_file", o.points_file},
+                  {"gait_file", o.gait_file}};
+  if (spec.leg) doc["input"]["leg"] = {{"thigh_m", spec.leg->leg.thigh}, {"shank_m", spec.leg->leg.shank}};
+  doc.update(problems::design_to_json(spec, result));
+  const std::string text = doc.dump(1) + "\n";
+  if (!o.output_file.empty()) write_file_atomically(o.output_file, text);
+  if (o.json_stdout) {
+    out << text;
+  } else {
+    const problems::LinkageEvaluation& ev = result.evaluation;
+    const geometry::FourBar& fb = result.design.linkage;
+    out << std::fixed << std::setprecision(4);
+    out << (result.found ? "design found" : "NO DESIGN MEETS EVERY CONDITION (closest shown)") << "\n";
+    out << "  J = sum of distances  " << ev.sum_distance << " m   (rms " << ev.rms_distance << ", max "
+        << ev.max_distance << ")\n";
+    out << "  crank " << fb.crank() << "  coupler " << fb.coupler() << "  rocker " << fb.rocker() << "  frame "
+        << fb.frame() << "  coupler point " << fb.p[geometry::kPointDistance] << " m\n";
+    out << "  crank pivot (" << fb.pivot_x() << ", " << fb.pivot_y() << ")  rocker pivot (" << fb.rocker_pivot_x()
+        << ", " << fb.rocker_pivot_y() << ") m\n";
+    out << std::setprecision(2) << "  transmission angle " << rad_to_deg(ev.transmission_min) << " .. "
+        << rad_to_deg(ev.transmission_max) << " deg\n";
+    if (ev.has_leg) {
+      out << "  IK failures " << ev.ik_failures << ", samples outside mean +- 1 SD " << ev.outside_one_sd << "\n";
+    }
+    for (const problems::Violation& v : ev.violations) out << "  violated: " << problems::describe(v) << "\n";
+    if (!o.output_file.empty()) out << "  written to " << o.output_file << "\n";
+  }
+  if (!result.found) {
+    err << "synth linkage: no design satisfies every condition";
+    if (!result.evaluation.violations.empty()) err << "; closest misses " << problems::describe(result.evaluation.violations.front());
+    err << "\n";
+    return 3;
+  }
+  return 0;
+}
+
+}  // namespace synth

@@ -1,0 +1,39 @@
+#pragma once
+// `synth linkage`: options, validation, and the run (kept out of main.cc so
+// that tests can drive it without the CLI parser).
+#include <cstdint>
+#include <iosfwd>
+#include <optional>
+#include <string>
+
+#include "problems/path_synthesis_search.h"
+
+namespace synth {
+
+struct LinkageCommandOptions {
+  std::optional<double> height_m, thigh_m, shank_m;
+  std::string gait_file;    // JSON or CSV; empty: the embedded table
+  std::string points_file;  // CSV x,y; replaces the gait path
+  bool open_path = false;
+  uint64_t seed = 1;
+  int starts = 300;
+  int refine = 12;
+  double min_transmission_deg = 30.0;
+  double band_sd = 1.0;
+  double knee_margin_deg = 0.5;  // the knee is kept this far from full extension
+  std::string pivot_region = "any";
+  problems::Objective objective = problems::Objective::kDistance;
+  problems::Backend backend = problems::Backend::kCeres;
+  std::string output_file;
+  bool json_stdout = false;
+  bool quiet = false;
+};
+
+// Builds the synthesis problem from the options; throws InputError.
+problems::SynthesisSpec linkage_spec(const LinkageCommandOptions& o, std::string* description);
+
+// Returns the process exit status: 0 design found, 3 no design meets every
+// condition (the closest is still reported). Throws InputError on bad input.
+int run_linkage(const LinkageCommandOptions& o, std::ostream& out, std::ostream& err);
+
+}  // namespace synth

@@ -1,0 +1,86 @@
+// synth command line (the only file that includes CLI11).
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "common/input_error.h"
+#include "synth/linkage_command.h"
+
+namespace {
+
+void add_linkage_command(CLI::App& app, synth::LinkageCommandOptions& o, std::string& objective,
+                         std::string& backend) {
+  CLI::App* c = app.add_subcommand("linkage", "Synthesize the four-bar whose coupler point carries the ankle");
+  c->add_option("--height", o.height_m, "Patient height in m (0.5-2.5; default 1.75); thigh 0.245 H, shank 0.246 H");
+  c->add_option("--thigh", o.thigh_m, "Measured thigh length in m (with --shank, instead of --height)");
+  c->add_option("--shank", o.shank_m, "Measured shank length in m (with --thigh)");
+  c->add_option("--gait", o.gait_file, "Gait table, JSON (like data/normative_gait_young.json) or CSV with header");
+  c->add_option("--points", o.points_file, "Any target path instead of gait: CSV x,y per line, metres");
+  c->add_flag("--open", o.open_path, "With --points: the path is open (visited in order within one crank turn)");
+  c->add_option("--seed", o.seed, "Seed of the multistart search (integer >= 0)")
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            const bool digits = !v.empty() && v.find_first_not_of("0123456789") == std::string::npos;
+            return digits ? std::string() : "must be a whole number >= 0, got '" + v + "'";
+          },
+          "UINT"))
+      ->capture_default_str();
+  c->add_option("--starts", o.starts, "Random starts of the global search")->capture_default_str();
+  c->add_option("--refine", o.refine, "Distinct designs refined with every constraint")->capture_default_str();
+  c->add_option("--min-transmission", o.min_transmission_deg, "Transmission angle kept in [mu, 180 - mu], degrees")
+      ->capture_default_str();
+  c->add_option("--band-sd", o.band_sd, "Hip and knee kept within mean +- K SD at every gait sample")->capture_default_str();
+  c->add_option("--knee-margin", o.knee_margin_deg, "Knee kept at least this far from full extension, degrees")
+      ->capture_default_str();
+  c->add_option("--pivot-region", o.pivot_region, "Fixed pivots: any | floor | XMIN,XMAX,YMIN,YMAX (m, hip at origin)")
+      ->capture_default_str();
+  c->add_option("--objective", objective, "distance (Eq. 2.16) | joints (hip/knee z-scores)")
+      ->check(CLI::IsMember({"distance", "joints"}))
+      ->capture_default_str();
+  c->add_option("--backend", backend, "Local solver for the constrained refinement: ceres | ipopt")
+      ->check(CLI::IsMember({"ceres", "ipopt"}))
+      ->capture_default_str();
+  c->add_option("-o,--output", o.output_file, "Write the design as JSON to this file");
+  c->add_flag("--json", o.json_stdout, "Print the JSON document on stdout instead of the summary");
+  c->add_flag("-q,--quiet", o.quiet, "No progress on stderr");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"synth: design optimization and synthesis of gait trainers"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", SYNTH_VERSION);
+  synth::LinkageCommandOptions linkage;
+  std::string objective = "distance", backend = "ceres";
+  add_linkage_command(app, linkage, objective, backend);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "synth: " << e.what() << "\n";
+    return 2;
+  }
+  try {
+    if (app.got_subcommand("linkage")) {
+      linkage.objective = objective == "joints" ? synth::problems::Objective::kJoints : synth::problems::Objective::kDistance;
+      linkage.backend = backend == "ipopt" ? synth::problems::Backend::kIpopt : synth::problems::Backend::kCeres;
+      return synth::run_linkage(linkage, std::cout, std::cerr);
+    }
+  } catch (const synth::InputError& e) {
+    std::cerr << "synth: " << e.what() << "\n";
+    return 2;
+  } catch (const synth::InfeasibleError& e) {
+    std::cerr << "synth: infeasible: " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "synth: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

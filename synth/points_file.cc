@@ -1,0 +1,59 @@
+#include "synth/points_file.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "common/input_error.h"
+
+namespace synth {
+
+std::vector<geometry::Point2> parse_points_csv(const std::string& text, const std::string& origin) {
+  std::vector<geometry::Point2> out;
+  std::istringstream in(text);
+  std::string line;
+  int line_no = 0;
+  bool first = true;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find_first_not_of(" \t") == std::string::npos || line[0] == '#') continue;
+    const std::string where = origin + ":" + std::to_string(line_no);
+    std::string compact;
+    for (char ch : line) if (ch != ' ' && ch != '\t') compact += ch;
+    if (first && (compact == "x_m,y_m" || compact == "x,y")) {
+      first = false;
+      continue;
+    }
+    first = false;
+    const size_t comma = compact.find(',');
+    if (comma == std::string::npos || compact.find(',', comma + 1) != std::string::npos) {
+      throw InputError(where, line.substr(0, 60), "expected two comma-separated numbers x,y");
+    }
+    double v[2];
+    const std::string cells[2] = {compact.substr(0, comma), compact.substr(comma + 1)};
+    for (int k = 0; k < 2; ++k) {
+      size_t used = 0;
+      try {
+        v[k] = std::stod(cells[k], &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used == 0 || used != cells[k].size() || !std::isfinite(v[k])) {
+        throw InputError(where + (k == 0 ? " x" : " y"), cells[k], "must be a finite number");
+      }
+    }
+    out.push_back({v[0], v[1]});
+  }
+  return out;
+}
+
+std::vector<geometry::Point2> load_points_file(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw InputError("--points", path, "cannot open file");
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  return parse_points_csv(ss.str(), path);
+}
+
+}  // namespace synth

@@ -1,0 +1,20 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(synth_test name)
+  add_executable(${name} ${name}.cc)
+  target_link_libraries(${name} PRIVATE synth_app GTest::gtest_main ${ARGN})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+synth_test(fourbar_test)
+synth_test(leg_test)
+synth_test(ordered_match_test)
+synth_test(cognates_test)
+synth_test(gait_data_test)
+synth_test(solvers_test)
+synth_test(path_synthesis_test)
+synth_test(linkage_command_test)
+
+add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:synth>)
+add_test(NAME cli_determinism COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_determinism.sh $<TARGET_FILE:synth>)

@@ -1,0 +1,90 @@
+// Acceptance figures of issue #2 at the default options (see README).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "common/input_error.h"
+#include "common/units.h"
+#include "problems/path_synthesis_search.h"
+#include "synth/linkage_command.h"
+
+namespace synth {
+namespace {
+
+problems::SearchResult design(const LinkageCommandOptions& o) {
+  const problems::SynthesisSpec spec = linkage_spec(o, nullptr);
+  problems::SearchOptions so;
+  so.seed = o.seed;
+  so.starts = o.starts;
+  so.refine = o.refine;
+  so.objective = o.objective;
+  so.backend = o.backend;
+  return problems::synthesize_path(spec, so);
+}
+
+void expect_acceptable(const problems::SearchResult& r, double j_bound) {
+  ASSERT_TRUE(r.found);
+  const problems::LinkageEvaluation& ev = r.evaluation;
+  EXPECT_LE(ev.sum_distance, j_bound);
+  EXPECT_EQ(ev.ik_failures, 0);
+  EXPECT_EQ(ev.outside_one_sd, 0);
+  EXPECT_EQ(ev.grashof, geometry::GrashofClass::kCrankRocker);
+  EXPECT_TRUE(ev.closes_full_turn);
+  EXPECT_TRUE(ev.in_order);
+  EXPECT_GE(rad_to_deg(ev.transmission_min), 30.0 - 1e-9);
+  EXPECT_LE(rad_to_deg(ev.transmission_max), 150.0 + 1e-9);
+}
+
+class HeightAcceptance : public ::testing::TestWithParam<double> {};
+
+TEST_P(HeightAcceptance, DefaultOptionsMeetTheBar) {
+  LinkageCommandOptions o;
+  o.height_m = GetParam();
+  expect_acceptable(design(o), 0.06 * GetParam() / 1.75);
+}
+INSTANTIATE_TEST_SUITE_P(Dissertation, HeightAcceptance, ::testing::Values(1.37, 1.75, 2.13));
+
+TEST(LinkageCommand, JointsObjectiveIsNoWorseInZScore) {
+  LinkageCommandOptions o;
+  const problems::SearchResult d = design(o);
+  o.objective = problems::Objective::kJoints;
+  const problems::SearchResult j = design(o);
+  ASSERT_TRUE(d.found);
+  ASSERT_TRUE(j.found);
+  EXPECT_LE(j.evaluation.joint_z_mean_square, d.evaluation.joint_z_mean_square + 1e-9);
+}
+
+TEST(LinkageCommand, BadOptionsAreInputErrorsNamingTheField) {
+  auto expect_error = [](LinkageCommandOptions o, const std::string& field) {
+    try {
+      linkage_spec(o, nullptr);
+      FAIL() << "no error for " << field;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), field) << e.what();
+    }
+  };
+  LinkageCommandOptions o;
+  o.height_m = 3.0;
+  expect_error(o, "--height");
+  o.height_m = std::nan("");
+  expect_error(o, "--height");
+  o = {};
+  o.thigh_m = 0.4;
+  expect_error(o, "--shank");
+  o = {};
+  o.starts = 0;
+  expect_error(o, "--starts");
+  o = {};
+  o.pivot_region = "1,2,3";
+  expect_error(o, "--pivot-region");
+  o = {};
+  o.min_transmission_deg = 95;
+  expect_error(o, "--min-transmission");
+  o = {};
+  o.band_sd = -1;
+  expect_error(o, "--band-sd");
+}
+
+}  // namespace
+}  // namespace synth

@@ -1,0 +1,83 @@
+// Both backends on the same problems with known optima (Drake-style shared examples).
+#include <ceres/autodiff_cost_function.h>
+#include <gtest/gtest.h>
+
+#include "solvers/constrained_lsq.h"
+
+namespace synth::solvers {
+namespace {
+
+struct Offset {
+  double target;
+  template <typename T>
+  bool operator()(const T* x, T* r) const {
+    r[0] = x[0] - target;
+    return true;
+  }
+};
+struct Sum {
+  template <typename T>
+  bool operator()(const T* x, const T* y, T* g) const {
+    g[0] = x[0] + y[0];
+    return true;
+  }
+};
+struct Circle {
+  template <typename T>
+  bool operator()(const T* x, const T* y, T* g) const {
+    g[0] = x[0] * x[0] + y[0] * y[0];
+    return true;
+  }
+};
+
+// min (x-2)^2 + (y-1)^2  s.t. x + y <= 2  ->  (1.5, 0.5)
+// and, second case, x^2 + y^2 >= 9 with x, y <= 10, target (1, 1) -> (3/sqrt2, 3/sqrt2)
+struct Case {
+  double tx, ty;
+  bool circle;
+  double ex, ey;
+};
+
+class BothBackends : public ::testing::TestWithParam<std::tuple<Case, bool>> {};
+
+TEST_P(BothBackends, ReachKnownOptimum) {
+  const auto [c, use_ipopt] = GetParam();
+  double x = 0.3, y = 0.2;
+  ConstrainedLeastSquares p;
+  const int bx = p.add_block(&x, 1), by = p.add_block(&y, 1);
+  p.set_bounds(bx, 0, -10, 10);
+  p.set_bounds(by, 0, -10, 10);
+  p.add_residual(new ceres::AutoDiffCostFunction<Offset, 1, 1>(new Offset{c.tx}), {bx});
+  p.add_residual(new ceres::AutoDiffCostFunction<Offset, 1, 1>(new Offset{c.ty}), {by});
+  if (c.circle) {
+    p.add_constraint(new ceres::AutoDiffCostFunction<Circle, 1, 1, 1>(new Circle), {bx, by}, {9.0}, {kUnbounded});
+  } else {
+    p.add_constraint(new ceres::AutoDiffCostFunction<Sum, 1, 1, 1>(new Sum), {bx, by}, {-kUnbounded}, {2.0});
+  }
+  const SolveResult r = use_ipopt ? solve_with_ipopt(p, IpoptOptions{}) : solve_with_ceres(p, CeresOptions{});
+  EXPECT_TRUE(r.converged) << r.status;
+  EXPECT_TRUE(r.feasible) << r.max_violation;
+  // The penalty method stops within its feasibility tolerance of the boundary.
+  const double tol = use_ipopt ? 1e-6 : 1e-4;
+  EXPECT_NEAR(x, c.ex, tol);
+  EXPECT_NEAR(y, c.ey, tol);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Examples, BothBackends,
+    ::testing::Combine(::testing::Values(Case{2, 1, false, 1.5, 0.5}, Case{1, 1, true, 2.1213203435596424, 2.1213203435596424}),
+                       ::testing::Bool()));
+
+TEST(ConstrainedLsq, ReportsViolationOfBoundsAndConstraints) {
+  double x = 5.0, y = 0.0;
+  ConstrainedLeastSquares p;
+  const int bx = p.add_block(&x, 1), by = p.add_block(&y, 1);
+  p.set_bounds(bx, 0, -1, 1);
+  p.add_constraint(new ceres::AutoDiffCostFunction<Sum, 1, 1, 1>(new Sum), {bx, by}, {-kUnbounded}, {2.0});
+  double v = 0;
+  ASSERT_TRUE(p.max_violation(&v));
+  EXPECT_DOUBLE_EQ(v, 4.0);  // x exceeds its bound by 4 (and x + y exceeds 2 by 3)
+}
+
+}  // namespace
+}  // namespace synth::solvers
