@@ -182,12 +182,13 @@ solvers::ConstrainedLeastSquares build_path_problem(const SynthesisSpec& spec, O
   const double cmu = std::cos(spec.min_transmission) - kRatioMargin;
   const double r2max = spec.max_pivot_radius * spec.max_pivot_radius / (spec.length_scale * spec.length_scale);
   const double inf = solvers::kUnbounded;
+  const double edge = kRatioMargin * spec.length_scale;  // m, inside the pivot region's edges
   problem.add_constraint(
       new AutoDiffCostFunction<LinkageConstraint, kLinkageOutputs, N>(
           new LinkageConstraint{spec.length_scale, spec.size_center}),
-      {lb}, {-inf, -cmu, -inf, -inf, -inf, -inf, -inf, spec.region.x_min, spec.region.y_min},
+      {lb}, {-inf, -cmu, -inf, -inf, -inf, -inf, -inf, spec.region.x_min + edge, spec.region.y_min + edge},
       {cmu, inf, -kRatioMargin, -kRatioMargin, -kRatioMargin, r2max - kRatioMargin, r2max - kRatioMargin,
-       spec.region.x_max, spec.region.y_max});
+       spec.region.x_max - edge, spec.region.y_max - edge});
 
   const double dir = static_cast<double>(state->direction);
   for (size_t i = 0; i + 1 < n; ++i) {

@@ -136,9 +136,12 @@ bool place_on_targets(const SynthesisSpec& spec, const FourBar& shape, FourBar* 
       const geometry::OrderedMatch m = geometry::match_in_order(moved, curve.valid, spec.targets, 10);
       if (!m.ok) break;
       if (it == kRefits) {
-        if (m.cost < best) {
-          best = m.cost;
-          *placed = transformed(shape, z, t);
+        const FourBar candidate = transformed(shape, z, t);
+        // Prefer placements whose pivots already sit where they must.
+        const double cost = m.cost * (1.0 + static_cast<double>(check_linkage(spec, candidate).size()));
+        if (cost < best) {
+          best = cost;
+          *placed = candidate;
         }
         break;
       }
@@ -221,6 +224,13 @@ SearchResult synthesize_path(const SynthesisSpec& spec, const SearchOptions& opt
   for (int s = 0; s < options.starts; ++s) {
     FourBar placed;
     if (!place_on_targets(spec, random_shape(rng, spec.min_transmission), &placed)) continue;
+    // Where the placed linkage breaks a linkage condition (pivot region, size),
+    // its crank cognate traces the same curve and may meet it.
+    const size_t own = check_linkage(spec, placed).size();
+    if (own > 0) {
+      const FourBar cognate = geometry::roberts_cognates(placed, 0.0).crank_cognate.linkage;
+      if (check_linkage(spec, cognate).size() < own) placed = cognate;
+    }
     clamp_to_bounds(spec, &placed);
     Candidate c;
     c.state.linkage = placed;
@@ -228,8 +238,9 @@ SearchResult synthesize_path(const SynthesisSpec& spec, const SearchOptions& opt
     solvers::ConstrainedLeastSquares problem =
         build_path_problem(spec, Objective::kDistance, ConstraintSet::kLinkageAndOrder, &c.state);
     solvers::CeresOptions o;
-    o.max_iterations = 60;
-    o.penalty_rounds = 3;
+    // One penalty round: stage 1 only ranks starts; stage 2 enforces every constraint.
+    o.max_iterations = 100;
+    o.penalty_rounds = 1;
     const solvers::SolveResult r = solvers::solve_with_ceres(problem, o);
     ++result.local_solves;
     if (!r.converged) continue;
@@ -263,7 +274,11 @@ SearchResult synthesize_path(const SynthesisSpec& spec, const SearchOptions& opt
     LinkageState alt = chosen[k].state;
     alt.linkage = cog.crank_cognate.linkage;
     for (double& t : alt.theta) t += cog.crank_cognate.phase;
-    if (check_linkage(spec, alt.linkage).size() <= check_linkage(spec, chosen[k].state.linkage).size()) {
+    // The crank cognate traces the same curve with the same timing: worth a
+    // start of its own only where the design itself breaks a linkage condition
+    // (pivot region, size) that the cognate may meet.
+    const size_t own = check_linkage(spec, chosen[k].state.linkage).size();
+    if (own > 0 && check_linkage(spec, alt.linkage).size() <= own) {
       clamp_to_bounds(spec, &alt.linkage);
       starts.push_back({alt, true});
     }

@@ -19,8 +19,8 @@ const char* to_string(Backend b);
 
 struct SearchOptions {
   uint64_t seed = 1;
-  int starts = 300;        // stage-1 random starts
-  int refine = 12;         // distinct stage-1 designs refined in stage 2
+  int starts = 100;        // stage-1 random starts
+  int refine = 4;          // distinct stage-1 designs refined in stage 2
   Backend backend = Backend::kCeres;
   Objective objective = Objective::kDistance;
   int match_samples = 720; // coupler-curve samples for ordered matching

@@ -86,6 +86,10 @@ struct IpoptOptions {
   int max_iterations = 1000;
   double tolerance = 1e-9;
   double feasibility_tolerance = 1e-7;
+  double objective_scaling = 0.0;  // 0: 1 / objective at the start
+  // Hessian of the Lagrangian: Gauss-Newton plus central differences of the
+  // exact Jacobians (true), or Ipopt's limited-memory quasi-Newton (false).
+  bool exact_hessian = true;
   int print_level = 0;
 };
 

@@ -1,7 +1,7 @@
 // Ipopt backend: the residual terms form the objective 1/2 |r|^2 (exact
 // gradient J^T r), the constraint terms are explicit nonlinear constraints
-// with exact Jacobians, and the Hessian of the Lagrangian is approximated by
-// limited-memory quasi-Newton updates.
+// with exact Jacobians, and the Hessian of the Lagrangian is built from them
+// (see eval_h).
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
@@ -30,6 +30,12 @@ class TnlpAdapter : public Ipopt::TNLP {
       for (int b : t.blocks) vars += p_.blocks()[static_cast<size_t>(b)].size;
       nnz_jac_ += vars * t.function->num_residuals();
     }
+    for (const std::vector<Term>* terms : {&p_.residuals(), &p_.constraints()}) {
+      for (const Term& t : *terms) {
+        const int k = term_size(t);
+        nnz_h_ += k * (k + 1) / 2;
+      }
+    }
     start_.resize(static_cast<size_t>(p_.num_variables()));
     gather(start_.data());
   }
@@ -39,7 +45,7 @@ class TnlpAdapter : public Ipopt::TNLP {
     n = p_.num_variables();
     m = p_.num_constraint_rows();
     nnz_jac_g = nnz_jac_;
-    nnz_h_lag = 0;
+    nnz_h_lag = nnz_h_;
     style = C_STYLE;
     return true;
   }
@@ -137,6 +143,58 @@ class TnlpAdapter : public Ipopt::TNLP {
     return true;
   }
 
+  // Hessian of the Lagrangian, lower triangle, one dense block per term:
+  // residual terms give sigma (J^T J + sum_k r_k H_k), constraint terms
+  // sum_j lambda_j H_j. The second-order parts H are central differences of
+  // the terms' exact (autodiff) Jacobians.
+  bool eval_h(Index, const Number* x, bool, Number sigma, Index, const Number* lambda, bool,
+              Index, Index* rows, Index* cols, Number* values) override {
+    int nz = 0;
+    if (values == nullptr) {
+      for (const std::vector<Term>* terms : {&p_.residuals(), &p_.constraints()}) {
+        for (const Term& t : *terms) {
+          const std::vector<int> vars = term_variables(t);
+          for (size_t i = 0; i < vars.size(); ++i) {
+            for (size_t j = 0; j <= i; ++j, ++nz) {
+              rows[nz] = std::max(vars[i], vars[j]);
+              cols[nz] = std::min(vars[i], vars[j]);
+            }
+          }
+        }
+      }
+      return true;
+    }
+    scatter(x);
+    for (const Term& t : p_.residuals()) {
+      std::vector<double> r;
+      std::vector<std::vector<double>> jac;
+      if (!evaluate(t, &r, &jac)) return false;
+      const std::vector<double> j = dense_jacobian(t, jac);
+      const size_t k = static_cast<size_t>(term_size(t)), m = r.size();
+      std::vector<double> h;
+      if (!weighted_hessian(t, r, &h)) return false;
+      for (size_t a = 0; a < k; ++a) {
+        for (size_t b = 0; b <= a; ++b) {
+          double gn = 0.0;
+          for (size_t q = 0; q < m; ++q) gn += j[q * k + a] * j[q * k + b];
+          values[nz++] = sigma * (gn + h[a * k + b]);
+        }
+      }
+    }
+    int row = 0;
+    for (const Term& t : p_.constraints()) {
+      const size_t m = static_cast<size_t>(t.function->num_residuals()), k = static_cast<size_t>(term_size(t));
+      std::vector<double> w(lambda + row, lambda + row + m);
+      row += static_cast<int>(m);
+      std::vector<double> h;
+      if (!weighted_hessian(t, w, &h)) return false;
+      for (size_t a = 0; a < k; ++a) {
+        for (size_t b = 0; b <= a; ++b) values[nz++] = h[a * k + b];
+      }
+    }
+    return true;
+  }
+
   void finalize_solution(Ipopt::SolverReturn status, Index, const Number* x, const Number*,
                          const Number*, Index, const Number*, const Number*, Number,
                          const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
@@ -147,6 +205,75 @@ class TnlpAdapter : public Ipopt::TNLP {
   Ipopt::SolverReturn status() const { return status_; }
 
  private:
+  int term_size(const Term& t) const {
+    int k = 0;
+    for (int b : t.blocks) k += p_.blocks()[static_cast<size_t>(b)].size;
+    return k;
+  }
+  std::vector<int> term_variables(const Term& t) const {
+    std::vector<int> v;
+    for (int b : t.blocks) {
+      const ParameterBlock& blk = p_.blocks()[static_cast<size_t>(b)];
+      for (int j = 0; j < blk.size; ++j) v.push_back(blk.offset + j);
+    }
+    return v;
+  }
+  // Row-major m x k Jacobian over the term's variables, from per-block Jacobians.
+  std::vector<double> dense_jacobian(const Term& t, const std::vector<std::vector<double>>& jac) const {
+    const size_t m = static_cast<size_t>(t.function->num_residuals()), k = static_cast<size_t>(term_size(t));
+    std::vector<double> out(m * k);
+    size_t col = 0;
+    for (size_t bi = 0; bi < t.blocks.size(); ++bi) {
+      const size_t size = static_cast<size_t>(p_.blocks()[static_cast<size_t>(t.blocks[bi])].size);
+      for (size_t q = 0; q < m; ++q) {
+        for (size_t j = 0; j < size; ++j) out[q * k + col + j] = jac[bi][q * size + j];
+      }
+      col += size;
+    }
+    return out;
+  }
+  // h = sum_q w_q * Hessian(f_q), k x k, by central differences of J^T w.
+  bool weighted_hessian(const Term& t, const std::vector<double>& w, std::vector<double>* h) {
+    const std::vector<int> vars = term_variables(t);
+    const size_t k = vars.size(), m = w.size();
+    h->assign(k * k, 0.0);
+    std::vector<double> r;
+    std::vector<std::vector<double>> jac;
+    std::vector<double> gp(k), gm(k);
+    for (size_t a = 0; a < k; ++a) {
+      double* xa = variable(vars[a]);
+      const double x0 = *xa, step = 1e-6 * std::max(1.0, std::abs(x0));
+      for (int side = 0; side < 2; ++side) {
+        *xa = side == 0 ? x0 + step : x0 - step;
+        if (!evaluate(t, &r, &jac)) {
+          *xa = x0;
+          return false;
+        }
+        const std::vector<double> j = dense_jacobian(t, jac);
+        std::vector<double>& g = side == 0 ? gp : gm;
+        for (size_t b = 0; b < k; ++b) {
+          g[b] = 0.0;
+          for (size_t q = 0; q < m; ++q) g[b] += w[q] * j[q * k + b];
+        }
+      }
+      *xa = x0;
+      for (size_t b = 0; b < k; ++b) (*h)[a * k + b] = (gp[b] - gm[b]) / (2.0 * step);
+    }
+    for (size_t a = 0; a < k; ++a) {
+      for (size_t b = 0; b < a; ++b) {
+        const double avg = 0.5 * ((*h)[a * k + b] + (*h)[b * k + a]);
+        (*h)[a * k + b] = (*h)[b * k + a] = avg;
+      }
+    }
+    return true;
+  }
+  double* variable(int index) {
+    for (const ParameterBlock& b : p_.blocks()) {
+      if (index >= b.offset && index < b.offset + b.size) return b.data + (index - b.offset);
+    }
+    return nullptr;
+  }
+
   void gather(double* x) const {
     for (const ParameterBlock& b : p_.blocks()) std::copy(b.data, b.data + b.size, x + b.offset);
   }
@@ -171,6 +298,7 @@ class TnlpAdapter : public Ipopt::TNLP {
 
   ConstrainedLeastSquares& p_;
   int nnz_jac_ = 0;
+  int nnz_h_ = 0;
   std::vector<double> start_;
   Ipopt::SolverReturn status_ = Ipopt::INTERNAL_ERROR;
 };
@@ -199,11 +327,19 @@ SolveResult solve_with_ipopt(ConstrainedLeastSquares& problem, const IpoptOption
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetStringValue("sb", "yes");
   app->Options()->SetIntegerValue("print_level", options.print_level);
-  app->Options()->SetStringValue("hessian_approximation", "limited-memory");
+  app->Options()->SetStringValue("hessian_approximation", options.exact_hessian ? "exact" : "limited-memory");
   app->Options()->SetIntegerValue("max_iter", options.max_iterations);
   app->Options()->SetNumericValue("tol", options.tolerance);
   app->Options()->SetNumericValue("constr_viol_tol", options.feasibility_tolerance);
   app->Options()->SetStringValue("mu_strategy", "adaptive");
+  // Least-squares objectives here are often tiny (m^2 scaled); scale the
+  // start's objective to about one so the convergence test means something.
+  double f0 = 0.0;
+  if (options.objective_scaling > 0.0) {
+    app->Options()->SetNumericValue("obj_scaling_factor", options.objective_scaling);
+  } else if (problem.objective(&f0) && f0 > 0.0) {
+    app->Options()->SetNumericValue("obj_scaling_factor", 1.0 / std::max(f0, 1e-12));
+  }
   SolveResult result;
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
     result.status = "IPOPT_INITIALIZE_FAILED";

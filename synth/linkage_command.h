@@ -16,8 +16,8 @@ struct LinkageCommandOptions {
   std::string points_file;  // CSV x,y; replaces the gait path
   bool open_path = false;
   uint64_t seed = 1;
-  int starts = 300;
-  int refine = 12;
+  int starts = 100;
+  int refine = 4;
   double min_transmission_deg = 30.0;
   double band_sd = 1.0;
   double knee_margin_deg = 0.5;  // the knee is kept this far from full extension

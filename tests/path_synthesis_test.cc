@@ -90,13 +90,21 @@ TEST(PathSynthesis, CeresAndIpoptAgreeOnASharedInstance) {
   EXPECT_TRUE(ec.feasible());
   EXPECT_TRUE(ei.feasible());
   EXPECT_NEAR(ec.mean_square_distance, ei.mean_square_distance, 0.02 * ei.mean_square_distance);
+  // Same design: lengths and pivot within 2 mm, frame and coupler-point angles within 0.5 deg
+  // (the penalty method stops within its tolerances, short of Ipopt's optimum).
   for (int k = 0; k < geometry::kNumFourBarParams; ++k) {
-    EXPECT_NEAR(by_ceres.linkage.p[static_cast<size_t>(k)], by_ipopt.linkage.p[static_cast<size_t>(k)], 2e-3) << "parameter " << k;
+    const bool angle = k == geometry::kFrameAngle || k == geometry::kPointAngle;
+    EXPECT_NEAR(by_ceres.linkage.p[static_cast<size_t>(k)], by_ipopt.linkage.p[static_cast<size_t>(k)],
+                angle ? deg_to_rad(0.5) : 2e-3)
+        << "parameter " << k;
+  }
+  for (size_t i = 0; i < by_ceres.theta.size(); ++i) {
+    EXPECT_NEAR(by_ceres.theta[i], by_ipopt.theta[i], deg_to_rad(0.5)) << "crank angle of target " << i;
   }
 }
 
 TEST(PathSynthesis, ConstraintsBindWhereTheyShould) {
-  // A start that is fine as a fit but breaks the knee band is pulled back inside by the solve.
+  // With a band of +- 0.5 SD the search still meets it everywhere, at no better fit than +- 1 SD.
   LinkageCommandOptions opt;
   opt.band_sd = 0.5;
   const SynthesisSpec spec = linkage_spec(opt, nullptr);
