@@ -175,15 +175,20 @@ problems::SynthesisSpec linkage_spec(const LinkageCommandOptions& o, std::string
   return spec;
 }
 
-int run_linkage(const LinkageCommandOptions& o, std::ostream& out, std::ostream& err) {
-  std::string description;
-  const problems::SynthesisSpec spec = linkage_spec(o, &description);
+problems::SearchOptions search_options(const LinkageCommandOptions& o) {
   problems::SearchOptions so;
   so.seed = o.seed;
   so.starts = o.starts;
   so.refine = o.refine;
   so.backend = o.backend;
   so.objective = o.objective;
+  return so;
+}
+
+int run_linkage(const LinkageCommandOptions& o, std::ostream& out, std::ostream& err) {
+  std::string description;
+  const problems::SynthesisSpec spec = linkage_spec(o, &description);
+  problems::SearchOptions so = search_options(o);
   if (!o.quiet) {
     err << "synth linkage: " << description << "\n";
     so.progress = [&err](const std::string& s) { err << "  " << s << "\n"; };

@@ -32,6 +32,9 @@ struct LinkageCommandOptions {
 // Builds the synthesis problem from the options; throws InputError.
 problems::SynthesisSpec linkage_spec(const LinkageCommandOptions& o, std::string* description);
 
+// The search settings of the options (no progress reporting).
+problems::SearchOptions search_options(const LinkageCommandOptions& o);
+
 // Returns the process exit status: 0 design found, 3 no design meets every
 // condition (the closest is still reported). Throws InputError on bad input.
 int run_linkage(const LinkageCommandOptions& o, std::ostream& out, std::ostream& err);

@@ -13,14 +13,7 @@ namespace synth {
 namespace {
 
 problems::SearchResult design(const LinkageCommandOptions& o) {
-  const problems::SynthesisSpec spec = linkage_spec(o, nullptr);
-  problems::SearchOptions so;
-  so.seed = o.seed;
-  so.starts = o.starts;
-  so.refine = o.refine;
-  so.objective = o.objective;
-  so.backend = o.backend;
-  return problems::synthesize_path(spec, so);
+  return problems::synthesize_path(linkage_spec(o, nullptr), search_options(o));
 }
 
 void expect_acceptable(const problems::SearchResult& r, double j_bound) {
@@ -84,6 +77,28 @@ TEST(LinkageCommand, BadOptionsAreInputErrorsNamingTheField) {
   o = {};
   o.band_sd = -1;
   expect_error(o, "--band-sd");
+}
+
+}  // namespace
+}  // namespace synth
+
+namespace synth {
+namespace {
+
+TEST(LinkageCommand, FloorStandingMachineMeetsEveryCondition) {
+  // Both fixed pivots below the lowest ankle point by 0.05 m, as for an elliptical trainer.
+  LinkageCommandOptions o;
+  o.pivot_region = "floor";
+  o.refine = 12;
+  o.backend = problems::Backend::kIpopt;
+  const problems::SearchResult r = design(o);
+  expect_acceptable(r, 0.5);  // much looser than the free region's: see the README's trade-off
+  const problems::SynthesisSpec spec = linkage_spec(o, nullptr);
+  EXPECT_LE(r.design.linkage.pivot_y(), spec.region.y_max + 1e-9);
+  EXPECT_LE(r.design.linkage.rocker_pivot_y(), spec.region.y_max + 1e-9);
+  double lowest = 0;
+  for (const auto& q : spec.targets) lowest = std::min(lowest, q.y);
+  EXPECT_NEAR(spec.region.y_max, lowest - 0.05, 1e-12);
 }
 
 }  // namespace
