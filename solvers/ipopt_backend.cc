@@ -25,11 +25,7 @@ double finite_or(double v, double inf) { return std::isfinite(v) ? v : inf; }
 class TnlpAdapter : public Ipopt::TNLP {
  public:
   explicit TnlpAdapter(ConstrainedLeastSquares& p) : p_(p) {
-    for (const Term& t : p_.constraints()) {
-      int vars = 0;
-      for (int b : t.blocks) vars += p_.blocks()[static_cast<size_t>(b)].size;
-      nnz_jac_ += vars * t.function->num_residuals();
-    }
+    for (const Term& t : p_.constraints()) nnz_jac_ += term_size(t) * t.function->num_residuals();
     for (const std::vector<Term>* terms : {&p_.residuals(), &p_.constraints()}) {
       for (const Term& t : *terms) {
         const int k = term_size(t);
@@ -88,11 +84,10 @@ class TnlpAdapter : public Ipopt::TNLP {
       std::vector<double> r;
       std::vector<std::vector<double>> jac;
       if (!evaluate(t, &r, &jac)) return false;
-      for (size_t bi = 0; bi < t.blocks.size(); ++bi) {
-        const ParameterBlock& b = p_.blocks()[static_cast<size_t>(t.blocks[bi])];
-        for (size_t k = 0; k < r.size(); ++k) {
-          for (int j = 0; j < b.size; ++j) grad[b.offset + j] += r[k] * jac[bi][k * static_cast<size_t>(b.size) + static_cast<size_t>(j)];
-        }
+      const std::vector<int> vars = term_variables(t);
+      const std::vector<double> j = dense_jacobian(t, jac);
+      for (size_t k = 0; k < r.size(); ++k) {
+        for (size_t c = 0; c < vars.size(); ++c) grad[vars[c]] += r[k] * j[k * vars.size() + c];
       }
     }
     return true;
@@ -114,14 +109,12 @@ class TnlpAdapter : public Ipopt::TNLP {
     int nz = 0, row = 0;
     if (values == nullptr) {
       for (const Term& t : p_.constraints()) {
+        const std::vector<int> vars = term_variables(t);
         const int m = t.function->num_residuals();
         for (int k = 0; k < m; ++k) {
-          for (int b : t.blocks) {
-            const ParameterBlock& blk = p_.blocks()[static_cast<size_t>(b)];
-            for (int j = 0; j < blk.size; ++j, ++nz) {
-              rows[nz] = row + k;
-              cols[nz] = blk.offset + j;
-            }
+          for (int v : vars) {
+            rows[nz] = row + k;
+            cols[nz++] = v;
           }
         }
         row += m;
@@ -133,12 +126,7 @@ class TnlpAdapter : public Ipopt::TNLP {
       std::vector<double> r;
       std::vector<std::vector<double>> jac;
       if (!evaluate(t, &r, &jac)) return false;
-      for (size_t k = 0; k < r.size(); ++k) {
-        for (size_t bi = 0; bi < t.blocks.size(); ++bi) {
-          const int size = p_.blocks()[static_cast<size_t>(t.blocks[bi])].size;
-          for (int j = 0; j < size; ++j) values[nz++] = jac[bi][k * static_cast<size_t>(size) + static_cast<size_t>(j)];
-        }
-      }
+      for (double v : dense_jacobian(t, jac)) values[nz++] = v;
     }
     return true;
   }
