@@ -33,15 +33,17 @@ add_library(synth_geometry STATIC
   geometry/fourbar.cc
   geometry/ordered_match.cc
   geometry/cognates.cc
-  geometry/curve_topology.cc)
+  geometry/curve_topology.cc
+  geometry/function_basis.cc)
 target_link_libraries(synth_geometry PUBLIC synth_common Eigen3::Eigen PRIVATE CGAL::CGAL)
 
 # --- solvers: generic constrained least squares with Ceres and Ipopt backends -
 add_library(synth_solvers STATIC
   solvers/constrained_lsq.cc
   solvers/ceres_backend.cc
-  solvers/ipopt_backend.cc)
-target_link_libraries(synth_solvers PUBLIC synth_common Ceres::ceres PRIVATE PkgConfig::IPOPT)
+  solvers/ipopt_backend.cc
+  solvers/equality_lsq.cc)
+target_link_libraries(synth_solvers PUBLIC synth_common Ceres::ceres Eigen3::Eigen PRIVATE PkgConfig::IPOPT)
 
 # --- embedded default data ---------------------------------------------------
 set(SYNTH_DEFAULT_GAIT ${CMAKE_CURRENT_SOURCE_DIR}/data/normative_gait_young.json)
@@ -57,11 +59,17 @@ add_library(synth_problems STATIC
   problems/path_synthesis_problem.cc
   problems/path_synthesis_search.cc
   problems/linkage_evaluation.cc
-  problems/linkage_json.cc)
+  problems/linkage_json.cc
+  problems/cycle_fit.cc
+  problems/timing_map.cc
+  problems/timing_function.cc
+  problems/follower_profile.cc
+  problems/gear_train.cc
+  problems/timing_json.cc)
 target_link_libraries(synth_problems PUBLIC synth_geometry synth_solvers nlohmann_json::nlohmann_json)
 
 # --- synth: the command line --------------------------------------------------
-add_library(synth_app STATIC synth/linkage_command.cc synth/points_file.cc synth/atomic_file.cc)
+add_library(synth_app STATIC synth/linkage_command.cc synth/timing_command.cc synth/points_file.cc synth/atomic_file.cc)
 target_link_libraries(synth_app PUBLIC synth_problems)
 add_executable(synth synth/main.cc)
 target_link_libraries(synth PRIVATE synth_app CLI11::CLI11)

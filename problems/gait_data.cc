@@ -1,11 +1,11 @@
 #include "problems/gait_data.h"
 
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "common/input_error.h"
+#include "common/read_file.h"
 #include "problems/embedded_data.h"
 
 namespace synth::problems {
@@ -181,12 +181,9 @@ GaitTable parse_gait_csv(const std::string& text, const std::string& origin) {
 }
 
 GaitTable load_gait_file(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError("--gait", path, "cannot open file");
-  std::ostringstream ss;
-  ss << f.rdbuf();
+  const std::string text = read_text_file(path, "--gait");
   const bool csv = path.size() >= 4 && path.compare(path.size() - 4, 4, ".csv") == 0;
-  return csv ? parse_gait_csv(ss.str(), path) : parse_gait_json(ss.str(), path);
+  return csv ? parse_gait_csv(text, path) : parse_gait_json(text, path);
 }
 
 GaitTable default_gait_table() {

@@ -5,6 +5,7 @@
 
 #include "common/input_error.h"
 #include "synth/linkage_command.h"
+#include "synth/timing_command.h"
 
 namespace {
 
@@ -45,6 +46,30 @@ void add_linkage_command(CLI::App& app, synth::LinkageCommandOptions& o, std::st
   c->add_flag("-q,--quiet", o.quiet, "No progress on stderr");
 }
 
+void add_timing_command(CLI::App& app, synth::TimingCommandOptions& o) {
+  CLI::App* c = app.add_subcommand("timing", "Timing function, follower compensation profile and gear train of a linkage");
+  c->add_option("--linkage", o.linkage_file, "JSON written by synth linkage")->required();
+  c->add_option("--gait", o.gait_file, "Gait table (overrides the one recorded in the linkage file)");
+  auto* degree = c->add_option("--degree", o.degree, "Degree of the timing fit (overrides the selection)");
+  c->add_option("--degree-range", o.degree_range, "Degrees tried for the timing fit, A:B (default 5:20)")
+      ->excludes(degree);
+  c->add_option("--follower-degree", o.follower_degree, "Degree of the follower fit (overrides the selection)");
+  c->add_option("--follower-degree-range", o.follower_degree_range, "Degrees tried for the follower fit, A:B (default 5:20)");
+  c->add_option("--continuity", o.continuity, "Derivatives equal across the cycle seam: 1 | 2 | 3")
+      ->check(CLI::IsMember({1, 2, 3}))
+      ->capture_default_str();
+  c->add_option("--basis", o.basis, "polynomial (Chebyshev) | fourier (periodic, for y(x) - x)")
+      ->check(CLI::IsMember({"polynomial", "fourier"}))
+      ->capture_default_str();
+  c->add_option("--p0-slope", o.p0_slope, "Follower slope P0' at both ends of the cycle (deg/deg)")->capture_default_str();
+  c->add_option("--pin-start-weight", o.pin_start_weight,
+                "Also fit the follower with this weight on the gait-start sample, and report the price (0: off)")
+      ->capture_default_str();
+  c->add_option("-o,--output", o.output_file, "Write the result as JSON to this file");
+  c->add_flag("--json", o.json_stdout, "Print the JSON document on stdout instead of the summary");
+  c->add_flag("-q,--quiet", o.quiet, "No progress on stderr");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -54,6 +79,8 @@ int main(int argc, char** argv) {
   synth::LinkageCommandOptions linkage;
   std::string objective = "distance", backend = "ceres";
   add_linkage_command(app, linkage, objective, backend);
+  synth::TimingCommandOptions timing;
+  add_timing_command(app, timing);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -72,6 +99,7 @@ int main(int argc, char** argv) {
       linkage.backend = backend == "ipopt" ? synth::problems::Backend::kIpopt : synth::problems::Backend::kCeres;
       return synth::run_linkage(linkage, std::cout, std::cerr);
     }
+    if (app.got_subcommand("timing")) return synth::run_timing(timing, std::cout, std::cerr);
   } catch (const synth::InputError& e) {
     std::cerr << "synth: " << e.what() << "\n";
     return 2;

@@ -1,10 +1,10 @@
 #include "synth/points_file.h"
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "common/input_error.h"
+#include "common/read_file.h"
 
 namespace synth {
 
@@ -49,11 +49,8 @@ std::vector<geometry::Point2> parse_points_csv(const std::string& text, const st
 }
 
 std::vector<geometry::Point2> load_points_file(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError("--points", path, "cannot open file");
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  return parse_points_csv(ss.str(), path);
+  const std::string text = read_text_file(path, "--points");
+  return parse_points_csv(text, path);
 }
 
 }  // namespace synth

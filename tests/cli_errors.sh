@@ -5,11 +5,11 @@ synth=$1
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 fail=0; pass=0
-expect_error() {  # expect_error NEEDLE ARGS...
-  local needle=$1; shift
+expect_error() {  # expect_error NEEDLE SUBCOMMAND ARGS...
+  local needle=$1 sub=$2; shift 2
   local out="$dir/out.json"
   rm -f "$out"
-  "$synth" linkage -q -o "$out" "$@" >"$dir/stdout" 2>"$dir/stderr"
+  "$synth" "$sub" -q -o "$out" "$@" >"$dir/stdout" 2>"$dir/stderr"
   local rc=$?
   if [ $rc -ne 2 ]; then echo "FAIL ($*): exit $rc, expected 2"; fail=$((fail+1)); return; fi
   if ! grep -q -- "$needle" "$dir/stderr"; then echo "FAIL ($*): stderr lacks '$needle':"; cat "$dir/stderr"; fail=$((fail+1)); return; fi
@@ -22,23 +22,57 @@ printf '0,0\n1,0\n1,1\n0,1\n' > "$dir/four.csv"
 printf '0,0\n1,0\n1,oops\n0,1\n0.5,2\n' > "$dir/badpts.csv"
 printf '{"hip_flexion_deg": {"mean": [1,2], "sd": [1,1]}}' > "$dir/short.json"
 
-expect_error "--frobnicate" --frobnicate
-expect_error "--height" --height abc
-expect_error "--height = nan" --height nan
-expect_error "--height = 3" --height 3
-expect_error "--height = 0.2" --height 0.2
-expect_error "--seed" --seed 1.5
-expect_error "--seed" --seed -3
-expect_error "--starts" --starts 0
-expect_error "--shank" --thigh 0.4
-expect_error "--pivot-region" --pivot-region nowhere
-expect_error "--objective" --objective speed
-expect_error "bad.csv:3 column knee_mean_deg" --gait "$dir/bad.csv"
-expect_error "short.json: knee_flexion_deg: missing" --gait "$dir/short.json"
-expect_error "--gait = $dir/missing.json" --gait "$dir/missing.json"
-expect_error "at least 5 distinct target points" --points "$dir/four.csv"
-expect_error "badpts.csv:3 y" --points "$dir/badpts.csv"
-expect_error "--open" --open
+expect_error "--frobnicate" linkage --frobnicate
+expect_error "--height" linkage --height abc
+expect_error "--height = nan" linkage --height nan
+expect_error "--height = 3" linkage --height 3
+expect_error "--height = 0.2" linkage --height 0.2
+expect_error "--seed" linkage --seed 1.5
+expect_error "--seed" linkage --seed -3
+expect_error "--starts" linkage --starts 0
+expect_error "--shank" linkage --thigh 0.4
+expect_error "--pivot-region" linkage --pivot-region nowhere
+expect_error "--objective" linkage --objective speed
+expect_error "bad.csv:3 column knee_mean_deg" linkage --gait "$dir/bad.csv"
+expect_error "short.json: knee_flexion_deg: missing" linkage --gait "$dir/short.json"
+expect_error "--gait = $dir/missing.json" linkage --gait "$dir/missing.json"
+expect_error "at least 5 distinct target points" linkage --points "$dir/four.csv"
+expect_error "badpts.csv:3 y" linkage --points "$dir/badpts.csv"
+expect_error "--open" linkage --open
+
+# synth timing
+fixture=$(dirname "$0")/data/linkage-H1.75.json
+python3 - "$fixture" "$dir" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+d["linkage"]["crank_m"] = 0.5          # now the frame is the shortest link: not a crank-rocker
+json.dump(d, open(sys.argv[2] + "/drag.json", "w"))
+d = json.load(open(sys.argv[1]))
+del d["linkage"]["rocker_m"]
+json.dump(d, open(sys.argv[2] + "/norocker.json", "w"))
+d = json.load(open(sys.argv[1]))
+d["input"]["points_file"] = "path.csv"
+json.dump(d, open(sys.argv[2] + "/points.json", "w"))
+d = json.load(open(sys.argv[1]))
+d["targets"][3]["target"]["x_m"] += 0.01
+json.dump(d, open(sys.argv[2] + "/moved.json", "w"))
+PY
+printf '{"linkage": ' > "$dir/truncated.json"
+expect_error "--linkage = $dir/missing.json: cannot open" timing --linkage "$dir/missing.json"
+expect_error "not valid JSON" timing --linkage "$dir/truncated.json"
+expect_error "is not a crank-rocker" timing --linkage "$dir/drag.json"
+expect_error "linkage.rocker_m: missing" timing --linkage "$dir/norocker.json"
+expect_error "input.points_file" timing --linkage "$dir/points.json"
+expect_error "targets\[3\].target" timing --linkage "$dir/moved.json"
+expect_error "--degree = 2: must be in 3..50" timing --linkage "$fixture" --degree 2
+expect_error "--degree = 51" timing --linkage "$fixture" --degree 51
+expect_error "--follower-degree = 3: must be in 4..49" timing --linkage "$fixture" --follower-degree 3
+expect_error "--degree-range = 9:5" timing --linkage "$fixture" --degree-range 9:5
+expect_error "--degree-range = 5-9" timing --linkage "$fixture" --degree-range 5-9
+expect_error "--basis" timing --linkage "$fixture" --basis spline
+expect_error "--continuity" timing --linkage "$fixture" --continuity 4
+expect_error "--pin-start-weight" timing --linkage "$fixture" --pin-start-weight -1
+expect_error "--linkage" timing
 
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

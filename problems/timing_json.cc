@@ -1,0 +1,200 @@
+#include "problems/timing_json.h"
+
+#include <cmath>
+
+#include "common/input_error.h"
+#include "common/units.h"
+
+namespace synth::problems {
+namespace {
+
+using nlohmann::json;
+
+json num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json series(const std::vector<double>& v) {
+  json out = json::array();
+  for (double x : v) out.push_back(num(x));
+  return out;
+}
+
+json joints_json(const JointFit& j) {
+  return {{"hip_F_deg2", num(j.hip_F_deg2)}, {"knee_F_deg2", num(j.knee_F_deg2)}, {"ik_failures", j.ik_failures},
+          {"hip_deg", series(j.hip_deg)}, {"knee_deg", series(j.knee_deg)}};
+}
+
+json degree_table_json(const std::vector<DegreeRow>& rows) {
+  json out = json::array();
+  for (const DegreeRow& r : rows) {
+    json row = {{"degree", r.degree}, {"ok", r.ok}};
+    if (r.ok) {
+      row["objective_deg2"] = num(r.objective_deg2);
+      row["hip_F_deg2"] = num(r.joints.hip_F_deg2);
+      row["knee_F_deg2"] = num(r.joints.knee_F_deg2);
+      row["ik_failures"] = r.joints.ik_failures;
+      row["seam_residual"] = num(r.seam_residual);
+      row["condition_estimate"] = num(r.condition);
+    } else {
+      row["message"] = r.message;
+    }
+    out.push_back(row);
+  }
+  return out;
+}
+
+geometry::BasisKind basis_from_name(const std::string& name, const std::string& where) {
+  if (name == "chebyshev") return geometry::BasisKind::kChebyshev;
+  if (name == "monomial") return geometry::BasisKind::kMonomial;
+  if (name == "fourier") return geometry::BasisKind::kFourier;
+  throw InputError(where + ".basis", name, "must be chebyshev, monomial or fourier");
+}
+
+json follower_fit_json(const FollowerFitReport& r) {
+  return {{"degree", r.degree},
+          {"function", function_to_json(r.fit.function)},
+          {"objective_deg2", num(r.fit.objective)},
+          {"seam_residual", num(r.fit.seam_residual)},
+          {"amplitude_deg", num(r.amplitude_deg)},
+          {"min_deg", num(r.min_deg)},
+          {"min_at_cam_deg", num(r.min_at_cam_deg)},
+          {"max_deg", num(r.max_deg)},
+          {"negative_excursion", r.min_deg < -1e-9},
+          {"max_fit_error_deg", num(r.max_fit_error_deg)},
+          {"max_fit_error_at", {{"gait_sample", r.max_fit_error_sample + 1}, {"cam_deg", num(r.max_fit_error_cam_deg)}}},
+          {"gait_start",
+           {{"fitted_deg", num(r.start_fitted_deg)},
+            {"crank_lead_deg", num(r.start_crank_lead_deg)},
+            {"reached_at_x_deg", num(r.gait_start_x_deg)}}},
+          {"joints", joints_json(r.joints)}};
+}
+
+}  // namespace
+
+json function_to_json(const geometry::FittedFunction& f) {
+  return {{"basis", geometry::to_string(f.basis.kind())},
+          {"degree", f.basis.degree()},
+          {"domain_deg", {f.basis.x0(), f.basis.x1()}},
+          {"slope", f.slope},
+          {"coefficients", f.coefficients}};
+}
+
+geometry::FittedFunction function_from_json(const json& j, const std::string& where) {
+  if (!j.is_object()) throw InputError(where, "", "must be an object");
+  auto need = [&](const char* key) -> const json& {
+    if (!j.contains(key)) throw InputError(where + "." + key, "", "missing");
+    return j.at(key);
+  };
+  if (!need("basis").is_string()) throw InputError(where + ".basis", "", "must be a string");
+  const geometry::BasisKind kind = basis_from_name(j.at("basis").get<std::string>(), where);
+  if (!need("degree").is_number_integer() || j.at("degree").get<int>() < 0) {
+    throw InputError(where + ".degree", need("degree").dump(), "must be a whole number >= 0");
+  }
+  const json& dom = need("domain_deg");
+  if (!dom.is_array() || dom.size() != 2 || !dom[0].is_number() || !dom[1].is_number() ||
+      !(dom[1].get<double>() > dom[0].get<double>())) {
+    throw InputError(where + ".domain_deg", dom.dump(), "must be [x0, x1] with x0 < x1");
+  }
+  if (!need("slope").is_number()) throw InputError(where + ".slope", need("slope").dump(), "must be a number");
+  geometry::FittedFunction f;
+  f.basis = geometry::FunctionBasis(kind, j.at("degree").get<int>(), dom[0].get<double>(), dom[1].get<double>());
+  f.slope = j.at("slope").get<double>();
+  const json& c = need("coefficients");
+  if (!c.is_array() || static_cast<int>(c.size()) != f.basis.size()) {
+    throw InputError(where + ".coefficients", "", "must be an array of " + std::to_string(f.basis.size()) + " numbers");
+  }
+  for (size_t k = 0; k < c.size(); ++k) {
+    if (!c[k].is_number() || !std::isfinite(c[k].get<double>())) {
+      throw InputError(where + ".coefficients[" + std::to_string(k) + "]", c[k].dump(), "must be a finite number");
+    }
+    f.coefficients.push_back(c[k].get<double>());
+  }
+  return f;
+}
+
+json timing_to_json(const TimingResult& t, const TimingOptions& o) {
+  json samples = json::array();
+  for (size_t i = 0; i < t.map.x_deg.size(); ++i) {
+    const size_t k = i % t.map.theta.size();
+    json s = {{"x_deg", t.map.x_deg[i]},
+              {"crank_deg", t.map.crank_out_deg[i]},
+              {"crank_absolute_deg", rad_to_deg(t.map.crank_at(t.map.crank_out_deg[i]))},
+              {"distance_m", t.map.distance[k]}};
+    s["fitted_deg"] = t.fit.function(t.map.x_deg[i]);
+    samples.push_back(s);
+  }
+  const geometry::FittedFunction& f = t.fit.function;
+  json j;
+  j["direction"] = t.map.direction > 0 ? "ccw" : "cw";
+  j["theta_ref_deg"] = rad_to_deg(t.map.theta_ref);
+  j["samples"] = samples;
+  j["basis"] = to_string(o.basis);
+  j["continuity"] = o.continuity;
+  j["degree"] = t.degree;
+  j["selection"] = t.selection;
+  j["function"] = function_to_json(f);
+  j["coefficients"] = f.coefficients;
+  j["objective_deg2"] = t.fit.objective;
+  if (t.c1_objective_deg2) {
+    j["continuity_price"] = {{"objective_c1_deg2", *t.c1_objective_deg2},
+                             {"increase_deg2", t.fit.objective - *t.c1_objective_deg2}};
+  }
+  j["seam"] = {{"y_start_deg", f(0.0)},
+               {"y_end_deg", f(360.0)},
+               {"d1_start", f(0.0, 1)}, {"d1_end", f(360.0, 1)},
+               {"d2_start", f(0.0, 2)}, {"d2_end", f(360.0, 2)},
+               {"d3_start", f(0.0, 3)}, {"d3_end", f(360.0, 3)},
+               {"max_residual", t.fit.seam_residual}};
+  j["min_slope"] = {{"value", t.min_slope}, {"at_x_deg", t.min_slope_at_deg}, {"crank_turns_back", t.min_slope < 0}};
+  j["joints"] = joints_json(t.joints);
+  j["discrete_joints"] = joints_json(t.discrete_joints);
+  j["degree_table"] = degree_table_json(t.table);
+  return j;
+}
+
+json follower_to_json(const FollowerResult& f, const FollowerOptions& o) {
+  json samples = json::array();
+  for (const FollowerSample& s : f.samples) {
+    samples.push_back({{"gait_sample", s.gait_sample + 1}, {"cam_deg", s.cam_deg}, {"value_deg", s.value_deg},
+                       {"fitted_deg", f.fit.fit.function(s.cam_deg)}});
+  }
+  json j = follower_fit_json(f.fit);
+  j["shift_deg"] = f.shift_deg;
+  j["rotation_deg"] = f.rotation_deg;
+  j["theta_ref2_deg"] = f.theta_ref2_deg;
+  j["samples_deg"] = samples;
+  j["basis"] = to_string(o.basis);
+  j["continuity"] = o.continuity;
+  j["p0_slope"] = o.p0_slope;
+  j["selection"] = f.selection;
+  j["coefficients"] = f.fit.fit.function.coefficients;
+  j["degree_table"] = degree_table_json(f.table);
+  if (f.c1_objective_deg2) {
+    j["continuity_price"] = {{"objective_c1_deg2", *f.c1_objective_deg2},
+                             {"increase_deg2", f.fit.fit.objective - *f.c1_objective_deg2}};
+  }
+  if (f.pinned) {
+    json p = follower_fit_json(*f.pinned);
+    p["weight"] = o.pin_start_weight;
+    p["objective_unweighted_deg2"] = f.pinned->objective_unpinned_deg2;
+    p["price"] = {{"objective_increase_deg2", f.pinned->objective_unpinned_deg2 - f.fit.objective_unpinned_deg2},
+                  {"hip_F_change_deg2", f.pinned->joints.hip_F_deg2 - f.fit.joints.hip_F_deg2},
+                  {"knee_F_change_deg2", f.pinned->joints.knee_F_deg2 - f.fit.joints.knee_F_deg2}};
+    j["pinned_start"] = p;
+  }
+  return j;
+}
+
+json gears_to_json(const std::vector<GearOption>& gears) {
+  json out = json::array();
+  for (const GearOption& g : gears) {
+    out.push_back({{"cam_direction", g.cam_relative > 0 ? "ccw" : "cw"},
+                   {"carrier_speed", g.carrier_speed},
+                   {"cam_speed", g.cam_speed},
+                   {"ns_over_np", g.ns_over_np},
+                   {"idlers", g.idlers},
+                   {"pulleys_possible", g.pulleys_possible}});
+  }
+  return out;
+}
+
+}  // namespace synth::problems

@@ -1,0 +1,224 @@
+#include "synth/timing_command.h"
+
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "common/input_error.h"
+#include "common/read_file.h"
+#include "common/units.h"
+#include "problems/ankle_trajectory.h"
+#include "problems/gait_data.h"
+#include "problems/gear_train.h"
+#include "problems/linkage_json.h"
+#include "problems/timing_json.h"
+#include "synth/atomic_file.h"
+
+namespace synth {
+namespace {
+
+using nlohmann::json;
+
+// A linkage file's targets must be the gait path of its own leg and table.
+constexpr double kTargetTolerance = 1e-9;  // m
+
+int parse_int(const std::string& text, const std::string& option, const std::string& whole) {
+  size_t used = 0;
+  int v = 0;
+  try {
+    v = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size()) throw InputError(option, whole, "expected A:B with whole numbers");
+  return v;
+}
+
+const json& field(const json& j, const std::string& key, const std::string& where) {
+  if (!j.is_object() || !j.contains(key)) throw InputError(where + "." + key, "", "missing");
+  return j.at(key);
+}
+
+double number(const json& j, const std::string& key, const std::string& where) {
+  const json& v = field(j, key, where);
+  if (!v.is_number() || !std::isfinite(v.get<double>())) throw InputError(where + "." + key, v.dump(), "must be a finite number");
+  return v.get<double>();
+}
+
+}  // namespace
+
+problems::DegreeRange parse_degree_range(const std::string& text, const std::string& option) {
+  const size_t colon = text.find(':');
+  if (colon == std::string::npos) throw InputError(option, text, "expected A:B");
+  problems::DegreeRange r;
+  r.lo = parse_int(text.substr(0, colon), option, text);
+  r.hi = parse_int(text.substr(colon + 1), option, text);
+  r.given = true;
+  if (r.lo > r.hi) throw InputError(option, text, "needs A <= B");
+  return r;
+}
+
+problems::TimingContext timing_context_from_linkage(const std::string& text, const std::string& origin,
+                                                    const std::string& gait_override, std::string* gait_source) {
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw InputError("--linkage", origin, std::string("not valid JSON: ") + e.what());
+  }
+  const std::string where = origin;
+  problems::TimingContext ctx;
+  ctx.linkage = problems::linkage_from_json(field(doc, "linkage", where), where + ": linkage");
+  const geometry::FourBar& fb = ctx.linkage;
+  const geometry::GrashofClass g = geometry::grashof_class(fb.crank(), fb.coupler(), fb.rocker(), fb.frame());
+  if (g != geometry::GrashofClass::kCrankRocker) {
+    throw InputError(where + ": linkage", geometry::to_string(g),
+                     "is not a crank-rocker: the crank cannot turn fully, so it has no timing function");
+  }
+  const json& input = field(doc, "input", where);
+  const json& points = field(input, "points_file", where + ": input");
+  if (!points.is_string() || !points.get<std::string>().empty()) {
+    throw InputError(where + ": input.points_file", points.dump(),
+                     "the linkage was synthesized for a point path, not a gait: timing needs gait samples");
+  }
+  const json& leg = field(input, "leg", where + ": input");
+  ctx.leg.thigh = number(leg, "thigh_m", where + ": input.leg");
+  ctx.leg.shank = number(leg, "shank_m", where + ": input.leg");
+  if (!(ctx.leg.thigh > 0) || !(ctx.leg.shank > 0)) throw InputError(where + ": input.leg", leg.dump(), "lengths must be > 0");
+  std::string gait_file = gait_override;
+  if (gait_file.empty()) {
+    const json& gf = field(input, "gait_file", where + ": input");
+    if (!gf.is_string()) throw InputError(where + ": input.gait_file", gf.dump(), "must be a string");
+    gait_file = gf.get<std::string>();
+  }
+  problems::GaitTable table = gait_file.empty() ? problems::default_gait_table() : problems::load_gait_file(gait_file);
+  problems::close_cycle(&table);
+  if (gait_source) *gait_source = table.source;
+  const problems::AnklePath path = problems::ankle_path(table, ctx.leg);
+  const json& targets = field(doc, "targets", where);
+  if (!targets.is_array() || targets.size() != path.samples.size()) {
+    throw InputError(where + ": targets", std::to_string(targets.is_array() ? targets.size() : 0),
+                     "must hold one entry per distinct gait sample (" + std::to_string(path.samples.size()) + ")");
+  }
+  for (size_t i = 0; i < path.samples.size(); ++i) {
+    const std::string at = where + ": targets[" + std::to_string(i) + "].target";
+    const json& t = field(targets[i], "target", where + ": targets[" + std::to_string(i) + "]");
+    const double x = number(t, "x_m", at), y = number(t, "y_m", at);
+    const geometry::Point2& q = path.samples[i].ankle;
+    if (std::hypot(x - q.x, y - q.y) > kTargetTolerance) {
+      throw InputError(at, "(" + std::to_string(x) + ", " + std::to_string(y) + ")",
+                       "differs from the ankle path of the gait table " + table.source + " and leg (" +
+                           std::to_string(q.x) + ", " + std::to_string(q.y) + "): pass the table with --gait");
+    }
+    ctx.targets.push_back(q);
+    ctx.hip_mean.push_back(path.samples[i].hip_mean);
+    ctx.knee_mean.push_back(path.samples[i].knee_mean);
+  }
+  return ctx;
+}
+
+int run_timing(const TimingCommandOptions& o, std::ostream& out, std::ostream& err) {
+  if (o.linkage_file.empty()) throw InputError("--linkage", "", "required: a JSON file written by synth linkage");
+  problems::TimingBasis basis;
+  if (o.basis == "polynomial") {
+    basis = problems::TimingBasis::kPolynomial;
+  } else if (o.basis == "fourier") {
+    basis = problems::TimingBasis::kFourier;
+  } else {
+    throw InputError("--basis", o.basis, "must be polynomial or fourier");
+  }
+  problems::TimingOptions to;
+  to.basis = basis;
+  if (!o.degree_range.empty()) to.range = parse_degree_range(o.degree_range, "--degree-range");
+  to.degree = o.degree;
+  to.continuity = o.continuity;
+  problems::FollowerOptions fo;
+  fo.basis = basis;
+  if (!o.follower_degree_range.empty()) {
+    fo.range = parse_degree_range(o.follower_degree_range, "--follower-degree-range");
+  }
+  fo.degree = o.follower_degree;
+  fo.continuity = o.continuity;
+  fo.p0_slope = o.p0_slope;
+  fo.pin_start_weight = o.pin_start_weight;
+
+  std::string gait_source;
+  const problems::TimingContext ctx =
+      timing_context_from_linkage(read_text_file(o.linkage_file, "--linkage"), o.linkage_file, o.gait_file, &gait_source);
+  if (!o.quiet) err << "synth timing: " << o.linkage_file << " (gait " << gait_source << ")\n";
+  const problems::TimingMap map = problems::timing_map(ctx.linkage, ctx.targets);
+  const problems::TimingResult timing = problems::fit_timing(ctx, map, to);
+  const problems::FollowerResult follower = problems::fit_follower(ctx, timing, fo);
+  const std::vector<problems::GearOption> gears = problems::gear_options(map.direction);
+
+  json doc;
+  doc["synth_version"] = SYNTH_VERSION;
+  doc["input"] = {{"linkage_file", o.linkage_file},
+                  {"gait", gait_source},
+                  {"basis", o.basis},
+                  {"continuity", o.continuity},
+                  {"degree_range", o.degree_range.empty() ? "default" : o.degree_range},
+                  {"degree", o.degree ? json(*o.degree) : json(nullptr)},
+                  {"follower_degree_range", o.follower_degree_range.empty() ? "default" : o.follower_degree_range},
+                  {"follower_degree", o.follower_degree ? json(*o.follower_degree) : json(nullptr)},
+                  {"p0_slope", o.p0_slope},
+                  {"pin_start_weight", o.pin_start_weight}};
+  doc["timing"] = problems::timing_to_json(timing, to);
+  doc["follower"] = problems::follower_to_json(follower, fo);
+  doc["gears"] = problems::gears_to_json(gears);
+  const std::string text = doc.dump(1) + "\n";
+  if (!o.output_file.empty()) write_file_atomically(o.output_file, text);
+  if (o.json_stdout) {
+    out << text;
+    return 0;
+  }
+  out << std::fixed << std::setprecision(2);
+  out << "timing: crank turns " << (map.direction > 0 ? "CCW" : "CW") << ", theta_ref " << rad_to_deg(map.theta_ref)
+      << " deg; degree " << timing.degree << " (" << timing.selection << ")\n";
+  if (timing.min_slope < 0) {
+    out << "  note: y' reaches " << timing.min_slope << " at x = " << timing.min_slope_at_deg
+        << " deg: the crank turns back there\n";
+  }
+  out << "  degree   F (deg^2)   hip F    knee F   (deg^2)\n";
+  for (const problems::DegreeRow& r : timing.table) {
+    if (!r.ok) {
+      out << "  " << std::setw(6) << r.degree << "   failed: " << r.message << "\n";
+      continue;
+    }
+    out << "  " << std::setw(6) << r.degree << std::setw(12) << r.objective_deg2 << std::setw(9) << r.joints.hip_F_deg2
+        << std::setw(10) << r.joints.knee_F_deg2;
+    if (r.joints.ik_failures > 0) out << "  (" << r.joints.ik_failures << " IK failures)";
+    out << (r.degree == timing.degree ? "  <- selected" : "") << "\n";
+  }
+  if (timing.c1_objective_deg2) {
+    out << "  continuity " << o.continuity << " costs " << timing.fit.objective - *timing.c1_objective_deg2
+        << " deg^2 of F at degree " << timing.degree << " (continuity 1: " << *timing.c1_objective_deg2 << ")\n";
+  }
+  out << "  discrete map (crank at the matched angles): hip F " << timing.discrete_joints.hip_F_deg2 << ", knee F "
+      << timing.discrete_joints.knee_F_deg2 << "\n";
+  const problems::FollowerFitReport& f = follower.fit;
+  out << "follower: shift " << follower.shift_deg << " deg, rotation " << follower.rotation_deg << " deg, degree "
+      << f.degree << ", F2 " << f.fit.objective << " deg^2, amplitude " << f.amplitude_deg << " deg (min " << f.min_deg
+      << ")\n";
+  out << "  largest fit error " << f.max_fit_error_deg << " deg at gait sample " << f.max_fit_error_sample + 1
+      << "; gait start: crank leads by " << f.start_crank_lead_deg << " deg, reached at x = " << f.gait_start_x_deg
+      << " deg\n";
+  out << "  hip F " << f.joints.hip_F_deg2 << ", knee F " << f.joints.knee_F_deg2 << " with the fitted profile\n";
+  if (follower.pinned) {
+    out << "  pinned start (weight " << o.pin_start_weight << "): lead " << follower.pinned->start_crank_lead_deg
+        << " deg, F2 " << follower.pinned->objective_unpinned_deg2 << " deg^2, hip F "
+        << follower.pinned->joints.hip_F_deg2 << ", knee F " << follower.pinned->joints.knee_F_deg2 << "\n";
+  }
+  for (const problems::GearOption& g : gears) {
+    out << "gears: cam " << (g.cam_relative > 0 ? "CCW" : "CW") << " relative to the carrier: cam speed " << g.cam_speed
+        << ", Ns/Np " << g.ns_over_np << ", idlers " << g.idlers << ", pulleys " << (g.pulleys_possible ? "yes" : "no")
+        << "\n";
+  }
+  if (!o.output_file.empty()) out << "written to " << o.output_file << "\n";
+  return 0;
+}
+
+}  // namespace synth

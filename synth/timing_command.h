@@ -1,0 +1,39 @@
+#pragma once
+// `synth timing`: a linkage file in, the crank's timing function, the
+// follower compensation profile and the gear train out.
+#include <iosfwd>
+#include <optional>
+#include <string>
+
+#include "problems/follower_profile.h"
+#include "problems/timing_function.h"
+
+namespace synth {
+
+struct TimingCommandOptions {
+  std::string linkage_file;
+  std::string gait_file;  // overrides the one recorded in the linkage file
+  std::optional<int> degree, follower_degree;
+  std::string degree_range, follower_degree_range;  // "A:B"; empty: 5:20, raised to the lowest degree allowed
+  int continuity = 1;
+  std::string basis = "polynomial";
+  double p0_slope = 0.0;
+  double pin_start_weight = 0.0;
+  std::string output_file;
+  bool json_stdout = false;
+  bool quiet = false;
+};
+
+// "A:B" -> range; throws InputError naming `option`.
+problems::DegreeRange parse_degree_range(const std::string& text, const std::string& option);
+
+// Everything the timing stage needs from a `synth linkage` document:
+// linkage, leg, targets (checked against the gait table) and normative means.
+// Throws InputError naming the file and field.
+problems::TimingContext timing_context_from_linkage(const std::string& linkage_text, const std::string& origin,
+                                                    const std::string& gait_override, std::string* gait_source);
+
+// Returns the exit status (0). Throws InputError / InfeasibleError.
+int run_timing(const TimingCommandOptions& o, std::ostream& out, std::ostream& err);
+
+}  // namespace synth
