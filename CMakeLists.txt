@@ -34,7 +34,9 @@ add_library(synth_geometry STATIC
   geometry/ordered_match.cc
   geometry/cognates.cc
   geometry/curve_topology.cc
-  geometry/function_basis.cc)
+  geometry/function_basis.cc
+  geometry/cam.cc
+  geometry/cam_region.cc)
 target_link_libraries(synth_geometry PUBLIC synth_common Eigen3::Eigen PRIVATE CGAL::CGAL)
 
 # --- solvers: generic constrained least squares with Ceres and Ipopt backends -
@@ -65,11 +67,13 @@ add_library(synth_problems STATIC
   problems/timing_function.cc
   problems/follower_profile.cc
   problems/gear_train.cc
-  problems/timing_json.cc)
+  problems/timing_json.cc
+  problems/cam_design.cc
+  problems/cam_json.cc)
 target_link_libraries(synth_problems PUBLIC synth_geometry synth_solvers nlohmann_json::nlohmann_json)
 
 # --- synth: the command line --------------------------------------------------
-add_library(synth_app STATIC synth/linkage_command.cc synth/timing_command.cc synth/points_file.cc synth/atomic_file.cc)
+add_library(synth_app STATIC synth/linkage_command.cc synth/timing_command.cc synth/cam_command.cc synth/points_file.cc synth/atomic_file.cc)
 target_link_libraries(synth_app PUBLIC synth_problems)
 add_executable(synth synth/main.cc)
 target_link_libraries(synth PRIVATE synth_app CLI11::CLI11)

@@ -5,3 +5,7 @@ target_link_libraries(synth_benchmarks PRIVATE synth_app benchmark::benchmark)
 add_executable(timing_benchmarks timing_benchmark.cc)
 target_link_libraries(timing_benchmarks PRIVATE synth_app benchmark::benchmark)
 target_compile_definitions(timing_benchmarks PRIVATE SYNTH_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+
+add_executable(cam_benchmarks cam_benchmark.cc)
+target_link_libraries(cam_benchmarks PRIVATE synth_app benchmark::benchmark)
+target_compile_definitions(cam_benchmarks PRIVATE SYNTH_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")

@@ -115,6 +115,12 @@ LinkageEvaluation evaluate_linkage(const SynthesisSpec& spec, const LinkageState
     ev.violations.push_back({"crank_once_round", "all targets", span, kTwoPi});
   }
 
+  if (spec.closed) {
+    const std::vector<double> psi = timing_lag(spec, s);
+    ev.lag_range = *std::max_element(psi.begin(), psi.end()) - *std::min_element(psi.begin(), psi.end());
+    if (spec.max_lag_range) require_at_most(&ev.violations, "timing_lag_range", "all targets", ev.lag_range, *spec.max_lag_range, kAngleTol);
+  }
+
   if (spec.leg) {
     const LegConditions& L = *spec.leg;
     ev.has_leg = true;

@@ -35,6 +35,7 @@ struct LinkageEvaluation {
   bool closes_full_turn = false;  // on its branch, at every crank angle
   double transmission_min = 0, transmission_max = 0;
   bool in_order = false;
+  double lag_range = 0;  // rad: range of the timing lag (the follower amplitude a cam must make)
   std::vector<Violation> violations;
   bool feasible() const { return violations.empty(); }
 };

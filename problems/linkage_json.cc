@@ -117,6 +117,10 @@ json design_to_json(const SynthesisSpec& spec, const SearchResult& result) {
   j["objectives"] = {{"distance_mean_square_m2", clean(ev.mean_square_distance)},
                      {"joints_mean_square_z", ev.has_leg ? num_or_null(ev.joint_z_mean_square) : json(nullptr)}};
   j["transmission_angle_deg"] = transmission_json(fb);
+  if (spec.closed) {
+    j["timing_lag_range_deg"] = clean(rad_to_deg(ev.lag_range));
+    j["max_timing_lag_range_deg"] = spec.max_lag_range ? json(clean(rad_to_deg(*spec.max_lag_range))) : json(nullptr);
+  }
   const double a = fb.crank();
   j["shape"] = {{"b_over_a", clean(fb.coupler() / a)},
                 {"c_over_a", clean(fb.rocker() / a)},

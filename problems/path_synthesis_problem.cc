@@ -129,6 +129,26 @@ struct LinkageConstraint {
 };
 constexpr int kLinkageOutputs = 9;
 
+// psi_i - lo and hi - psi_i, psi_i = x_i - dir (theta_i - theta_0).
+struct LagConstraint {
+  double x, direction;
+  template <typename T>
+  bool operator()(const T* theta0, const T* theta, const T* bounds, T* g) const {
+    const T psi = x - direction * (theta[0] - theta0[0]);
+    g[0] = psi - bounds[0];
+    g[1] = bounds[1] - psi;
+    return true;
+  }
+};
+
+struct LagRange {
+  template <typename T>
+  bool operator()(const T* bounds, T* g) const {
+    g[0] = bounds[1] - bounds[0];
+    return true;
+  }
+};
+
 struct OrderConstraint {
   double direction;
   template <typename T>
@@ -199,6 +219,23 @@ solvers::ConstrainedLeastSquares build_path_problem(const SynthesisSpec& spec, O
   problem.add_constraint(new AutoDiffCostFunction<OrderConstraint, 1, 1, 1>(new OrderConstraint{dir}),
                          {tb[0], tb[n - 1]}, {-inf}, {kTwoPi - spec.min_crank_step - kAngleMargin});
 
+  if (spec.max_lag_range && spec.closed) {
+    const std::vector<double> psi = timing_lag(spec, *state);
+    state->lag_bounds[0] = *std::min_element(psi.begin(), psi.end());
+    state->lag_bounds[1] = *std::max_element(psi.begin(), psi.end());
+    const int bb = problem.add_block(state->lag_bounds, 2);
+    for (size_t i = 1; i < n; ++i) {
+      problem.add_constraint(new AutoDiffCostFunction<LagConstraint, 2, 1, 1, 2>(new LagConstraint{
+                                 kTwoPi * static_cast<double>(i) / static_cast<double>(n), dir}),
+                             {tb[0], tb[i], bb}, {0.0, 0.0}, {inf, inf});
+    }
+    // psi_0 = 0 lies within the bounds too.
+    problem.set_bounds(bb, 0, -inf, 0.0);
+    problem.set_bounds(bb, 1, 0.0, inf);
+    problem.add_constraint(new AutoDiffCostFunction<LagRange, 1, 2>(new LagRange{}), {bb}, {-inf},
+                           {*spec.max_lag_range - kAngleMargin});
+  }
+
   if (constraints == ConstraintSet::kAll && spec.leg) {
     const LegConditions& L = *spec.leg;
     const double full2 = std::pow(L.leg.thigh + L.leg.shank, 2);
@@ -211,6 +248,15 @@ solvers::ConstrainedLeastSquares build_path_problem(const SynthesisSpec& spec, O
     }
   }
   return problem;
+}
+
+std::vector<double> timing_lag(const SynthesisSpec& spec, const LinkageState& s) {
+  std::vector<double> psi;
+  const double n = static_cast<double>(spec.targets.size());
+  for (size_t i = 0; i < s.theta.size(); ++i) {
+    psi.push_back(kTwoPi * static_cast<double>(i) / n - s.direction * (s.theta[i] - s.theta[0]));
+  }
+  return psi;
 }
 
 double weighted_mean_square_distance(const SynthesisSpec& spec, const LinkageState& s) {

@@ -51,7 +51,13 @@ struct SynthesisSpec {
   PivotRegion region;
   double min_crank_step = 0.0;            // rad between consecutive targets
   double length_scale = 1.0;              // m, scales distance residuals (path diagonal)
+  // Largest range of the timing lag psi_i = x_i - dir (theta_i - theta_0),
+  // x_i = 2 pi i / n (closed paths only): the crank's lag behind a uniformly
+  // turning carrier, which a timing cam must make up. Its range is the
+  // follower amplitude, and a cam exists only for alpha_max above half of it.
+  std::optional<double> max_lag_range;    // rad
 };
+
 
 enum class Objective { kDistance, kJoints };
 const char* to_string(Objective o);
@@ -62,7 +68,12 @@ struct LinkageState {
   geometry::FourBar linkage;
   std::vector<double> theta;
   int direction = 1;
+  // Auxiliary variables of the lag-range constraint: lo <= psi_i <= hi.
+  double lag_bounds[2] = {0.0, 0.0};
 };
+
+// psi_i of the state (rad), see SynthesisSpec::max_lag_range.
+std::vector<double> timing_lag(const SynthesisSpec& spec, const LinkageState& state);
 
 enum class ConstraintSet {
   kLinkageAndOrder,  // crank-rocker, transmission, size, region, order

@@ -4,6 +4,9 @@
 
 #include "common/input_error.h"
 #include "common/units.h"
+#include "problems/ankle_trajectory.h"
+#include "problems/gait_data.h"
+#include "problems/linkage_json.h"
 
 namespace synth::problems {
 namespace {
@@ -68,7 +71,74 @@ json follower_fit_json(const FollowerFitReport& r) {
           {"joints", joints_json(r.joints)}};
 }
 
+// A linkage file's targets must be the gait path of its own leg and table.
+constexpr double kTargetTolerance = 1e-9;  // m
+
+const json& field(const json& j, const std::string& key, const std::string& where) {
+  if (!j.is_object() || !j.contains(key)) throw InputError(where + "." + key, "", "missing");
+  return j.at(key);
+}
+
+double number(const json& j, const std::string& key, const std::string& where) {
+  const json& v = field(j, key, where);
+  if (!v.is_number() || !std::isfinite(v.get<double>())) throw InputError(where + "." + key, v.dump(), "must be a finite number");
+  return v.get<double>();
+}
+
 }  // namespace
+
+TimingContext timing_context_from_json(const json& doc, const std::string& origin, const std::string& gait_override,
+                                       std::string* gait_source) {
+  const std::string where = origin;
+  TimingContext ctx;
+  ctx.linkage = linkage_from_json(field(doc, "linkage", where), where + ": linkage");
+  const geometry::FourBar& fb = ctx.linkage;
+  const geometry::GrashofClass g = geometry::grashof_class(fb.crank(), fb.coupler(), fb.rocker(), fb.frame());
+  if (g != geometry::GrashofClass::kCrankRocker) {
+    throw InputError(where + ": linkage", geometry::to_string(g),
+                     "is not a crank-rocker: the crank cannot turn fully, so it has no timing function");
+  }
+  const json& input = field(doc, "input", where);
+  const json& points = field(input, "points_file", where + ": input");
+  if (!points.is_string() || !points.get<std::string>().empty()) {
+    throw InputError(where + ": input.points_file", points.dump(),
+                     "the linkage was synthesized for a point path, not a gait: timing needs gait samples");
+  }
+  const json& leg = field(input, "leg", where + ": input");
+  ctx.leg.thigh = number(leg, "thigh_m", where + ": input.leg");
+  ctx.leg.shank = number(leg, "shank_m", where + ": input.leg");
+  if (!(ctx.leg.thigh > 0) || !(ctx.leg.shank > 0)) throw InputError(where + ": input.leg", leg.dump(), "lengths must be > 0");
+  std::string gait_file = gait_override;
+  if (gait_file.empty()) {
+    const json& gf = field(input, "gait_file", where + ": input");
+    if (!gf.is_string()) throw InputError(where + ": input.gait_file", gf.dump(), "must be a string");
+    gait_file = gf.get<std::string>();
+  }
+  GaitTable table = gait_file.empty() ? default_gait_table() : load_gait_file(gait_file);
+  close_cycle(&table);
+  if (gait_source) *gait_source = table.source;
+  const AnklePath path = ankle_path(table, ctx.leg);
+  const json& targets = field(doc, "targets", where);
+  if (!targets.is_array() || targets.size() != path.samples.size()) {
+    throw InputError(where + ": targets", std::to_string(targets.is_array() ? targets.size() : 0),
+                     "must hold one entry per distinct gait sample (" + std::to_string(path.samples.size()) + ")");
+  }
+  for (size_t i = 0; i < path.samples.size(); ++i) {
+    const std::string at = where + ": targets[" + std::to_string(i) + "].target";
+    const json& t = field(targets[i], "target", where + ": targets[" + std::to_string(i) + "]");
+    const double x = number(t, "x_m", at), y = number(t, "y_m", at);
+    const geometry::Point2& q = path.samples[i].ankle;
+    if (std::hypot(x - q.x, y - q.y) > kTargetTolerance) {
+      throw InputError(at, "(" + std::to_string(x) + ", " + std::to_string(y) + ")",
+                       "differs from the ankle path of the gait table " + table.source + " and leg (" +
+                           std::to_string(q.x) + ", " + std::to_string(q.y) + "): pass the table with --gait");
+    }
+    ctx.targets.push_back(q);
+    ctx.hip_mean.push_back(path.samples[i].hip_mean);
+    ctx.knee_mean.push_back(path.samples[i].knee_mean);
+  }
+  return ctx;
+}
 
 json function_to_json(const geometry::FittedFunction& f) {
   return {{"basis", geometry::to_string(f.basis.kind())},
@@ -109,6 +179,22 @@ geometry::FittedFunction function_from_json(const json& j, const std::string& wh
     f.coefficients.push_back(c[k].get<double>());
   }
   return f;
+}
+
+TimingDocument timing_document_from_json(const json& doc, const std::string& origin) {
+  TimingDocument d;
+  d.context = timing_context_from_json(field(doc, "source_linkage", origin), origin + ": source_linkage", "", nullptr);
+  const json& t = field(doc, "timing", origin);
+  const json& dir = field(t, "direction", origin + ": timing");
+  if (dir != "ccw" && dir != "cw") throw InputError(origin + ": timing.direction", dir.dump(), "must be ccw or cw");
+  d.direction = dir == "ccw" ? 1 : -1;
+  d.theta_ref = deg_to_rad(number(t, "theta_ref_deg", origin + ": timing"));
+  d.timing = function_from_json(field(t, "function", origin + ": timing"), origin + ": timing.function");
+  const json& f = field(doc, "follower", origin);
+  d.follower = function_from_json(field(f, "function", origin + ": follower"), origin + ": follower.function");
+  d.shift_deg = number(f, "shift_deg", origin + ": follower");
+  d.rotation_deg = number(f, "rotation_deg", origin + ": follower");
+  return d;
 }
 
 json timing_to_json(const TimingResult& t, const TimingOptions& o) {

@@ -14,6 +14,24 @@ nlohmann::json function_to_json(const geometry::FittedFunction& f);
 // Inverse of function_to_json; throws synth::InputError naming the field.
 geometry::FittedFunction function_from_json(const nlohmann::json& j, const std::string& where);
 
+// Everything the timing stage needs from a `synth linkage` document (or the
+// `source_linkage` copy of it in a timing document): linkage (a crank-rocker),
+// leg, targets (checked against the gait table) and normative means. Throws
+// InputError naming `origin` and the field.
+TimingContext timing_context_from_json(const nlohmann::json& doc, const std::string& origin,
+                                       const std::string& gait_override, std::string* gait_source);
+
+// What later stages read back from a `synth timing` document.
+struct TimingDocument {
+  TimingContext context;              // from its source_linkage
+  int direction = 1;                  // crank: +1 CCW, -1 CW
+  double theta_ref = 0;               // rad
+  geometry::FittedFunction timing;    // y(x), deg
+  geometry::FittedFunction follower;  // P(x_c), deg
+  double shift_deg = 0, rotation_deg = 0;
+};
+TimingDocument timing_document_from_json(const nlohmann::json& doc, const std::string& origin);
+
 nlohmann::json timing_to_json(const TimingResult& t, const TimingOptions& o);
 nlohmann::json follower_to_json(const FollowerResult& f, const FollowerOptions& o);
 nlohmann::json gears_to_json(const std::vector<GearOption>& gears);

@@ -90,6 +90,9 @@ struct IpoptOptions {
   // Hessian of the Lagrangian: Gauss-Newton plus central differences of the
   // exact Jacobians (true), or Ipopt's limited-memory quasi-Newton (false).
   bool exact_hessian = true;
+  // Ipopt relaxes every bound by this much (relative) before solving; 0
+  // keeps them exact, for problems whose optimum sits on many constraints.
+  double bound_relax_factor = 1e-8;
   int print_level = 0;
 };
 

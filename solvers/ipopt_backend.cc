@@ -320,6 +320,7 @@ SolveResult solve_with_ipopt(ConstrainedLeastSquares& problem, const IpoptOption
   app->Options()->SetNumericValue("tol", options.tolerance);
   app->Options()->SetNumericValue("constr_viol_tol", options.feasibility_tolerance);
   app->Options()->SetStringValue("mu_strategy", "adaptive");
+  app->Options()->SetNumericValue("bound_relax_factor", options.bound_relax_factor);
   // Least-squares objectives here are often tiny (m^2 scaled); scale the
   // start's objective to about one so the convergence test means something.
   double f0 = 0.0;

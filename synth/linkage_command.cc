@@ -171,6 +171,12 @@ problems::SynthesisSpec linkage_spec(const LinkageCommandOptions& o, std::string
   }
   spec.min_link = 0.01 * diag;
   spec.region = parse_region(o.pivot_region, ymin);
+  require_finite("--max-lag-range", o.max_lag_range_deg);
+  if (o.max_lag_range_deg > 0) {
+    if (!spec.closed) throw InputError("--max-lag-range", str(o.max_lag_range_deg), "needs a closed path");
+    if (o.max_lag_range_deg >= 360) throw InputError("--max-lag-range", str(o.max_lag_range_deg), "must be below 360 deg");
+    spec.max_lag_range = deg_to_rad(o.max_lag_range_deg);
+  }
   if (description) *description = what.str();
   return spec;
 }
@@ -206,6 +212,7 @@ int run_linkage(const LinkageCommandOptions& o, std::ostream& out, std::ostream&
                   {"band_sd", o.band_sd},
                   {"knee_margin_deg", o.knee_margin_deg},
                   {"pivot_region", o.pivot_region},
+                  {"max_lag_range_deg", o.max_lag_range_deg},
                   {"max_link_m", spec.max_link},
                   {"max_pivot_radius_m", spec.max_pivot_radius},
                   {"points_file", o.points_file},
@@ -227,6 +234,8 @@ int run_linkage(const LinkageCommandOptions& o, std::ostream& out, std::ostream&
         << fb.frame() << "  coupler point " << fb.p[geometry::kPointDistance] << " m\n";
     out << "  crank pivot (" << fb.pivot_x() << ", " << fb.pivot_y() << ")  rocker pivot (" << fb.rocker_pivot_x()
         << ", " << fb.rocker_pivot_y() << ") m\n";
+    out << std::setprecision(2) << "  timing lag range " << rad_to_deg(ev.lag_range)
+        << " deg (the follower amplitude: a timing cam needs alpha_max above half of it)\n";
     out << std::setprecision(2) << "  transmission angle " << rad_to_deg(ev.transmission_min) << " .. "
         << rad_to_deg(ev.transmission_max) << " deg\n";
     if (ev.has_leg) {

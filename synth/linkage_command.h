@@ -22,6 +22,9 @@ struct LinkageCommandOptions {
   double band_sd = 1.0;
   double knee_margin_deg = 0.5;  // the knee is kept this far from full extension
   std::string pivot_region = "any";
+  // Largest range of the crank's timing lag (deg): the follower amplitude a
+  // timing cam must produce; <= 0: no limit.
+  double max_lag_range_deg = 0.0;
   problems::Objective objective = problems::Objective::kDistance;
   problems::Backend backend = problems::Backend::kCeres;
   std::string output_file;

@@ -6,6 +6,7 @@
 #include "common/input_error.h"
 #include "synth/linkage_command.h"
 #include "synth/timing_command.h"
+#include "synth/cam_command.h"
 
 namespace {
 
@@ -34,6 +35,9 @@ void add_linkage_command(CLI::App& app, synth::LinkageCommandOptions& o, std::st
   c->add_option("--knee-margin", o.knee_margin_deg, "Knee kept at least this far from full extension, degrees")
       ->capture_default_str();
   c->add_option("--pivot-region", o.pivot_region, "Fixed pivots: any | floor | XMIN,XMAX,YMIN,YMAX (m, hip at origin)")
+      ->capture_default_str();
+  c->add_option("--max-lag-range", o.max_lag_range_deg,
+                "Largest range of the crank's lag behind uniform timing, deg (the cam's follower amplitude; 0: free)")
       ->capture_default_str();
   c->add_option("--objective", objective, "distance (Eq. 2.16) | joints (hip/knee z-scores)")
       ->check(CLI::IsMember({"distance", "joints"}))
@@ -70,6 +74,30 @@ void add_timing_command(CLI::App& app, synth::TimingCommandOptions& o) {
   c->add_flag("-q,--quiet", o.quiet, "No progress on stderr");
 }
 
+void add_cam_command(CLI::App& app, synth::CamCommandOptions& o) {
+  CLI::App* c = app.add_subcommand("cam", "Smallest cam for a timing result under a pressure-angle limit");
+  c->add_option("--timing", o.timing_file, "JSON written by synth timing")->required();
+  c->add_option("--alpha-max", o.alpha_max_deg, "Largest pressure angle, degrees")->capture_default_str();
+  c->add_option("--direction", o.direction, "Cam rotation relative to the carrier: cw | ccw")
+      ->check(CLI::IsMember({"cw", "ccw"}))
+      ->capture_default_str();
+  c->add_option("--follower-length", o.follower_length_m, "Follower arm length L (pivot to roller centre), m")
+      ->capture_default_str();
+  c->add_option("--roller-ratio", o.roller_ratio, "Roller radius over L")->capture_default_str();
+  c->add_option("--objective", o.objective, "prime-radius | pivot-distance")
+      ->check(CLI::IsMember({"prime-radius", "pivot-distance"}))
+      ->capture_default_str();
+  c->add_flag("--allow-undercut", o.allow_undercut, "Drop the no-undercut condition");
+  c->add_option("--shaft-radius", o.shaft_radius_m, "Radius of the main input shaft on the carrier axis, m")
+      ->capture_default_str();
+  c->add_option("--samples", o.samples, "Cam angles sampled (re-checked on 10x as many)")->capture_default_str();
+  c->add_option("--dxf", o.dxf_file, "Write the drawing (profile, pitch curve, base circle, pivots) as DXF, mm");
+  c->add_option("--csv", o.csv_file, "Write the profile points as CSV, mm");
+  c->add_option("-o,--output", o.output_file, "Write the result as JSON to this file");
+  c->add_flag("--json", o.json_stdout, "Print the JSON document on stdout instead of the summary");
+  c->add_flag("-q,--quiet", o.quiet, "No progress on stderr");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -81,6 +109,8 @@ int main(int argc, char** argv) {
   add_linkage_command(app, linkage, objective, backend);
   synth::TimingCommandOptions timing;
   add_timing_command(app, timing);
+  synth::CamCommandOptions cam;
+  add_cam_command(app, cam);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -100,6 +130,7 @@ int main(int argc, char** argv) {
       return synth::run_linkage(linkage, std::cout, std::cerr);
     }
     if (app.got_subcommand("timing")) return synth::run_timing(timing, std::cout, std::cerr);
+    if (app.got_subcommand("cam")) return synth::run_cam(cam, std::cout, std::cerr);
   } catch (const synth::InputError& e) {
     std::cerr << "synth: " << e.what() << "\n";
     return 2;

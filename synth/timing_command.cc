@@ -22,9 +22,6 @@ namespace {
 
 using nlohmann::json;
 
-// A linkage file's targets must be the gait path of its own leg and table.
-constexpr double kTargetTolerance = 1e-9;  // m
-
 int parse_int(const std::string& text, const std::string& option, const std::string& whole) {
   size_t used = 0;
   int v = 0;
@@ -35,17 +32,6 @@ int parse_int(const std::string& text, const std::string& option, const std::str
   }
   if (used == 0 || used != text.size()) throw InputError(option, whole, "expected A:B with whole numbers");
   return v;
-}
-
-const json& field(const json& j, const std::string& key, const std::string& where) {
-  if (!j.is_object() || !j.contains(key)) throw InputError(where + "." + key, "", "missing");
-  return j.at(key);
-}
-
-double number(const json& j, const std::string& key, const std::string& where) {
-  const json& v = field(j, key, where);
-  if (!v.is_number() || !std::isfinite(v.get<double>())) throw InputError(where + "." + key, v.dump(), "must be a finite number");
-  return v.get<double>();
 }
 
 }  // namespace
@@ -69,55 +55,7 @@ problems::TimingContext timing_context_from_linkage(const std::string& text, con
   } catch (const json::parse_error& e) {
     throw InputError("--linkage", origin, std::string("not valid JSON: ") + e.what());
   }
-  const std::string where = origin;
-  problems::TimingContext ctx;
-  ctx.linkage = problems::linkage_from_json(field(doc, "linkage", where), where + ": linkage");
-  const geometry::FourBar& fb = ctx.linkage;
-  const geometry::GrashofClass g = geometry::grashof_class(fb.crank(), fb.coupler(), fb.rocker(), fb.frame());
-  if (g != geometry::GrashofClass::kCrankRocker) {
-    throw InputError(where + ": linkage", geometry::to_string(g),
-                     "is not a crank-rocker: the crank cannot turn fully, so it has no timing function");
-  }
-  const json& input = field(doc, "input", where);
-  const json& points = field(input, "points_file", where + ": input");
-  if (!points.is_string() || !points.get<std::string>().empty()) {
-    throw InputError(where + ": input.points_file", points.dump(),
-                     "the linkage was synthesized for a point path, not a gait: timing needs gait samples");
-  }
-  const json& leg = field(input, "leg", where + ": input");
-  ctx.leg.thigh = number(leg, "thigh_m", where + ": input.leg");
-  ctx.leg.shank = number(leg, "shank_m", where + ": input.leg");
-  if (!(ctx.leg.thigh > 0) || !(ctx.leg.shank > 0)) throw InputError(where + ": input.leg", leg.dump(), "lengths must be > 0");
-  std::string gait_file = gait_override;
-  if (gait_file.empty()) {
-    const json& gf = field(input, "gait_file", where + ": input");
-    if (!gf.is_string()) throw InputError(where + ": input.gait_file", gf.dump(), "must be a string");
-    gait_file = gf.get<std::string>();
-  }
-  problems::GaitTable table = gait_file.empty() ? problems::default_gait_table() : problems::load_gait_file(gait_file);
-  problems::close_cycle(&table);
-  if (gait_source) *gait_source = table.source;
-  const problems::AnklePath path = problems::ankle_path(table, ctx.leg);
-  const json& targets = field(doc, "targets", where);
-  if (!targets.is_array() || targets.size() != path.samples.size()) {
-    throw InputError(where + ": targets", std::to_string(targets.is_array() ? targets.size() : 0),
-                     "must hold one entry per distinct gait sample (" + std::to_string(path.samples.size()) + ")");
-  }
-  for (size_t i = 0; i < path.samples.size(); ++i) {
-    const std::string at = where + ": targets[" + std::to_string(i) + "].target";
-    const json& t = field(targets[i], "target", where + ": targets[" + std::to_string(i) + "]");
-    const double x = number(t, "x_m", at), y = number(t, "y_m", at);
-    const geometry::Point2& q = path.samples[i].ankle;
-    if (std::hypot(x - q.x, y - q.y) > kTargetTolerance) {
-      throw InputError(at, "(" + std::to_string(x) + ", " + std::to_string(y) + ")",
-                       "differs from the ankle path of the gait table " + table.source + " and leg (" +
-                           std::to_string(q.x) + ", " + std::to_string(q.y) + "): pass the table with --gait");
-    }
-    ctx.targets.push_back(q);
-    ctx.hip_mean.push_back(path.samples[i].hip_mean);
-    ctx.knee_mean.push_back(path.samples[i].knee_mean);
-  }
-  return ctx;
+  return problems::timing_context_from_json(doc, origin, gait_override, gait_source);
 }
 
 int run_timing(const TimingCommandOptions& o, std::ostream& out, std::ostream& err) {
@@ -166,6 +104,11 @@ int run_timing(const TimingCommandOptions& o, std::ostream& out, std::ostream& e
                   {"follower_degree", o.follower_degree ? json(*o.follower_degree) : json(nullptr)},
                   {"p0_slope", o.p0_slope},
                   {"pin_start_weight", o.pin_start_weight}};
+  const json source = json::parse(read_text_file(o.linkage_file, "--linkage"));
+  doc["source_linkage"] = {{"linkage", source.at("linkage")},
+                           {"crank_direction", source.value("crank_direction", "")},
+                           {"input", source.at("input")},
+                           {"targets", source.at("targets")}};
   doc["timing"] = problems::timing_to_json(timing, to);
   doc["follower"] = problems::follower_to_json(follower, fo);
   doc["gears"] = problems::gears_to_json(gears);

@@ -1,0 +1,61 @@
+#pragma once
+// Disk cam with an oscillating roller follower, in the cam-design frame:
+// follower pivot O at the origin, arm of length L to the roller centre
+// B = L e(psi), e(psi) = (cos psi, sin psi), n(psi) = (-sin psi, cos psi);
+// psi(theta) is the arm angle (rise = increasing psi) at cam angle theta;
+// the cam turns about its centre C by theta in direction sigma (+1 CCW, -1
+// CW) relative to the follower's frame; k = sigma dpsi/dtheta. SI units,
+// radians; derivatives per radian of cam angle.
+#include <vector>
+
+#include "geometry/ordered_match.h"
+
+namespace synth::geometry {
+
+struct FollowerState {
+  double psi = 0.0;    // rad
+  double dpsi = 0.0;   // d psi / d theta
+  double ddpsi = 0.0;  // d2 psi / d theta2
+};
+
+struct CamSetup {
+  double follower_length = 1.0;  // L
+  double roller_radius = 0.0;    // R_r
+  int sigma = 1;                 // cam rotation relative to the follower frame
+  Point2 center;                 // C
+};
+
+// Pressure angle (rad): between the common normal at contact, which passes
+// through the roller centre and the instant centre I = C / (1 - k), and the
+// roller's direction of motion n(psi): tan alpha = (C.e - (1 - k) L) / (-C.n).
+// |alpha| > pi/2 where C is not behind the roller (C.n >= 0).
+double pressure_angle(const CamSetup& cam, const FollowerState& s);
+
+// Roller centre in the follower frame.
+Point2 roller_centre(const CamSetup& cam, const FollowerState& s);
+// Pitch curve point, in the cam's own frame: Rot(-sigma theta) (B - C).
+Point2 pitch_point(const CamSetup& cam, double theta, const FollowerState& s);
+// Its derivative d/dtheta (analytic).
+Point2 pitch_tangent(const CamSetup& cam, double theta, const FollowerState& s);
+// Signed curvature of the pitch curve, positive where it is convex (the
+// pitch curve runs round C in direction -sigma). Analytic.
+double pitch_curvature(const CamSetup& cam, const FollowerState& s);
+// Cam profile point (cam frame): the pitch point moved R_r towards the cam
+// along the pitch curve's normal.
+Point2 profile_point(const CamSetup& cam, double theta, const FollowerState& s);
+
+// Envelope of the boundary lines of |alpha| <= alpha_max over theta (where
+// dpsi != 0), one family per sign: E(theta) = L cos a [(1 - k) e(psi + s a)
+// - (k' / psi') n(psi + s a)], k' = sigma psi''.
+Point2 pressure_envelope(double follower_length, int sigma, double alpha_max, int sign, const FollowerState& s);
+
+// The half-planes |alpha| <= alpha_max at one sample, for C behind the
+// roller: u1.C <= r and u2.C >= r (u1 = e(psi + a), u2 = e(psi - a),
+// r = (1 - k) L cos a). With k > 0 the first binds, with k < 0 the second.
+struct PressureHalfPlanes {
+  Point2 u_upper, u_lower;
+  double r = 0.0;
+};
+PressureHalfPlanes pressure_half_planes(double follower_length, int sigma, double alpha_max, const FollowerState& s);
+
+}  // namespace synth::geometry

@@ -1,0 +1,13 @@
+#pragma once
+// JSON form of the cam stage (fields documented in README.md).
+#include <nlohmann/json.hpp>
+
+#include "problems/cam_design.h"
+
+namespace synth::problems {
+
+// `scale` divides every length (1: metres; L: units of the follower length).
+nlohmann::json cam_to_json(const CamSpec& spec, const CamDesign& d, double scale = 1.0);
+nlohmann::json region_to_json(const CamSpec& spec, const CamDesign& d);
+
+}  // namespace synth::problems

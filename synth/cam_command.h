@@ -1,0 +1,44 @@
+#pragma once
+// `synth cam` and `synth sweep pressure`: the smallest cam for a timing
+// result, its drawing and the simulation that closes the loop.
+#include <iosfwd>
+#include <string>
+
+namespace synth {
+
+struct CamCommandOptions {
+  std::string timing_file;
+  double alpha_max_deg = 50.0;
+  std::string direction = "cw";  // cam rotation relative to the carrier
+  double follower_length_m = 0.2;
+  double roller_ratio = 0.2;
+  std::string objective = "prime-radius";
+  bool allow_undercut = false;
+  double shaft_radius_m = 0.015;
+  int samples = 3600;
+  std::string dxf_file, csv_file, output_file;
+  bool json_stdout = false;
+  bool quiet = false;
+};
+
+// Exit status: 0 designed, 3 infeasible (no output file). Throws InputError.
+int run_cam(const CamCommandOptions& o, std::ostream& out, std::ostream& err);
+
+struct SweepPressureOptions {
+  std::string timing_file;
+  std::string alpha = "43:60:1";  // A:B:STEP, degrees
+  std::string direction = "both";
+  double follower_length_m = 0.2;
+  double roller_ratio = 0.2;
+  std::string objective = "prime-radius";
+  bool allow_undercut = false;
+  bool unit_length = false;  // report lengths in units of L
+  int samples = 3600;
+  std::string output_file;
+  bool json_stdout = false;
+  bool quiet = false;
+};
+
+int run_sweep_pressure(const SweepPressureOptions& o, std::ostream& out, std::ostream& err);
+
+}  // namespace synth
