@@ -20,6 +20,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)
 
 add_compile_options(-Wall -Wextra)
 
@@ -69,12 +70,13 @@ add_library(synth_problems STATIC
   problems/gear_train.cc
   problems/timing_json.cc
   problems/cam_design.cc
-  problems/cam_json.cc)
+  problems/cam_json.cc
+  problems/cam_simulation.cc)
 target_link_libraries(synth_problems PUBLIC synth_geometry synth_solvers nlohmann_json::nlohmann_json)
 
 # --- synth: the command line --------------------------------------------------
-add_library(synth_app STATIC synth/linkage_command.cc synth/timing_command.cc synth/cam_command.cc synth/points_file.cc synth/atomic_file.cc)
-target_link_libraries(synth_app PUBLIC synth_problems)
+add_library(synth_app STATIC synth/linkage_command.cc synth/timing_command.cc synth/cam_command.cc synth/cam_drawing.cc synth/points_file.cc synth/atomic_file.cc)
+target_link_libraries(synth_app PUBLIC synth_problems PRIVATE PkgConfig::DXFLIB)
 add_executable(synth synth/main.cc)
 target_link_libraries(synth PRIVATE synth_app CLI11::CLI11)
 

@@ -16,13 +16,19 @@ namespace {
 
 using namespace synth;
 
-const geometry::FittedFunction& follower() {
-  static const geometry::FittedFunction f = [] {
+const problems::CamProfile& follower() {
+  static const problems::CamProfile f = [] {
     const std::string path = std::string(SYNTH_TEST_DATA) + "/linkage-H1.75.json";
     const problems::TimingContext ctx = timing_context_from_linkage(read_text_file(path, "fixture"), path, "", nullptr);
     const problems::TimingMap map = problems::timing_map(ctx.linkage, ctx.targets);
     const problems::TimingResult t = problems::fit_timing(ctx, map, problems::TimingOptions{});
-    return problems::fit_follower(ctx, t, problems::FollowerOptions{}).fit.fit.function;
+    const problems::FollowerResult f = problems::fit_follower(ctx, t, problems::FollowerOptions{});
+    problems::CamProfile p;
+    p.timing = t.fit.function;
+    p.refit = f.fit.fit.function;
+    p.shift_deg = f.shift_deg;
+    p.rotation_deg = f.rotation_deg;
+    return p;
   }();
   return f;
 }

@@ -116,7 +116,7 @@ std::string str(double v) {
 
 const char* to_string(CamObjective o) { return o == CamObjective::kPivotDistance ? "pivot-distance" : "prime-radius"; }
 
-geometry::FollowerState follower_state(const geometry::FittedFunction& p, double theta) {
+geometry::FollowerState follower_state(const CamProfile& p, double theta) {
   const double x = rad_to_deg(theta);
   FollowerState s;
   s.psi = deg_to_rad(p(x));
@@ -125,7 +125,7 @@ geometry::FollowerState follower_state(const geometry::FittedFunction& p, double
   return s;
 }
 
-std::vector<FollowerState> follower_states(const geometry::FittedFunction& p, int n) {
+std::vector<FollowerState> follower_states(const CamProfile& p, int n) {
   std::vector<FollowerState> out;
   for (int i = 0; i < n; ++i) out.push_back(follower_state(p, kTwoPi * i / n));
   return out;
@@ -232,8 +232,11 @@ CamDesign design_cam(const CamSpec& spec) {
       }
     }
     if (!curvature_imposed && spec.cross_check) {
-      // Independent check of the exact optimum: Ipopt from a neutral start.
-      Point2 ci{b0.x, b0.y - 2.0};
+      // Independent check of the exact optimum: Ipopt over every sampled
+      // constraint, started twice as far from the target as CGAL's answer
+      // and off its line, so it has to find its own way back.
+      Point2 ci{target.x + 2.0 * (c.x - target.x) + 0.3 * (c.y - target.y),
+                target.y + 2.0 * (c.y - target.y) - 0.3 * (c.x - target.x)};
       const solvers::SolveResult r = solve_with_ipopt(pressure, nullptr, sigma, alpha, kappa_max, target, &ci);
       d.ipopt_status = r.status;
       d.ipopt_center = ci;
@@ -286,6 +289,7 @@ CamDesign design_cam(const CamSpec& spec) {
   }
   d.min_convex_profile_rho = d.min_convex_pitch_rho - rr;
   d.undercut = d.min_convex_pitch_rho <= rr;
+  d.positive_base = d.base_radius > 0;
   d.min_convex_pitch_rho *= L;
   d.min_convex_profile_rho *= L;
   d.max_pressure_angle = std::min(d.max_pressure_angle, kPi);
@@ -309,6 +313,15 @@ CamDesign design_cam(const CamSpec& spec) {
       }
     }
   }
+  // One entry per constraint and place (refinement may add near-duplicates).
+  std::vector<CamActive> unique;
+  for (const CamActive& a : d.active) {
+    const bool seen = std::any_of(unique.begin(), unique.end(), [&](const CamActive& u) {
+      return u.kind == a.kind && std::abs(std::remainder(u.cam_deg - a.cam_deg, 360.0)) < 0.5;
+    });
+    if (!seen) unique.push_back(a);
+  }
+  d.active = unique;
   // Envelopes of the binding line families (design frame, metres).
   for (const FollowerState& s : base.state) {
     if (std::abs(s.dpsi) < 1e-6) continue;

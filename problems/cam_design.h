@@ -21,6 +21,7 @@
 #include "geometry/cam.h"
 #include "geometry/cam_region.h"
 #include "geometry/function_basis.h"
+#include "problems/follower_profile.h"
 
 namespace synth::problems {
 
@@ -28,7 +29,7 @@ enum class CamObjective { kPrimeRadius, kPivotDistance };
 const char* to_string(CamObjective o);
 
 struct CamSpec {
-  geometry::FittedFunction follower;  // P(x_c), deg, over one cam turn
+  CamProfile follower;                // P(x_c), deg, over one cam turn
   int crank_direction = 1;            // d: +1 CCW, -1 CW
   int cam_direction = -1;             // relative to the carrier, physical: +1 CCW, -1 CW
   double follower_length = 0.2;       // L, m
@@ -66,6 +67,9 @@ struct CamDesign {
   double min_convex_pitch_rho = 0, min_convex_pitch_at_deg = 0;  // m (infinite if nowhere convex)
   double min_convex_profile_rho = 0;  // pitch radius - R_r
   bool undercut = false;
+  // The roller must be smaller than the prime circle, or the cam profile
+  // crosses its own centre: a cam that cannot be made.
+  bool positive_base = true;
   std::vector<CamActive> active;
   geometry::PermissibleRegion region;  // design frame, on the final sample set
   std::vector<geometry::Point2> rise_envelope, return_envelope;  // design frame
@@ -80,8 +84,8 @@ struct CamDesign {
 };
 
 // Design-frame follower states at n equally spaced cam angles.
-std::vector<geometry::FollowerState> follower_states(const geometry::FittedFunction& p, int n);
-geometry::FollowerState follower_state(const geometry::FittedFunction& p, double theta);
+std::vector<geometry::FollowerState> follower_states(const CamProfile& p, int n);
+geometry::FollowerState follower_state(const CamProfile& p, double theta);
 
 // Throws synth::InputError for bad numbers in the spec.
 CamDesign design_cam(const CamSpec& spec);

@@ -17,7 +17,42 @@ json points(const std::vector<geometry::Point2>& ps, double scale = 1.0) {
   return out;
 }
 
+json series(const std::vector<double>& v) {
+  json out = json::array();
+  for (double x : v) out.push_back(num(x));
+  return out;
+}
+
+json leg_json(const LegTrace& t) {
+  json ankle = json::array();
+  for (const geometry::Point2& p : t.ankle) ankle.push_back({num(p.x), num(p.y)});
+  return {{"hip_deg", series(t.hip_deg)},
+          {"knee_deg", series(t.knee_deg)},
+          {"ankle_m", ankle},
+          {"outside_band", t.outside_band},
+          {"ik_failures", t.ik_failures},
+          {"max_ankle_error_m", num(t.max_ankle_error_m)},
+          {"max_ankle_error_sample", t.max_ankle_error_sample + 1}};
+}
+
 }  // namespace
+
+json simulation_to_json(const CamSimulation& s) {
+  return {{"steps", s.steps},
+          {"max_crank_error_deg", num(s.max_crank_error_deg)},
+          {"max_timing_error_deg", num(s.max_timing_error_deg)},
+          {"max_ankle_error_m", num(std::max(s.right.max_ankle_error_m, s.left.max_ankle_error_m))},
+          {"outside_band", s.right.outside_band + s.left.outside_band},
+          {"linkage_outside_band", s.linkage_outside_band},
+          {"phase_shift_percent", num(s.phase_shift_percent)},
+          {"shaft_clearance_m", num(s.shaft_clearance_m)},
+          {"cam_sweeps_shaft", s.shaft_clearance_m < 0},
+          {"x_deg", series(s.x_deg)},
+          {"crank_deg", series(s.crank_deg)},
+          {"sample_x_deg", series(s.sample_x_deg)},
+          {"right", leg_json(s.right)},
+          {"left", leg_json(s.left)}};
+}
 
 json cam_to_json(const CamSpec& spec, const CamDesign& d, double scale) {
   json active = json::array();
@@ -26,6 +61,7 @@ json cam_to_json(const CamSpec& spec, const CamDesign& d, double scale) {
             {"crank_direction", spec.crank_direction > 0 ? "ccw" : "cw"},
             {"alpha_max_deg", rad_to_deg(spec.alpha_max)},
             {"objective", to_string(spec.objective)},
+            {"profile", to_string(spec.follower.source)},
             {"allow_undercut", spec.allow_undercut},
             {"length_unit", scale == 1.0 ? "m" : "L"},
             {"follower_length_m", spec.follower_length},
@@ -43,6 +79,7 @@ json cam_to_json(const CamSpec& spec, const CamDesign& d, double scale) {
             {"min_convex_curvature_at_cam_deg", d.min_convex_pitch_at_deg},
             {"min_convex_profile_curvature_radius_m", num(d.min_convex_profile_rho / scale)},
             {"undercut", d.undercut},
+            {"positive_base_radius", d.positive_base},
             {"active", active},
             {"half_amplitude_deg", rad_to_deg(d.half_amplitude)},
             {"check",

@@ -12,7 +12,8 @@ namespace synth::problems {
 namespace {
 
 constexpr double kCycle = 360.0;
-constexpr int kDense = 3600;  // samples per cycle for extremes (then refined)
+constexpr int kDense = 3600;
+constexpr double kNegativeTolerance = 1e-9;  // deg  // samples per cycle for extremes (then refined)
 
 double wrap_cycle(double x) {
   double v = std::fmod(x, kCycle);
@@ -38,6 +39,18 @@ double cycle_argmin(const F& f) {
 }
 
 }  // namespace
+
+const char* to_string(CamProfile::Source s) { return s == CamProfile::Source::kRefit ? "refit" : "timing"; }
+
+double CamProfile::operator()(double x_c, int order) const {
+  if (source == Source::kRefit) return refit(wrap_cycle(x_c), order);
+  const double x = wrap_cycle(x_c + rotation_deg);
+  switch (order) {
+    case 0: return x - timing(x) + shift_deg;
+    case 1: return 1.0 - timing(x, 1);
+    default: return -timing(x, order);
+  }
+}
 
 double FollowerResult::crank_out(const geometry::FittedFunction& p, double x) const {
   return x - (p(wrap_cycle(x - rotation_deg)) - shift_deg);
@@ -137,7 +150,11 @@ FollowerResult fit_follower(const TimingContext& ctx, const TimingResult& timing
   std::vector<FollowerFitReport> reports;
   DegreeSweep sweep = sweep_degrees(
       o.range, o.degree, "follower-", [&](int n) { return follower_fit_spec(r, o, n, 0.0); },
-      [&](const geometry::FittedFunction& p) { return joint_fit(ctx, map, [&](double x) { return r.crank_out(p, x); }); });
+      [&](const geometry::FittedFunction& p) { return joint_fit(ctx, map, [&](double x) { return r.crank_out(p, x); }); },
+      [&](const geometry::FittedFunction& p) {
+        const double x = cycle_argmin([&](double v) { return p(v); });
+        return p(x) < -kNegativeTolerance;
+      });
   r.table = sweep.table;
   r.selection = sweep.selection;
   const size_t pick = static_cast<size_t>(sweep.pick);

@@ -61,6 +61,22 @@ struct FollowerResult {
   double crank_out(const geometry::FittedFunction& p, double x) const;
 };
 
+// The displacement a cam is built for, P(x_c) (deg) at cam angle x_c (deg,
+// from the base circle), with derivatives up to order 3:
+//  - kTiming: straight from the timing function, P = x - Y(x) + shift with
+//    x = x_c + rotation: a cam built on it makes the crank follow Y itself.
+//    Smooth to the timing fit's seam continuity.
+//  - kRefit: the dissertation's refit of the discrete samples (§3.5.3).
+struct CamProfile {
+  enum class Source { kTiming, kRefit };
+  Source source = Source::kTiming;
+  geometry::FittedFunction timing;  // Y(x)
+  geometry::FittedFunction refit;   // P(x_c)
+  double shift_deg = 0, rotation_deg = 0;
+  double operator()(double x_c, int order = 0) const;
+};
+const char* to_string(CamProfile::Source s);
+
 CycleFitSpec follower_fit_spec(const FollowerResult& base, const FollowerOptions& o, int degree, double start_weight);
 
 FollowerResult fit_follower(const TimingContext& ctx, const TimingResult& timing, const FollowerOptions& o);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 #include "common/input_error.h"
 #include "common/units.h"
@@ -39,7 +40,7 @@ JointFit joint_fit(const TimingContext& ctx, const TimingMap& map, const std::fu
 
 int select_by_joints(const std::vector<DegreeRow>& rows) {
   int best = -1;
-  auto key = [](const DegreeRow& r) { return std::make_pair(r.joints.ik_failures, r.joints.total()); };
+  auto key = [](const DegreeRow& r) { return std::make_tuple(r.joints.ik_failures, r.rejected, r.joints.total()); };
   for (size_t i = 0; i < rows.size(); ++i) {
     if (!rows[i].ok) continue;
     if (best < 0 || key(rows[i]) < key(rows[static_cast<size_t>(best)])) best = static_cast<int>(i);
@@ -63,7 +64,8 @@ CycleFitSpec timing_fit_spec(const TimingMap& map, const TimingOptions& o, int d
 
 DegreeSweep sweep_degrees(const DegreeRange& asked, std::optional<int> degree, const std::string& option_prefix,
                           const std::function<CycleFitSpec(int)>& spec,
-                          const std::function<JointFit(const geometry::FittedFunction&)>& judge) {
+                          const std::function<JointFit(const geometry::FittedFunction&)>& judge,
+                          const std::function<bool(const geometry::FittedFunction&)>& reject) {
   const std::string range_option = "--" + option_prefix + "degree-range";
   const std::string degree_option = "--" + option_prefix + "degree";
   DegreeRange range = asked;
@@ -89,6 +91,7 @@ DegreeSweep sweep_degrees(const DegreeRange& asked, std::optional<int> degree, c
       row.seam_residual = f.seam_residual;
       row.condition = f.condition;
       row.joints = judge(f.function);
+      row.rejected = reject && reject(f.function);
     }
     s.table.push_back(row);
     s.fits.push_back(std::move(f));
@@ -101,7 +104,8 @@ DegreeSweep sweep_degrees(const DegreeRange& asked, std::optional<int> degree, c
   } else {
     s.pick = select_by_joints(s.table);
     s.selection = "smallest hip + knee F (Eq. 3.24) over degrees " + std::to_string(range.lo) + ".." +
-                  std::to_string(range.hi) + ", fewest leg IK failures first";
+                  std::to_string(range.hi) + ", fewest leg IK failures first" +
+                  (reject ? ", then profiles that never dip below zero" : "");
   }
   if (s.pick < 0 || !s.table[static_cast<size_t>(s.pick)].ok) {
     throw InfeasibleError("no " + option_prefix + "fit succeeded over the degree range" +

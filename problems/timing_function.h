@@ -36,6 +36,10 @@ struct TimingContext {
   geometry::LegLengths leg;
   std::vector<geometry::Point2> targets;
   std::vector<double> hip_mean, knee_mean;
+  std::vector<double> hip_sd, knee_sd;
+  // The linkage design's own crank angles (rad) and direction, when known.
+  std::vector<double> design_theta;
+  int design_direction = 0;
 };
 
 // Hip and knee against the normative means when the crank is put where a
@@ -56,11 +60,12 @@ struct DegreeRow {
   double objective_deg2 = 0;   // Eq. 3.6 (or 3.38 for the follower)
   double seam_residual = 0;
   double condition = 0;
+  bool rejected = false;  // fails the sweep's own acceptance test (the follower: dips below zero)
   JointFit joints;
 };
 
-// Index of the row with the smallest hip + knee F (no IK failures first);
-// -1 if none is usable.
+// Index of the row with the smallest hip + knee F (no IK failures first,
+// then rows not rejected); -1 if none is usable.
 int select_by_joints(const std::vector<DegreeRow>& rows);
 
 // One fit per degree of the range (and of `degree` if outside it), each
@@ -75,7 +80,8 @@ struct DegreeSweep {
 };
 DegreeSweep sweep_degrees(const DegreeRange& range, std::optional<int> degree, const std::string& option_prefix,
                           const std::function<CycleFitSpec(int)>& spec,
-                          const std::function<JointFit(const geometry::FittedFunction&)>& judge);
+                          const std::function<JointFit(const geometry::FittedFunction&)>& judge,
+                          const std::function<bool(const geometry::FittedFunction&)>& reject = nullptr);
 
 struct TimingOptions {
   TimingBasis basis = TimingBasis::kPolynomial;

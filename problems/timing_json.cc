@@ -37,6 +37,7 @@ json degree_table_json(const std::vector<DegreeRow>& rows) {
       row["ik_failures"] = r.joints.ik_failures;
       row["seam_residual"] = num(r.seam_residual);
       row["condition_estimate"] = num(r.condition);
+      row["rejected"] = r.rejected;
     } else {
       row["message"] = r.message;
     }
@@ -136,6 +137,15 @@ TimingContext timing_context_from_json(const json& doc, const std::string& origi
     ctx.targets.push_back(q);
     ctx.hip_mean.push_back(path.samples[i].hip_mean);
     ctx.knee_mean.push_back(path.samples[i].knee_mean);
+    if (targets[i].contains("crank_deg") && targets[i].at("crank_deg").is_number()) {
+      ctx.design_theta.push_back(deg_to_rad(targets[i].at("crank_deg").get<double>()));
+    }
+    ctx.hip_sd.push_back(path.samples[i].hip_sd);
+    ctx.knee_sd.push_back(path.samples[i].knee_sd);
+  }
+  if (ctx.design_theta.size() != ctx.targets.size()) ctx.design_theta.clear();
+  if (doc.contains("crank_direction") && doc.at("crank_direction").is_string()) {
+    ctx.design_direction = doc.at("crank_direction") == "ccw" ? 1 : doc.at("crank_direction") == "cw" ? -1 : 0;
   }
   return ctx;
 }
@@ -181,6 +191,16 @@ geometry::FittedFunction function_from_json(const json& j, const std::string& wh
   return f;
 }
 
+CamProfile cam_profile(const TimingDocument& t, CamProfile::Source source) {
+  CamProfile p;
+  p.source = source;
+  p.timing = t.timing;
+  p.refit = t.follower;
+  p.shift_deg = t.shift_deg;
+  p.rotation_deg = t.rotation_deg;
+  return p;
+}
+
 TimingDocument timing_document_from_json(const json& doc, const std::string& origin) {
   TimingDocument d;
   d.context = timing_context_from_json(field(doc, "source_linkage", origin), origin + ": source_linkage", "", nullptr);
@@ -190,6 +210,13 @@ TimingDocument timing_document_from_json(const json& doc, const std::string& ori
   d.direction = dir == "ccw" ? 1 : -1;
   d.theta_ref = deg_to_rad(number(t, "theta_ref_deg", origin + ": timing"));
   d.timing = function_from_json(field(t, "function", origin + ": timing"), origin + ": timing.function");
+  const json& samples = field(t, "samples", origin + ": timing");
+  if (!samples.is_array() || samples.size() != d.context.targets.size() + 1) {
+    throw InputError(origin + ": timing.samples", "", "must hold one entry per gait sample of the closed cycle");
+  }
+  for (size_t i = 0; i < d.context.targets.size(); ++i) {
+    d.map_theta.push_back(deg_to_rad(number(samples[i], "crank_absolute_deg", origin + ": timing.samples[" + std::to_string(i) + "]")));
+  }
   const json& f = field(doc, "follower", origin);
   d.follower = function_from_json(field(f, "function", origin + ": follower"), origin + ": follower.function");
   d.shift_deg = number(f, "shift_deg", origin + ": follower");

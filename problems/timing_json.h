@@ -26,10 +26,13 @@ struct TimingDocument {
   TimingContext context;              // from its source_linkage
   int direction = 1;                  // crank: +1 CCW, -1 CW
   double theta_ref = 0;               // rad
+  std::vector<double> map_theta;      // rad: the timing map's crank angle per distinct target
   geometry::FittedFunction timing;    // y(x), deg
-  geometry::FittedFunction follower;  // P(x_c), deg
+  geometry::FittedFunction follower;  // P(x_c), deg (the refit)
   double shift_deg = 0, rotation_deg = 0;
 };
+// The cam profile of a timing document.
+CamProfile cam_profile(const TimingDocument& t, CamProfile::Source source);
 TimingDocument timing_document_from_json(const nlohmann::json& doc, const std::string& origin);
 
 nlohmann::json timing_to_json(const TimingResult& t, const TimingOptions& o);

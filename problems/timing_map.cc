@@ -46,8 +46,6 @@ TimingMap timing_map(const geometry::FourBar& fb, const std::vector<geometry::Po
   }
   const geometry::OrderedMatch m = geometry::match_in_order(curve, valid, targets, kStartCandidates);
   if (!m.ok) throw InfeasibleError("no ordered match of the gait targets to the coupler curve");
-  TimingMap t;
-  t.direction = m.direction;
   const size_t n = targets.size();
   const double h = kTwoPi / kCurveSamples;
   // Unrolled sample positions u_i (strictly increasing, u_0 = 0) along the
@@ -72,20 +70,31 @@ TimingMap timing_map(const geometry::FourBar& fb, const std::vector<geometry::Po
                                                     std::min(a, b), std::max(a, b));
     along[i] = m.direction * (best - theta0);
   }
-  t.theta_ref = kTwoPi * s0 / kCurveSamples + m.direction * along[0];
+  std::vector<double> theta;
+  for (size_t i = 0; i < n; ++i) theta.push_back(kTwoPi * s0 / kCurveSamples + m.direction * along[i]);
+  return timing_map_from_angles(fb, targets, theta, m.direction);
+}
+
+TimingMap timing_map_from_angles(const geometry::FourBar& fb, const std::vector<geometry::Point2>& targets,
+                                 const std::vector<double>& theta, int direction) {
+  const size_t n = targets.size();
+  if (theta.size() != n || n < 2) throw InputError("crank angles", std::to_string(theta.size()), "need one per target");
+  TimingMap t;
+  t.direction = direction;
+  t.theta_ref = theta[0];
   const double period = 360.0;
   for (size_t i = 0; i < n; ++i) {
-    const double th = t.theta_ref + m.direction * (along[i] - along[0]);
-    t.theta.push_back(th);
-    t.distance.push_back(std::sqrt(dist2_at(fb, th, targets[i])));
+    t.theta.push_back(theta[i]);
+    t.distance.push_back(std::sqrt(dist2_at(fb, theta[i], targets[i])));
     t.x_deg.push_back(period * static_cast<double>(i) / static_cast<double>(n));
-    t.crank_out_deg.push_back(rad_to_deg(along[i] - along[0]));
+    t.crank_out_deg.push_back(rad_to_deg(direction * (theta[i] - theta[0])));
   }
   t.x_deg.push_back(period);
   t.crank_out_deg.push_back(period);
   for (size_t i = 1; i < t.crank_out_deg.size(); ++i) {
     if (!(t.crank_out_deg[i] > t.crank_out_deg[i - 1])) {
-      throw InfeasibleError("ordered match is not strictly increasing at gait sample " + std::to_string(i + 1));
+      throw InputError("crank angle of gait sample " + std::to_string(i + 1), std::to_string(t.crank_out_deg[i]),
+                       "the crank angles do not go once round in order");
     }
   }
   return t;

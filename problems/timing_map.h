@@ -28,6 +28,11 @@ struct TimingMap {
 // turn or no ordered match exists.
 TimingMap timing_map(const geometry::FourBar& fb, const std::vector<geometry::Point2>& targets);
 
+// The map of given crank angles (rad, one per target, visited in `direction`);
+// throws synth::InputError if they do not go once round in order.
+TimingMap timing_map_from_angles(const geometry::FourBar& fb, const std::vector<geometry::Point2>& targets,
+                                 const std::vector<double>& theta, int direction);
+
 // Hip and knee (rad) with the ankle at the coupler point for crank angle
 // theta; false where the leg cannot reach it or the loop does not close.
 bool joints_at_crank(const geometry::FourBar& fb, const geometry::LegLengths& leg, double theta,

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # One entry point for a fresh Debian 12 machine:
-#   bash scripts/bootstrap.sh design   install what is missing, build, design the default linkage and its timing
+#   bash scripts/bootstrap.sh design   install what is missing, build, design the default linkage, its timing and its cam
 #   bash scripts/bootstrap.sh test     install what is missing, build, run the whole test suite
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 mode=${1:-design}
 packages=(g++ cmake make pkg-config
           libceres-dev coinor-libipopt-dev libeigen3-dev libcgal-dev
-          nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev)
+          nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev libdxflib-dev)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -30,6 +30,7 @@ case "$mode" in
   design)
     ./build/synth linkage --height 1.75 -o build/linkage-H1.75.json
     ./build/synth timing --linkage build/linkage-H1.75.json -o build/timing-H1.75.json
+    ./build/synth cam --timing build/timing-H1.75.json -o build/cam-H1.75.json --dxf build/cam-H1.75.dxf
     ;;
   test)
     ctest --test-dir build --output-on-failure -j"$jobs"

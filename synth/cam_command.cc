@@ -12,8 +12,11 @@
 #include "common/units.h"
 #include "problems/cam_design.h"
 #include "problems/cam_json.h"
+#include "problems/cam_simulation.h"
 #include "problems/timing_json.h"
 #include "synth/atomic_file.h"
+#include "synth/cam_drawing.h"
+#include "synth/number_list.h"
 
 namespace synth {
 namespace {
@@ -43,6 +46,12 @@ problems::CamObjective objective_of(const std::string& s) {
   throw InputError("--objective", s, "must be prime-radius or pivot-distance");
 }
 
+problems::CamProfile::Source profile_source(const std::string& s) {
+  if (s == "timing") return problems::CamProfile::Source::kTiming;
+  if (s == "refit") return problems::CamProfile::Source::kRefit;
+  throw InputError("--profile", s, "must be timing or refit");
+}
+
 }  // namespace
 
 int run_cam(const CamCommandOptions& o, std::ostream& out, std::ostream& err) {
@@ -61,7 +70,7 @@ int run_cam(const CamCommandOptions& o, std::ostream& out, std::ostream& err) {
     throw InputError("--alpha-max", std::to_string(o.alpha_max_deg), "must be between 0 and 90 deg (exclusive)");
   }
   const problems::TimingDocument t = load_timing(o.timing_file);
-  spec.follower = t.follower;
+  spec.follower = problems::cam_profile(t, profile_source(o.profile));
   spec.crank_direction = t.direction;
   if (!o.quiet) err << "synth cam: " << o.timing_file << ", alpha_max " << o.alpha_max_deg << " deg, " << o.direction << "\n";
   const problems::CamDesign d = problems::design_cam(spec);
@@ -71,12 +80,16 @@ int run_cam(const CamCommandOptions& o, std::ostream& out, std::ostream& err) {
   doc["synth_version"] = SYNTH_VERSION;
   doc["input"] = {{"timing_file", o.timing_file}, {"alpha_max_deg", o.alpha_max_deg}, {"direction", o.direction},
                   {"follower_length_m", o.follower_length_m}, {"roller_ratio", o.roller_ratio},
-                  {"objective", o.objective}, {"allow_undercut", o.allow_undercut},
+                  {"objective", o.objective}, {"profile", o.profile}, {"allow_undercut", o.allow_undercut},
                   {"shaft_radius_m", o.shaft_radius_m}, {"samples", o.samples}};
   doc["cam"] = problems::cam_to_json(spec, d);
   doc["region"] = problems::region_to_json(spec, d);
+  const problems::CamSimulation sim = problems::simulate_cam(t, spec, d, o.shaft_radius_m);
+  doc["simulation"] = problems::simulation_to_json(sim);
   const std::string text = doc.dump(1) + "\n";
   if (!o.output_file.empty()) write_file_atomically(o.output_file, text);
+  if (!o.dxf_file.empty()) write_cam_dxf(o.dxf_file, d);
+  if (!o.csv_file.empty()) write_cam_csv(o.csv_file, d);
   if (o.json_stdout) {
     out << text;
     return 0;
@@ -91,14 +104,130 @@ int run_cam(const CamCommandOptions& o, std::ostream& out, std::ostream& err) {
       << rad_to_deg(d.max_pressure_angle) << " deg at cam " << d.max_pressure_at_deg << " deg\n";
   out << "  min convex pitch radius of curvature " << d.min_convex_pitch_rho << " m, roller " << d.roller_radius
       << " m: " << (d.undercut ? "UNDERCUT" : "no undercut") << "\n";
+  if (!d.positive_base) {
+    out << "  CANNOT BE MADE: the roller (" << d.roller_radius << " m) is larger than the prime circle (" << d.prime_radius
+        << " m); lower --roller-ratio or --alpha-max\n";
+  }
   out << "  active:";
   for (const problems::CamActive& a : d.active) out << " " << a.kind << "@" << std::setprecision(1) << a.cam_deg;
   out << std::setprecision(4) << "\n";
+  if (spec.alpha_max - d.half_amplitude < deg_to_rad(3.0)) {
+    out << "  note: alpha_max is " << std::setprecision(2) << rad_to_deg(spec.alpha_max - d.half_amplitude)
+        << " deg above its bound (half the follower amplitude, " << rad_to_deg(d.half_amplitude)
+        << " deg), so the cam is large; raise --alpha-max, or synthesize the linkage with a smaller timing lag "
+           "(synth linkage --max-lag-range)\n"
+        << std::setprecision(4);
+  }
   if (d.same_problem) out << "  CGAL vs Ipopt centre: " << std::scientific << d.cgal_ipopt_difference << std::fixed << " L\n";
+  out << "simulation: crank error " << std::scientific << std::setprecision(2) << sim.max_crank_error_deg << std::fixed
+      << " deg against the cam's design, " << sim.max_timing_error_deg << " deg against the timing function\n";
+  out << "  ankle error up to " << std::setprecision(4) << std::max(sim.right.max_ankle_error_m, sim.left.max_ankle_error_m)
+      << " m; outside mean +- 1 SD: right " << sim.right.outside_band << ", left " << sim.left.outside_band
+      << " (linkage alone " << sim.linkage_outside_band << "); phase shift " << std::setprecision(2)
+      << sim.phase_shift_percent << " %\n";
+  out << "  shaft clearance " << std::setprecision(4) << sim.shaft_clearance_m << " m"
+      << (sim.shaft_clearance_m < 0 ? ": the cam sweeps over the input shaft, it needs its own plane" : "") << "\n";
   if (!o.output_file.empty()) out << "written to " << o.output_file << "\n";
   return 0;
 }
 
-int run_sweep_pressure(const SweepPressureOptions&, std::ostream&, std::ostream&) { return 0; }
+namespace {
+
+struct AlphaRange {
+  double from = 0, to = 0, step = 0;
+};
+
+AlphaRange parse_alpha_range(const std::string& text) {
+  const std::vector<double> v = parse_number_list(text, ':', 3, "--alpha", "A:B:STEP in degrees");
+  const AlphaRange r{v[0], v[1], v[2]};
+  if (!(r.from > 0 && r.to < 90 && r.from <= r.to)) throw InputError("--alpha", text, "needs 0 < A <= B < 90");
+  if (!(r.step > 0) || (r.to - r.from) / r.step > 10000) throw InputError("--alpha", text, "STEP must be > 0 (at most 10000 rows)");
+  return r;
+}
+
+}  // namespace
+
+int run_sweep_pressure(const SweepPressureOptions& o, std::ostream& out, std::ostream& err) {
+  const AlphaRange range = parse_alpha_range(o.alpha);
+  std::vector<int> dirs;
+  if (o.direction == "both") {
+    dirs = {-1, 1};
+  } else {
+    dirs = {direction_sign(o.direction)};
+  }
+  problems::CamSpec base;
+  base.objective = objective_of(o.objective);
+  base.follower_length = o.follower_length_m;
+  base.roller_ratio = o.roller_ratio;
+  base.allow_undercut = o.allow_undercut;
+  base.samples = o.samples;
+  base.cross_check = false;
+  const problems::TimingDocument t = load_timing(o.timing_file);
+  base.follower = problems::cam_profile(t, profile_source(o.profile));
+  base.crank_direction = t.direction;
+  const double scale = o.unit_length ? o.follower_length_m : 1.0;
+  json rows = json::array();
+  const int count = static_cast<int>(std::floor((range.to - range.from) / range.step + 1e-9)) + 1;
+  for (int dir : dirs) {
+    for (int k = 0; k < count; ++k) {
+      problems::CamSpec spec = base;
+      spec.cam_direction = dir;
+      const double a = range.from + k * range.step;
+      spec.alpha_max = deg_to_rad(a);
+      if (!o.quiet) err << "  " << (dir > 0 ? "ccw" : "cw") << " alpha_max " << a << " deg\n";
+      const problems::CamDesign d = problems::design_cam(spec);
+      json row;
+      if (d.feasible) {
+        row = problems::cam_to_json(spec, d, scale);
+        row["feasible"] = true;
+      } else {
+        row = {{"direction", dir > 0 ? "ccw" : "cw"},
+               {"alpha_max_deg", a},
+               {"feasible", false},
+               {"reason", d.infeasible_reason},
+               {"smallest_feasible_alpha_deg", std::isfinite(d.smallest_feasible_alpha) ? json(rad_to_deg(d.smallest_feasible_alpha)) : json(nullptr)}};
+      }
+      rows.push_back(row);
+    }
+  }
+  json doc;
+  doc["synth_version"] = SYNTH_VERSION;
+  doc["input"] = {{"timing_file", o.timing_file}, {"alpha", o.alpha}, {"direction", o.direction},
+                  {"follower_length_m", o.follower_length_m}, {"roller_ratio", o.roller_ratio},
+                  {"objective", o.objective}, {"profile", o.profile}, {"allow_undercut", o.allow_undercut},
+                  {"length_unit", o.unit_length ? "L" : "m"}};
+  doc["rows"] = rows;
+  const std::string text = doc.dump(1) + "\n";
+  if (!o.output_file.empty()) write_file_atomically(o.output_file, text);
+  if (o.json_stdout) {
+    out << text;
+    return 0;
+  }
+  const char* u = o.unit_length ? "L" : "m";
+  out << "direction  alpha_max  pivot_distance  prime_radius  base_radius  min_convex_rho  undercut  active   (" << u << ")\n";
+  out << std::fixed;
+  for (const json& r : rows) {
+    out << std::setw(9) << r.at("direction").get<std::string>() << std::setprecision(2) << std::setw(11)
+        << r.at("alpha_max_deg").get<double>();
+    if (!r.at("feasible").get<bool>()) {
+      out << "  infeasible";
+      if (!r.at("smallest_feasible_alpha_deg").is_null()) {
+        out << " (smallest feasible " << r.at("smallest_feasible_alpha_deg").get<double>() << " deg)";
+      }
+      out << "\n";
+      continue;
+    }
+    out << std::setprecision(4) << std::setw(16) << r.at("pivot_distance_m").get<double>() << std::setw(14)
+        << r.at("prime_radius_m").get<double>() << std::setw(13) << r.at("base_radius_m").get<double>();
+    const json& rho = r.at("min_convex_curvature_radius_m");
+    if (rho.is_null()) out << std::setw(16) << "none"; else out << std::setw(16) << rho.get<double>();
+    out << std::setw(10) << (r.at("undercut").get<bool>() ? "yes" : "no") << "  ";
+    if (!r.at("positive_base_radius").get<bool>()) out << "[base radius <= 0: cannot be made] ";
+    for (const json& a : r.at("active")) out << a.at("kind").get<std::string>() << "@" << std::setprecision(1) << a.at("cam_deg").get<double>() << " ";
+    out << "\n";
+  }
+  if (!o.output_file.empty()) out << "written to " << o.output_file << "\n";
+  return 0;
+}
 
 }  // namespace synth

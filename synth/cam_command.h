@@ -13,6 +13,7 @@ struct CamCommandOptions {
   double follower_length_m = 0.2;
   double roller_ratio = 0.2;
   std::string objective = "prime-radius";
+  std::string profile = "timing";  // timing: P = x - Y(x) + shift; refit: the follower fit
   bool allow_undercut = false;
   double shaft_radius_m = 0.015;
   int samples = 3600;
@@ -31,6 +32,7 @@ struct SweepPressureOptions {
   double follower_length_m = 0.2;
   double roller_ratio = 0.2;
   std::string objective = "prime-radius";
+  std::string profile = "timing";
   bool allow_undercut = false;
   bool unit_length = false;  // report lengths in units of L
   int samples = 3600;

@@ -13,6 +13,7 @@
 #include "problems/gait_data.h"
 #include "problems/linkage_json.h"
 #include "synth/atomic_file.h"
+#include "synth/number_list.h"
 #include "synth/points_file.h"
 
 namespace synth {
@@ -39,23 +40,8 @@ problems::PivotRegion parse_region(const std::string& text, double lowest_y) {
     r.y_max = lowest_y - kFloorClearance;
     return r;
   }
-  std::vector<double> v;
-  std::stringstream ss(text);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) {
-    size_t used = 0;
-    double x = 0;
-    try {
-      x = std::stod(cell, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != cell.size() || !std::isfinite(x)) {
-      throw InputError("--pivot-region", text, "expected any, floor or XMIN,XMAX,YMIN,YMAX in metres");
-    }
-    v.push_back(x);
-  }
-  if (v.size() != 4) throw InputError("--pivot-region", text, "expected any, floor or XMIN,XMAX,YMIN,YMAX in metres");
+  const std::vector<double> v =
+      parse_number_list(text, ',', 4, "--pivot-region", "any, floor or XMIN,XMAX,YMIN,YMAX in metres");
   if (!(v[0] < v[1]) || !(v[2] < v[3])) throw InputError("--pivot-region", text, "needs XMIN < XMAX and YMIN < YMAX");
   r.name = "box";
   r.x_min = v[0];

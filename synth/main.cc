@@ -62,6 +62,10 @@ void add_timing_command(CLI::App& app, synth::TimingCommandOptions& o) {
   c->add_option("--continuity", o.continuity, "Derivatives equal across the cycle seam: 1 | 2 | 3")
       ->check(CLI::IsMember({1, 2, 3}))
       ->capture_default_str();
+  c->add_option("--crank-angles", o.crank_angles,
+                "matched (closest points in order, §3.3) | design (the angles the linkage was synthesized with)")
+      ->check(CLI::IsMember({"matched", "design"}))
+      ->capture_default_str();
   c->add_option("--basis", o.basis, "polynomial (Chebyshev) | fourier (periodic, for y(x) - x)")
       ->check(CLI::IsMember({"polynomial", "fourier"}))
       ->capture_default_str();
@@ -87,6 +91,10 @@ void add_cam_command(CLI::App& app, synth::CamCommandOptions& o) {
   c->add_option("--objective", o.objective, "prime-radius | pivot-distance")
       ->check(CLI::IsMember({"prime-radius", "pivot-distance"}))
       ->capture_default_str();
+  c->add_option("--profile", o.profile,
+                "Displacement the cam makes: timing (psi = x - Y(x), the crank follows Y) | refit (the follower fit)")
+      ->check(CLI::IsMember({"timing", "refit"}))
+      ->capture_default_str();
   c->add_flag("--allow-undercut", o.allow_undercut, "Drop the no-undercut condition");
   c->add_option("--shaft-radius", o.shaft_radius_m, "Radius of the main input shaft on the carrier axis, m")
       ->capture_default_str();
@@ -95,6 +103,29 @@ void add_cam_command(CLI::App& app, synth::CamCommandOptions& o) {
   c->add_option("--csv", o.csv_file, "Write the profile points as CSV, mm");
   c->add_option("-o,--output", o.output_file, "Write the result as JSON to this file");
   c->add_flag("--json", o.json_stdout, "Print the JSON document on stdout instead of the summary");
+  c->add_flag("-q,--quiet", o.quiet, "No progress on stderr");
+}
+
+void add_sweep_command(CLI::App& app, synth::SweepPressureOptions& o) {
+  CLI::App* sweep = app.add_subcommand("sweep", "Sweeps of a design parameter");
+  sweep->require_subcommand(1);
+  CLI::App* c = sweep->add_subcommand("pressure", "Smallest cam against the pressure-angle limit (Table 3.6)");
+  c->add_option("--timing", o.timing_file, "JSON written by synth timing")->required();
+  c->add_option("--alpha", o.alpha, "alpha_max values A:B:STEP, degrees")->capture_default_str();
+  c->add_option("--direction", o.direction, "cw | ccw | both")
+      ->check(CLI::IsMember({"cw", "ccw", "both"}))
+      ->capture_default_str();
+  c->add_option("--follower-length", o.follower_length_m, "Follower arm length L, m")->capture_default_str();
+  c->add_option("--roller-ratio", o.roller_ratio, "Roller radius over L")->capture_default_str();
+  c->add_option("--objective", o.objective, "prime-radius | pivot-distance")
+      ->check(CLI::IsMember({"prime-radius", "pivot-distance"}))
+      ->capture_default_str();
+  c->add_option("--profile", o.profile, "timing | refit")->check(CLI::IsMember({"timing", "refit"}))->capture_default_str();
+  c->add_flag("--allow-undercut", o.allow_undercut, "Drop the no-undercut condition");
+  c->add_flag("--unit-length", o.unit_length, "Lengths in units of L instead of metres");
+  c->add_option("--samples", o.samples, "Cam angles sampled")->capture_default_str();
+  c->add_option("-o,--output", o.output_file, "Write the rows as JSON to this file");
+  c->add_flag("--json", o.json_stdout, "Print the JSON document on stdout instead of the table");
   c->add_flag("-q,--quiet", o.quiet, "No progress on stderr");
 }
 
@@ -111,6 +142,8 @@ int main(int argc, char** argv) {
   add_timing_command(app, timing);
   synth::CamCommandOptions cam;
   add_cam_command(app, cam);
+  synth::SweepPressureOptions sweep;
+  add_sweep_command(app, sweep);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -131,6 +164,7 @@ int main(int argc, char** argv) {
     }
     if (app.got_subcommand("timing")) return synth::run_timing(timing, std::cout, std::cerr);
     if (app.got_subcommand("cam")) return synth::run_cam(cam, std::cout, std::cerr);
+    if (app.got_subcommand("sweep")) return synth::run_sweep_pressure(sweep, std::cout, std::cerr);
   } catch (const synth::InputError& e) {
     std::cerr << "synth: " << e.what() << "\n";
     return 2;

@@ -16,32 +16,24 @@
 #include "problems/linkage_json.h"
 #include "problems/timing_json.h"
 #include "synth/atomic_file.h"
+#include "synth/number_list.h"
 
 namespace synth {
 namespace {
 
 using nlohmann::json;
 
-int parse_int(const std::string& text, const std::string& option, const std::string& whole) {
-  size_t used = 0;
-  int v = 0;
-  try {
-    v = std::stoi(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size()) throw InputError(option, whole, "expected A:B with whole numbers");
-  return v;
-}
-
 }  // namespace
 
 problems::DegreeRange parse_degree_range(const std::string& text, const std::string& option) {
-  const size_t colon = text.find(':');
-  if (colon == std::string::npos) throw InputError(option, text, "expected A:B");
+  const std::vector<double> v = parse_number_list(text, ':', 2, option, "A:B with whole numbers");
+  if (v[0] != std::floor(v[0]) || v[1] != std::floor(v[1]) || std::abs(v[0]) > 1e6 || std::abs(v[1]) > 1e6) {
+    throw InputError(option, text, "expected A:B with whole numbers");
+  }
   problems::DegreeRange r;
-  r.lo = parse_int(text.substr(0, colon), option, text);
-  r.hi = parse_int(text.substr(colon + 1), option, text);
+  r.lo = static_cast<int>(v[0]);
+  r.hi = static_cast<int>(v[1]);
+  if (r.lo > r.hi) throw InputError(option, text, "needs A <= B");
   r.given = true;
   if (r.lo > r.hi) throw InputError(option, text, "needs A <= B");
   return r;
@@ -87,7 +79,17 @@ int run_timing(const TimingCommandOptions& o, std::ostream& out, std::ostream& e
   const problems::TimingContext ctx =
       timing_context_from_linkage(read_text_file(o.linkage_file, "--linkage"), o.linkage_file, o.gait_file, &gait_source);
   if (!o.quiet) err << "synth timing: " << o.linkage_file << " (gait " << gait_source << ")\n";
-  const problems::TimingMap map = problems::timing_map(ctx.linkage, ctx.targets);
+  problems::TimingMap map;
+  if (o.crank_angles == "design") {
+    if (ctx.design_theta.empty() || ctx.design_direction == 0) {
+      throw InputError("--crank-angles", "design", "the linkage file has no crank_deg per target or no crank_direction");
+    }
+    map = problems::timing_map_from_angles(ctx.linkage, ctx.targets, ctx.design_theta, ctx.design_direction);
+  } else if (o.crank_angles == "matched") {
+    map = problems::timing_map(ctx.linkage, ctx.targets);
+  } else {
+    throw InputError("--crank-angles", o.crank_angles, "must be matched or design");
+  }
   const problems::TimingResult timing = problems::fit_timing(ctx, map, to);
   const problems::FollowerResult follower = problems::fit_follower(ctx, timing, fo);
   const std::vector<problems::GearOption> gears = problems::gear_options(map.direction);
@@ -96,6 +98,7 @@ int run_timing(const TimingCommandOptions& o, std::ostream& out, std::ostream& e
   doc["synth_version"] = SYNTH_VERSION;
   doc["input"] = {{"linkage_file", o.linkage_file},
                   {"gait", gait_source},
+                  {"crank_angles", o.crank_angles},
                   {"basis", o.basis},
                   {"continuity", o.continuity},
                   {"degree_range", o.degree_range.empty() ? "default" : o.degree_range},
@@ -140,7 +143,7 @@ int run_timing(const TimingCommandOptions& o, std::ostream& out, std::ostream& e
     out << "  continuity " << o.continuity << " costs " << timing.fit.objective - *timing.c1_objective_deg2
         << " deg^2 of F at degree " << timing.degree << " (continuity 1: " << *timing.c1_objective_deg2 << ")\n";
   }
-  out << "  discrete map (crank at the matched angles): hip F " << timing.discrete_joints.hip_F_deg2 << ", knee F "
+  out << "  discrete map (crank exactly at the map's angles): hip F " << timing.discrete_joints.hip_F_deg2 << ", knee F "
       << timing.discrete_joints.knee_F_deg2 << "\n";
   const problems::FollowerFitReport& f = follower.fit;
   out << "follower: shift " << follower.shift_deg << " deg, rotation " << follower.rotation_deg << " deg, degree "

@@ -16,6 +16,10 @@ struct TimingCommandOptions {
   std::optional<int> degree, follower_degree;
   std::string degree_range, follower_degree_range;  // "A:B"; empty: 5:20, raised to the lowest degree allowed
   int continuity = 1;
+  // matched: closest points in order on the coupler curve (§3.3);
+  // design: the crank angles the linkage was synthesized with (they carry
+  // its band and lag conditions).
+  std::string crank_angles = "matched";
   std::string basis = "polynomial";
   double p0_slope = 0.0;
   double pin_start_weight = 0.0;

@@ -6,10 +6,12 @@ dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 fail=0; pass=0
 expect_error() {  # expect_error NEEDLE SUBCOMMAND ARGS...
-  local needle=$1 sub=$2; shift 2
+  local needle=$1; shift
+  local cmd=("$1"); shift
+  if [ "${cmd[0]}" = sweep ]; then cmd+=("$1"); shift; fi
   local out="$dir/out.json"
   rm -f "$out"
-  "$synth" "$sub" -q -o "$out" "$@" >"$dir/stdout" 2>"$dir/stderr"
+  "$synth" "${cmd[@]}" -q -o "$out" "$@" >"$dir/stdout" 2>"$dir/stderr"
   local rc=$?
   if [ $rc -ne 2 ]; then echo "FAIL ($*): exit $rc, expected 2"; fail=$((fail+1)); return; fi
   if ! grep -q -- "$needle" "$dir/stderr"; then echo "FAIL ($*): stderr lacks '$needle':"; cat "$dir/stderr"; fail=$((fail+1)); return; fi
@@ -73,6 +75,30 @@ expect_error "--basis" timing --linkage "$fixture" --basis spline
 expect_error "--continuity" timing --linkage "$fixture" --continuity 4
 expect_error "--pin-start-weight" timing --linkage "$fixture" --pin-start-weight -1
 expect_error "--linkage" timing
+
+# synth cam and synth sweep pressure
+"$synth" timing -q --linkage "$fixture" -o "$dir/timing.json" > /dev/null || { echo "FAIL: timing fixture"; exit 1; }
+timing="$dir/timing.json"
+expect_error "--alpha-max = 0" cam --timing "$timing" --alpha-max 0
+expect_error "--alpha-max = 95" cam --timing "$timing" --alpha-max 95
+expect_error "--follower-length = -1" cam --timing "$timing" --follower-length -1
+expect_error "--roller-ratio = 1" cam --timing "$timing" --roller-ratio 1
+expect_error "--shaft-radius" cam --timing "$timing" --shaft-radius -0.01
+expect_error "--timing = $dir/missing.json: cannot open" cam --timing "$dir/missing.json"
+expect_error "not valid JSON" cam --timing "$dir/truncated.json"
+expect_error "source_linkage: missing" cam --timing "$fixture"
+expect_error "--direction" cam --timing "$timing" --direction up
+expect_error "--alpha = 60:50:1" sweep pressure --timing "$timing" --alpha 60:50:1
+expect_error "--alpha = 50:60" sweep pressure --timing "$timing" --alpha 50:60
+
+# An infeasible pressure-angle limit: exit 3, no output, the smallest feasible named.
+rm -f "$dir/out.json" "$dir/cam.dxf"
+"$synth" cam -q --timing "$timing" --alpha-max 45 -o "$dir/out.json" --dxf "$dir/cam.dxf" >"$dir/stdout" 2>"$dir/stderr"
+rc=$?
+if [ $rc -ne 3 ]; then echo "FAIL (infeasible cam): exit $rc, expected 3"; fail=$((fail+1));
+elif ! grep -q "smallest feasible is 49" "$dir/stderr"; then echo "FAIL (infeasible cam): stderr:"; cat "$dir/stderr"; fail=$((fail+1));
+elif [ -e "$dir/out.json" ] || [ -e "$dir/cam.dxf" ]; then echo "FAIL (infeasible cam): output written"; fail=$((fail+1));
+else pass=$((pass+1)); fi
 
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]
