@@ -9,3 +9,6 @@ target_compile_definitions(timing_benchmarks PRIVATE SYNTH_TEST_DATA="${PROJECT_
 add_executable(cam_benchmarks cam_benchmark.cc)
 target_link_libraries(cam_benchmarks PRIVATE synth_app benchmark::benchmark)
 target_compile_definitions(cam_benchmarks PRIVATE SYNTH_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+
+add_executable(accel_benchmarks accel_benchmark.cc)
+target_link_libraries(accel_benchmarks PRIVATE synth_app benchmark::benchmark)

@@ -7,6 +7,7 @@
 #include "synth/linkage_command.h"
 #include "synth/timing_command.h"
 #include "synth/cam_command.h"
+#include "synth/accel_command.h"
 
 namespace {
 
@@ -129,6 +130,44 @@ void add_sweep_command(CLI::App& app, synth::SweepPressureOptions& o) {
   c->add_flag("-q,--quiet", o.quiet, "No progress on stderr");
 }
 
+void add_accel_command(CLI::App& app, synth::AccelCommandOptions& fwd, synth::AccelCommandOptions& inv) {
+  CLI::App* accel = app.add_subcommand("accel", "Accelerometer kinematics of the pedalling limb (thesis TEST.M / KINET.M)");
+  accel->require_subcommand(1);
+  CLI::App* f = accel->add_subcommand("forward", "States in, the eight accelerometer readings out (CSV)");
+  CLI::App* i = accel->add_subcommand("inverse", "Encoders and readings in, calf and thigh kinematics out (CSV)");
+  for (auto [c, o] : {std::make_pair(f, &fwd), std::make_pair(i, &inv)}) {
+    c->add_option("--input", o->input_file, "CSV with a header row (columns in README)")->required();
+    c->add_option("--preset", o->preset, "appendix (cm, g = 980, SPEC.md) | thesis (m, the demonstration setup)")
+        ->check(CLI::IsMember({"appendix", "thesis"}));
+    c->add_option("--params", o->params_file, "JSON: crank, pedal, calf, thigh, rc1, rc2, rt1, rt2, g");
+    c->add_option("-o,--output", o->output_file, "Write the CSV here instead of stdout");
+    c->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
+  }
+  i->add_option("--omega-sign", inv.omega_sign, "Sign of omega (the readings give omega^2): positive | continuity")
+      ->check(CLI::IsMember({"positive", "continuity"}))
+      ->capture_default_str();
+  inv.inverse = true;
+}
+
+void add_sensors_command(CLI::App& app, synth::SensorsCommandOptions& o) {
+  CLI::App* c = app.add_subcommand("sensors", "Calf/thigh angle uncertainty from accelerometer precision over the pedal cycle");
+  c->add_option("--preset", o.preset, "thesis (constant segment rates) | consistent (rates from the five-bar)")
+      ->check(CLI::IsMember({"thesis", "consistent"}))
+      ->capture_default_str();
+  c->add_option("--precision", o.precision, "Accelerometer precision errors, percent, comma-separated")->capture_default_str();
+  c->add_option("--separation", o.separation, "Accelerometer separations A:B:STEP, m")->capture_default_str();
+  c->add_option("--segment", o.segment, "calf | thigh | both")->check(CLI::IsMember({"calf", "thigh", "both"}))->capture_default_str();
+  c->add_option("--basis", o.basis, "Precision relative to each reading, or to full scale")
+      ->check(CLI::IsMember({"relative", "full-scale"}))
+      ->capture_default_str();
+  c->add_option("--samples", o.samples, "Crank angles over the cycle")->capture_default_str();
+  c->add_option("--monte-carlo", o.monte_carlo, "Monte Carlo draws per crank angle (0: none)")->capture_default_str();
+  c->add_option("--seed", o.seed, "Seed of the Monte Carlo")->capture_default_str();
+  c->add_option("-o,--output", o.output_file, "Write the rows as JSON to this file");
+  c->add_flag("--json", o.json_stdout, "Print the JSON document on stdout instead of the table");
+  c->add_flag("-q,--quiet", o.quiet, "No progress on stderr");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -144,6 +183,10 @@ int main(int argc, char** argv) {
   add_cam_command(app, cam);
   synth::SweepPressureOptions sweep;
   add_sweep_command(app, sweep);
+  synth::AccelCommandOptions accel_forward, accel_inverse;
+  add_accel_command(app, accel_forward, accel_inverse);
+  synth::SensorsCommandOptions sensors;
+  add_sensors_command(app, sensors);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -165,6 +208,11 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("timing")) return synth::run_timing(timing, std::cout, std::cerr);
     if (app.got_subcommand("cam")) return synth::run_cam(cam, std::cout, std::cerr);
     if (app.got_subcommand("sweep")) return synth::run_sweep_pressure(sweep, std::cout, std::cerr);
+    if (app.got_subcommand("accel")) {
+      const bool inverse = app.get_subcommand("accel")->got_subcommand("inverse");
+      return synth::run_accel(inverse ? accel_inverse : accel_forward, std::cout, std::cerr);
+    }
+    if (app.got_subcommand("sensors")) return synth::run_sensors(sensors, std::cout, std::cerr);
   } catch (const synth::InputError& e) {
     std::cerr << "synth: " << e.what() << "\n";
     return 2;

@@ -8,7 +8,7 @@ fail=0; pass=0
 expect_error() {  # expect_error NEEDLE SUBCOMMAND ARGS...
   local needle=$1; shift
   local cmd=("$1"); shift
-  if [ "${cmd[0]}" = sweep ]; then cmd+=("$1"); shift; fi
+  if [ "${cmd[0]}" = sweep ] || [ "${cmd[0]}" = accel ]; then cmd+=("$1"); shift; fi
   local out="$dir/out.json"
   rm -f "$out"
   "$synth" "${cmd[@]}" -q -o "$out" "$@" >"$dir/stdout" 2>"$dir/stderr"
@@ -99,6 +99,26 @@ if [ $rc -ne 3 ]; then echo "FAIL (infeasible cam): exit $rc, expected 3"; fail=
 elif ! grep -q "smallest feasible is 49" "$dir/stderr"; then echo "FAIL (infeasible cam): stderr:"; cat "$dir/stderr"; fail=$((fail+1));
 elif [ -e "$dir/out.json" ] || [ -e "$dir/cam.dxf" ]; then echo "FAIL (infeasible cam): output written"; fail=$((fail+1));
 else pass=$((pass+1)); fi
+
+# synth accel and synth sensors
+printf 'theta1_deg,omega1,alpha1,theta2_deg,omega2,alpha2,omega3,alpha3,theta03_deg,omega4,alpha4\n10,2,0,30,3,1.5,4,2.5,45,2,1\n' > "$dir/nocol.csv"
+printf 'theta1_deg,omega1,alpha1,theta2_deg,omega2,alpha2,omega3,alpha3,theta03_deg,omega4,alpha4,theta04_deg\n10,2,0,30,3,1.5,4,2.5,45,2,1,135\n10,2,nan,30,3,1.5,4,2.5,45,2,1,135\n' > "$dir/nan.csv"
+printf 'theta1_deg,omega1,alpha1,theta2_deg,omega2,alpha2,omega3,alpha3,theta03_deg,omega4,alpha4,theta04_deg\n10,2,0,30,3,1.5,4,2.5,45,2,1\n' > "$dir/short.csv"
+printf '{"crank": 35, "pedal": 15, "calf": 40, "thigh": 40, "rc1": [5, -5], "rc2": [-30, -5], "rt1": [-10, -5], "rt2": [-30, -5], "g": 980}' > "$dir/outside.json"
+printf '{"crank": 35, "pedal": 15, "calf": 40, "thigh": 40, "rc1": [-10, -5], "rc2": [-10, -5], "rt1": [-10, -5], "rt2": [-30, -5], "g": 980}' > "$dir/zero.json"
+printf '{"crank": 35, "pedal": 15, "calf": 40, "thigh": 40, "rc1": [-10, -5], "rc2": [-30, -5], "rt1": [-10, -5], "rt2": [-30, -5]}' > "$dir/nog.json"
+expect_error "missing column theta04_deg" accel forward --input "$dir/nocol.csv"
+expect_error "nan.csv:3 column alpha1" accel forward --input "$dir/nan.csv"
+expect_error "short.csv:2" accel forward --input "$dir/short.csv"
+expect_error "--input = $dir/missing.csv: cannot open" accel inverse --input "$dir/missing.csv"
+expect_error "outside.json: rc1" accel forward --input "$dir/nan.csv" --params "$dir/outside.json"
+expect_error "zero separation" accel forward --input "$dir/nan.csv" --params "$dir/zero.json"
+expect_error "nog.json.g: missing" accel forward --input "$dir/nan.csv" --params "$dir/nog.json"
+expect_error "missing column a_c1x" accel inverse --input "$dir/nocol.csv"
+expect_error "--precision = 0" sensors --precision 0
+expect_error "zero separation" sensors --separation 0:0.3:0.1
+expect_error "rc2 = \[-0.6, -0.05\]: lies outside its segment" sensors --separation 0.5:0.5:0.1
+expect_error "--preset" sensors --preset fast
 
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -1,0 +1,271 @@
+#include "synth/accel_command.h"
+
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "common/input_error.h"
+#include "common/read_file.h"
+#include "common/units.h"
+#include "problems/sensor_error.h"
+#include "synth/atomic_file.h"
+#include "synth/csv_table.h"
+#include "synth/number_list.h"
+
+namespace synth {
+namespace {
+
+using nlohmann::json;
+using geometry::Vec2;
+
+const std::vector<std::string> kEncoderColumns = {"theta1_deg", "omega1", "alpha1", "theta2_deg", "omega2", "alpha2"};
+const std::vector<std::string> kSegmentColumns = {"omega3", "alpha3", "theta03_deg", "omega4", "alpha4", "theta04_deg"};
+const std::vector<std::string> kReadingColumns = {"a_c1x", "a_c1y", "a_c2x", "a_c2y", "a_t1x", "a_t1y", "a_t2x", "a_t2y"};
+
+std::string str(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+double positive(const json& j, const char* key, const std::string& where) {
+  if (!j.contains(key) || !j.at(key).is_number()) throw InputError(where + "." + key, "", "missing or not a number");
+  const double v = j.at(key).get<double>();
+  if (!(v > 0) || !std::isfinite(v)) throw InputError(where + "." + key, str(v), "must be > 0");
+  return v;
+}
+
+Vec2<double> point(const json& j, const char* key, const std::string& where) {
+  if (!j.contains(key) || !j.at(key).is_array() || j.at(key).size() != 2 || !j.at(key)[0].is_number() ||
+      !j.at(key)[1].is_number()) {
+    throw InputError(where + "." + key, "", "must be [x, y]");
+  }
+  return {j.at(key)[0].get<double>(), j.at(key)[1].get<double>()};
+}
+
+// An accelerometer must sit on its segment: 0 >= x >= -length (the proximal
+// joint at the frame origin, the distal one at (-length, 0)), |y| <= length / 2.
+void check_on_segment(const Vec2<double>& r, double length, const std::string& name) {
+  if (!(r.x <= 0 && r.x >= -length && std::abs(r.y) <= length / 2)) {
+    throw InputError(name, "[" + str(r.x) + ", " + str(r.y) + "]",
+                     "lies outside its segment (x in [-" + str(length) + ", 0], |y| <= " + str(length / 2) + ")");
+  }
+}
+
+void check_params(const geometry::AccelParams& p, const std::string& where) {
+  check_on_segment(p.rc1, p.calf, where + ": rc1");
+  check_on_segment(p.rc2, p.calf, where + ": rc2");
+  check_on_segment(p.rt1, p.thigh, where + ": rt1");
+  check_on_segment(p.rt2, p.thigh, where + ": rt2");
+  if (p.rc1.x == p.rc2.x && p.rc1.y == p.rc2.y) {
+    throw InputError(where + ": rc2", "", "coincides with rc1: zero separation makes the 2x2 system of Eq. 3.19 singular");
+  }
+  if (p.rt1.x == p.rt2.x && p.rt1.y == p.rt2.y) {
+    throw InputError(where + ": rt2", "", "coincides with rt1: zero separation makes the 2x2 system of Eq. 3.19 singular");
+  }
+}
+
+std::vector<double> parse_list(const std::string& text, const std::string& option) {
+  std::vector<double> v;
+  std::stringstream ss(text);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) v.push_back(parse_number_list(cell, ',', 1, option, "comma-separated numbers")[0]);
+  if (v.empty()) throw InputError(option, text, "expected comma-separated numbers");
+  return v;
+}
+
+}  // namespace
+
+geometry::AccelParams accel_params(const std::string& preset, const std::string& params_file) {
+  if (!preset.empty() && !params_file.empty()) throw InputError("--params", params_file, "give either --preset or --params");
+  geometry::AccelParams p;
+  if (!params_file.empty()) {
+    json j;
+    try {
+      j = json::parse(read_text_file(params_file, "--params"));
+    } catch (const json::parse_error& e) {
+      throw InputError("--params", params_file, std::string("not valid JSON: ") + e.what());
+    }
+    p.crank = positive(j, "crank", params_file);
+    p.pedal = positive(j, "pedal", params_file);
+    p.calf = positive(j, "calf", params_file);
+    p.thigh = positive(j, "thigh", params_file);
+    p.rc1 = point(j, "rc1", params_file);
+    p.rc2 = point(j, "rc2", params_file);
+    p.rt1 = point(j, "rt1", params_file);
+    p.rt2 = point(j, "rt2", params_file);
+    p.g = positive(j, "g", params_file);
+    check_params(p, params_file);
+    return p;
+  }
+  if (preset.empty() || preset == "appendix") {
+    // SPEC.md: reproduces the thesis's Appendix A.2 (cm, s).
+    p.crank = 35;
+    p.pedal = 15;
+    p.calf = p.thigh = 40;
+    p.rc1 = p.rt1 = {-10, -5};
+    p.rc2 = p.rt2 = {-30, -5};
+    p.g = 980;
+    return p;
+  }
+  if (preset == "thesis") return problems::thesis_setup(0.20, problems::MotionMode::kThesis).params;
+  throw InputError("--preset", preset, "must be appendix or thesis");
+}
+
+int run_accel(const AccelCommandOptions& o, std::ostream& out, std::ostream& err) {
+  const geometry::AccelParams p = accel_params(o.preset, o.params_file);
+  if (o.input_file.empty()) throw InputError("--input", "", "required: a CSV file with a header row");
+  if (o.omega_sign != "positive" && o.omega_sign != "continuity") {
+    throw InputError("--omega-sign", o.omega_sign, "must be positive or continuity");
+  }
+  const CsvTable t = parse_csv_table(read_text_file(o.input_file, "--input"), o.input_file);
+  std::vector<size_t> enc, seg, rd;
+  for (const auto& c : kEncoderColumns) enc.push_back(t.column(c, o.input_file));
+  std::vector<std::string> header = kEncoderColumns;
+  std::vector<std::vector<double>> rows;
+  if (!o.inverse) {
+    for (const auto& c : kSegmentColumns) seg.push_back(t.column(c, o.input_file));
+    header.insert(header.end(), kSegmentColumns.begin(), kSegmentColumns.end());
+    header.insert(header.end(), kReadingColumns.begin(), kReadingColumns.end());
+    for (const auto& r : t.rows) {
+      const geometry::LimbState<double> s{deg_to_rad(r[enc[0]]), r[enc[1]], r[enc[2]], deg_to_rad(r[enc[3]]), r[enc[4]],
+                                          r[enc[5]], r[seg[0]], r[seg[1]], deg_to_rad(r[seg[2]]), r[seg[3]], r[seg[4]],
+                                          deg_to_rad(r[seg[5]])};
+      const geometry::Readings<double> a = geometry::accelerometer_readings(p, s);
+      std::vector<double> row;
+      for (size_t k : enc) row.push_back(r[k]);
+      for (size_t k : seg) row.push_back(r[k]);
+      for (double v : {a.c1.x, a.c1.y, a.c2.x, a.c2.y, a.t1.x, a.t1.y, a.t2.x, a.t2.y}) row.push_back(v);
+      rows.push_back(row);
+    }
+  } else {
+    for (const auto& c : kReadingColumns) rd.push_back(t.column(c, o.input_file));
+    header.insert(header.end(), kSegmentColumns.begin(), kSegmentColumns.end());
+    for (const char* c : {"knee_ax", "knee_ay", "hip_ax", "hip_ay", "calf_mismatch", "thigh_mismatch"}) header.push_back(c);
+    // omega's sign is not in the readings: positive, or continued along the rows.
+    const bool continuity = o.omega_sign == "continuity";
+    geometry::OmegaContinuity calf_sign, thigh_sign;
+    auto signed_omega = [&](double w2, geometry::OmegaContinuity* c) {
+      return continuity ? c->next(w2) : std::sqrt(std::max(0.0, w2));
+    };
+    for (size_t i = 0; i < t.rows.size(); ++i) {
+      const auto& r = t.rows[i];
+      const geometry::Readings<double> a{{r[rd[0]], r[rd[1]]}, {r[rd[2]], r[rd[3]]}, {r[rd[4]], r[rd[5]]}, {r[rd[6]], r[rd[7]]}};
+      geometry::LimbSolution<double> s;
+      if (!geometry::limb_inverse(p, deg_to_rad(r[enc[0]]), r[enc[1]], r[enc[2]], deg_to_rad(r[enc[3]]), r[enc[4]],
+                                  r[enc[5]], a, &s)) {
+        throw InputError("accelerometer positions", "", "singular placement (zero separation)");
+      }
+      std::vector<double> row;
+      for (size_t k : enc) row.push_back(r[k]);
+      row.push_back(signed_omega(s.calf.omega2, &calf_sign));
+      row.push_back(s.calf.alpha);
+      row.push_back(rad_to_deg(s.calf.theta));
+      row.push_back(signed_omega(s.thigh.omega2, &thigh_sign));
+      row.push_back(s.thigh.alpha);
+      row.push_back(rad_to_deg(s.thigh.theta));
+      for (double v : {s.calf.proximal.x, s.calf.proximal.y, s.thigh.proximal.x, s.thigh.proximal.y,
+                       s.calf.magnitude_mismatch, s.thigh.magnitude_mismatch}) {
+        row.push_back(v);
+      }
+      rows.push_back(row);
+    }
+  }
+  const std::string text = format_csv_table(header, rows);
+  if (!o.output_file.empty()) {
+    write_file_atomically(o.output_file, text);
+    if (!o.quiet) err << "synth accel: " << rows.size() << " rows written to " << o.output_file << "\n";
+  } else {
+    out << text;
+  }
+  return 0;
+}
+
+int run_sensors(const SensorsCommandOptions& o, std::ostream& out, std::ostream& err) {
+  problems::MotionMode mode;
+  if (o.preset == "thesis") {
+    mode = problems::MotionMode::kThesis;
+  } else if (o.preset == "consistent") {
+    mode = problems::MotionMode::kConsistent;
+  } else {
+    throw InputError("--preset", o.preset, "must be thesis or consistent");
+  }
+  if (o.segment != "calf" && o.segment != "thigh" && o.segment != "both") {
+    throw InputError("--segment", o.segment, "must be calf, thigh or both");
+  }
+  const std::vector<double> precision = parse_list(o.precision, "--precision");
+  for (double v : precision) {
+    if (!(v > 0)) throw InputError("--precision", str(v), "must be a percentage > 0");
+  }
+  const std::vector<double> sep = parse_number_list(o.separation, ':', 3, "--separation", "A:B:STEP in metres");
+  if (!(sep[2] > 0) || sep[0] > sep[1] || (sep[1] - sep[0]) / sep[2] > 1000) {
+    throw InputError("--separation", o.separation, "needs A <= B and STEP > 0 (at most 1000 values)");
+  }
+  if (!(sep[0] > 0)) {
+    throw InputError("--separation", o.separation, "must be > 0: zero separation makes the 2x2 system of Eq. 3.19 singular");
+  }
+  if (o.samples < 4 || o.monte_carlo < 0) throw InputError("--samples", std::to_string(o.samples), "must be >= 4");
+  problems::SensorErrorOptions eo;
+  eo.crank_samples = o.samples;
+  eo.monte_carlo = o.monte_carlo;
+  eo.seed = o.seed;
+  if (o.basis == "full-scale") {
+    eo.basis = problems::PrecisionBasis::kFullScale;
+  } else if (o.basis != "relative") {
+    throw InputError("--basis", o.basis, "must be relative or full-scale");
+  }
+  json rows = json::array();
+  const int count = static_cast<int>(std::floor((sep[1] - sep[0]) / sep[2] + 1e-9)) + 1;
+  for (int k = 0; k < count; ++k) {
+    const double s = sep[0] + k * sep[2];
+    problems::PedallingSetup setup = problems::thesis_setup(s, mode);
+    check_params(setup.params, "--separation " + str(s) + " m");
+    for (double pr : precision) {
+      eo.precision = pr / 100.0;
+      if (!o.quiet) err << "  separation " << s << " m, precision " << pr << " %\n";
+      const problems::SensorError e = problems::sensor_error(setup, eo);
+      for (const char* segment : {"calf", "thigh"}) {
+        if (o.segment != "both" && o.segment != segment) continue;
+        const problems::SegmentError& x = std::string(segment) == "calf" ? e.calf : e.thigh;
+        json row = {{"precision_percent", pr},
+                    {"separation_m", s},
+                    {"segment", segment},
+                    {"max_deg_linear", x.max_linear},
+                    {"mean_deg_linear", x.mean_linear},
+                    {"max_deg_bound", x.max_bound},
+                    {"max_deg_monte_carlo", o.monte_carlo > 0 ? json(x.max_monte_carlo) : json(nullptr)},
+                    {"mean_deg_monte_carlo", o.monte_carlo > 0 ? json(x.mean_monte_carlo) : json(nullptr)}};
+        if (std::string(segment) == "calf") row["max_deg_thesis_form"] = x.max_thesis_form;
+        rows.push_back(row);
+      }
+    }
+  }
+  json doc;
+  doc["synth_version"] = SYNTH_VERSION;
+  doc["input"] = {{"preset", o.preset}, {"precision", o.precision}, {"separation", o.separation},
+                  {"segment", o.segment}, {"basis", o.basis}, {"samples", o.samples},
+                  {"monte_carlo", o.monte_carlo}, {"seed", o.seed}};
+  doc["error"] = rows;
+  const std::string text = doc.dump(1) + "\n";
+  if (!o.output_file.empty()) write_file_atomically(o.output_file, text);
+  if (o.json_stdout) {
+    out << text;
+    return 0;
+  }
+  out << "segment  separation  precision   max (linear)  mean (linear)  max (Monte Carlo)  max (bound)   deg\n"
+      << std::fixed << std::setprecision(3);
+  for (const json& r : rows) {
+    out << std::setw(7) << r.at("segment").get<std::string>() << std::setw(12) << r.at("separation_m").get<double>()
+        << std::setw(10) << r.at("precision_percent").get<double>() << " %" << std::setw(13)
+        << r.at("max_deg_linear").get<double>() << std::setw(15) << r.at("mean_deg_linear").get<double>();
+    if (r.at("max_deg_monte_carlo").is_null()) out << std::setw(19) << "-"; else out << std::setw(19) << r.at("max_deg_monte_carlo").get<double>();
+    out << std::setw(13) << r.at("max_deg_bound").get<double>() << "\n";
+  }
+  if (!o.output_file.empty()) out << "written to " << o.output_file << "\n";
+  return 0;
+}
+
+}  // namespace synth

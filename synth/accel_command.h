@@ -1,0 +1,43 @@
+#pragma once
+// `synth accel forward|inverse` (the thesis's TEST.M and KINET.M on CSV
+// files) and `synth sensors` (angle uncertainty over the pedal cycle).
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+
+#include "geometry/limb_accel.h"
+
+namespace synth {
+
+struct AccelCommandOptions {
+  bool inverse = false;
+  std::string input_file;
+  std::string preset;       // appendix | thesis; empty: appendix unless --params
+  std::string params_file;  // JSON: crank, pedal, calf, thigh, rc1, rc2, rt1, rt2, g, units
+  std::string omega_sign = "positive";  // inverse: positive | continuity (rows form a time series)
+  std::string output_file;
+  bool quiet = false;
+};
+
+// Parameters of a preset or a params file; throws InputError naming the field.
+geometry::AccelParams accel_params(const std::string& preset, const std::string& params_file);
+
+int run_accel(const AccelCommandOptions& o, std::ostream& out, std::ostream& err);
+
+struct SensorsCommandOptions {
+  std::string preset = "thesis";  // thesis | consistent (the motion model's rates)
+  std::string precision = "1,3,5,10";  // percent
+  std::string separation = "0.2:0.3:0.1";  // m, A:B:STEP
+  std::string segment = "both";
+  std::string basis = "relative";  // relative | full-scale
+  int samples = 360;
+  int monte_carlo = 2000;
+  uint64_t seed = 1;
+  std::string output_file;
+  bool json_stdout = false;
+  bool quiet = false;
+};
+
+int run_sensors(const SensorsCommandOptions& o, std::ostream& out, std::ostream& err);
+
+}  // namespace synth

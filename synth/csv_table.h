@@ -1,0 +1,23 @@
+#pragma once
+// A numeric CSV table with a header row: every cell a finite number. Errors
+// name the file, line and column (synth::InputError).
+#include <string>
+#include <vector>
+
+namespace synth {
+
+struct CsvTable {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+  std::vector<int> lines;  // source line of each row
+  // Index of a column; throws InputError naming `origin` if it is absent.
+  size_t column(const std::string& name, const std::string& origin) const;
+};
+
+// Blank lines and lines starting with '#' are skipped.
+CsvTable parse_csv_table(const std::string& text, const std::string& origin);
+
+// Writes a header and rows with full precision.
+std::string format_csv_table(const std::vector<std::string>& header, const std::vector<std::vector<double>>& rows);
+
+}  // namespace synth

@@ -1,0 +1,114 @@
+// Pedalling motion model and the accelerometer error analysis.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "common/input_error.h"
+#include "common/units.h"
+#include "geometry/limb_accel.h"
+#include "problems/pedalling_motion.h"
+#include "problems/sensor_error.h"
+
+namespace synth::problems {
+namespace {
+
+TEST(PedallingMotion, ConsistentRatesAreTheDerivativesOfTheGeometry) {
+  const PedallingSetup s = thesis_setup(0.2, MotionMode::kConsistent);
+  const double h = 1e-5;
+  for (double th = 0.1; th < kTwoPi; th += 0.4) {
+    const auto a = pedalling_state(s, th - h), b = pedalling_state(s, th), c = pedalling_state(s, th + h);
+    // d/dt = omega1 d/dtheta1 (constant crank speed).
+    EXPECT_NEAR(b.omega3, s.crank_speed * (c.theta03 - a.theta03) / (2 * h), 1e-5);
+    EXPECT_NEAR(b.omega4, s.crank_speed * (c.theta04 - a.theta04) / (2 * h), 1e-5);
+    EXPECT_NEAR(b.alpha3, s.crank_speed * (c.omega3 - a.omega3) / (2 * h), 1e-4);
+    EXPECT_NEAR(b.alpha4, s.crank_speed * (c.omega4 - a.omega4) / (2 * h), 1e-4);
+  }
+}
+
+TEST(PedallingMotion, TheInverseModelFindsTheHipAtRestInTheConsistentModel) {
+  const PedallingSetup s = thesis_setup(0.3, MotionMode::kConsistent);
+  for (double th = 0.0; th < kTwoPi; th += 0.3) {
+    const geometry::LimbState<double> st = pedalling_state(s, th);
+    geometry::LimbSolution<double> sol;
+    ASSERT_TRUE(geometry::limb_inverse(s.params, st.theta1, st.omega1, st.alpha1, st.theta2, st.omega2, st.alpha2,
+                                       geometry::accelerometer_readings(s.params, st), &sol));
+    EXPECT_NEAR(sol.thigh.proximal.x, 0.0, 1e-9);
+    EXPECT_NEAR(sol.thigh.proximal.y, 0.0, 1e-9);
+  }
+  // The thesis's constant rates are not a motion of this linkage: its hip moves.
+  const PedallingSetup t = thesis_setup(0.3, MotionMode::kThesis);
+  const geometry::LimbState<double> st = pedalling_state(t, 1.0);
+  geometry::LimbSolution<double> sol;
+  geometry::limb_inverse(t.params, st.theta1, st.omega1, st.alpha1, st.theta2, st.omega2, st.alpha2,
+                         geometry::accelerometer_readings(t.params, st), &sol);
+  EXPECT_GT(std::hypot(sol.thigh.proximal.x, sol.thigh.proximal.y), 0.1);
+}
+
+TEST(PedallingMotion, OmegaSignRecoveredByContinuityThroughZero) {
+  const PedallingSetup s = thesis_setup(0.3, MotionMode::kConsistent);
+  geometry::OmegaContinuity calf(1), thigh(pedalling_state(s, 0.0).omega4 >= 0 ? 1 : -1);
+  int sign_changes = 0;
+  double previous = pedalling_state(s, 0.0).omega3;
+  calf = geometry::OmegaContinuity(previous >= 0 ? 1 : -1);
+  for (int i = 0; i < 720; ++i) {
+    const geometry::LimbState<double> st = pedalling_state(s, kTwoPi * i / 720);
+    geometry::LimbSolution<double> sol;
+    geometry::limb_inverse(s.params, st.theta1, st.omega1, st.alpha1, st.theta2, st.omega2, st.alpha2,
+                           geometry::accelerometer_readings(s.params, st), &sol);
+    EXPECT_NEAR(calf.next(sol.calf.omega2), st.omega3, 1e-6) << "sample " << i;
+    EXPECT_NEAR(thigh.next(sol.thigh.omega2), st.omega4, 1e-6) << "sample " << i;
+    sign_changes += (st.omega3 >= 0) != (previous >= 0);
+    previous = st.omega3;
+  }
+  EXPECT_GE(sign_changes, 2);  // the calf swings both ways in a revolution
+}
+
+TEST(SensorError, LinearAndMonteCarloAgreeAtOnePercent) {
+  for (MotionMode mode : {MotionMode::kThesis, MotionMode::kConsistent}) {
+    for (double sep : {0.2, 0.3}) {
+      SensorErrorOptions o;
+      o.precision = 0.01;
+      o.crank_samples = 72;
+      o.monte_carlo = 4000;
+      const SensorError e = sensor_error(thesis_setup(sep, mode), o);
+      EXPECT_NEAR(e.calf.max_monte_carlo, e.calf.max_linear, 0.10 * e.calf.max_linear);
+      EXPECT_NEAR(e.thigh.max_monte_carlo, e.thigh.max_linear, 0.10 * e.thigh.max_linear);
+      EXPECT_NEAR(e.calf.mean_monte_carlo, e.calf.mean_linear, 0.10 * e.calf.mean_linear);
+      EXPECT_LE(e.calf.max_linear, e.calf.max_bound + 1e-12);  // RSS never exceeds the sum
+    }
+  }
+}
+
+TEST(SensorError, ScalesWithPrecisionAndFallsWithSeparation) {
+  SensorErrorOptions o;
+  o.monte_carlo = 0;
+  o.crank_samples = 90;
+  o.precision = 0.01;
+  const SensorError one = sensor_error(thesis_setup(0.2, MotionMode::kThesis), o);
+  o.precision = 0.05;
+  const SensorError five = sensor_error(thesis_setup(0.2, MotionMode::kThesis), o);
+  const SensorError wide = sensor_error(thesis_setup(0.3, MotionMode::kThesis), o);
+  EXPECT_NEAR(five.calf.max_linear, 5 * one.calf.max_linear, 1e-9);
+  EXPECT_LT(wide.calf.max_linear, five.calf.max_linear);
+  EXPECT_LT(wide.thigh.max_linear, five.thigh.max_linear);
+}
+
+TEST(SensorError, RejectsZeroSeparationAndPrecision) {
+  SensorErrorOptions o;
+  EXPECT_THROW(sensor_error(thesis_setup(0.0, MotionMode::kThesis), o), InputError);
+  o.precision = 0.0;
+  EXPECT_THROW(sensor_error(thesis_setup(0.2, MotionMode::kThesis), o), InputError);
+}
+
+TEST(SensorError, DeterministicForASeed) {
+  SensorErrorOptions o;
+  o.crank_samples = 12;
+  o.monte_carlo = 500;
+  o.seed = 9;
+  const SensorError a = sensor_error(thesis_setup(0.2, MotionMode::kThesis), o);
+  const SensorError b = sensor_error(thesis_setup(0.2, MotionMode::kThesis), o);
+  EXPECT_EQ(a.calf.monte_carlo_deg, b.calf.monte_carlo_deg);
+}
+
+}  // namespace
+}  // namespace synth::problems
