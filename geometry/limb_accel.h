@@ -27,6 +27,19 @@ struct AccelParams {
   double g = 9.81;
 };
 
+// SPEC.md's parameters that reproduce the thesis's Appendix A.2 (cm, s,
+// g = 980; the listing's 15 and 10 for crank and pedal do not).
+inline AccelParams appendix_accel_params() {
+  AccelParams p;
+  p.crank = 35;
+  p.pedal = 15;
+  p.calf = p.thigh = 40;
+  p.rc1 = p.rt1 = {-10, -5};
+  p.rc2 = p.rt2 = {-30, -5};
+  p.g = 980;
+  return p;
+}
+
 // Encoder-side state (crank and pedal) and the segment motion.
 template <typename T>
 struct LimbState {

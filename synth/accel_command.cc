@@ -101,16 +101,7 @@ geometry::AccelParams accel_params(const std::string& preset, const std::string&
     check_params(p, params_file);
     return p;
   }
-  if (preset.empty() || preset == "appendix") {
-    // SPEC.md: reproduces the thesis's Appendix A.2 (cm, s).
-    p.crank = 35;
-    p.pedal = 15;
-    p.calf = p.thigh = 40;
-    p.rc1 = p.rt1 = {-10, -5};
-    p.rc2 = p.rt2 = {-30, -5};
-    p.g = 980;
-    return p;
-  }
+  if (preset.empty() || preset == "appendix") return geometry::appendix_accel_params();
   if (preset == "thesis") return problems::thesis_setup(0.20, problems::MotionMode::kThesis).params;
   throw InputError("--preset", preset, "must be appendix or thesis");
 }

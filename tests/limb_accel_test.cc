@@ -11,17 +11,7 @@
 namespace synth::geometry {
 namespace {
 
-// SPEC.md: the parameters that reproduce the thesis's Appendix A.2 (cm, s).
-AccelParams appendix_params() {
-  AccelParams p;
-  p.crank = 35;
-  p.pedal = 15;
-  p.calf = p.thigh = 40;
-  p.rc1 = p.rt1 = {-10, -5};
-  p.rc2 = p.rt2 = {-30, -5};
-  p.g = 980;
-  return p;
-}
+AccelParams appendix_params() { return appendix_accel_params(); }
 
 LimbState<double> state_deg(const std::array<double, 12>& v) {
   return {deg_to_rad(v[0]), v[1], v[2], deg_to_rad(v[3]), v[4], v[5], v[6], v[7], deg_to_rad(v[8]), v[9], v[10],
