@@ -188,21 +188,29 @@ class OmegaContinuity {
  public:
   explicit OmegaContinuity(int first_sign = 1) : first_sign_(first_sign >= 0 ? 1.0 : -1.0) {}
   double next(double omega2) {
+    const double predicted = count_ >= 2 ? 2 * last_ - before_ : last_;
+    return choose(omega2, predicted);
+  }
+  // With the measured angular acceleration and the time step, the
+  // prediction integrates alpha (trapezoid) instead of extrapolating.
+  double next(double omega2, double alpha, double dt) {
+    const double predicted = last_ + 0.5 * (alpha + last_alpha_) * dt;
+    last_alpha_ = alpha;
+    return choose(omega2, predicted);
+  }
+
+ private:
+  double choose(double omega2, double predicted) {
     const double mag = std::sqrt(omega2 > 0 ? omega2 : 0.0);
     double w = first_sign_ * mag;
-    if (count_ >= 1) {
-      const double predicted = count_ >= 2 ? 2 * last_ - before_ : last_;
-      w = std::abs(mag - predicted) <= std::abs(-mag - predicted) ? mag : -mag;
-    }
+    if (count_ >= 1) w = std::abs(mag - predicted) <= std::abs(-mag - predicted) ? mag : -mag;
     before_ = last_;
     last_ = w;
     ++count_;
     return w;
   }
-
- private:
   double first_sign_;
-  double last_ = 0, before_ = 0;
+  double last_ = 0, before_ = 0, last_alpha_ = 0;
   int count_ = 0;
 };
 

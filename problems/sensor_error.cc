@@ -47,7 +47,41 @@ void summarize(SegmentError* e) {
   stats(e->bound_deg, &e->max_bound, &unused);
 }
 
+void noise_scales(const Readings<double>& r, const SensorErrorOptions& o, double* sigma) {
+  Readings<double> copy = r;
+  for (int k = 0; k < 8; ++k) {
+    sigma[k] = o.basis == PrecisionBasis::kRelative ? o.precision * std::abs(*component(copy, k)) : o.precision * o.full_scale;
+  }
+}
+
 }  // namespace
+
+AngleUncertainty linear_uncertainty(const PedallingSetup& setup, double th1, const SensorErrorOptions& o) {
+  const geometry::AccelParams& p = setup.params;
+  const geometry::LimbState<double> st = pedalling_state(setup, th1);
+  const Readings<double> r = geometry::accelerometer_readings(p, st);
+  double sigma[8];
+  noise_scales(r, o, sigma);
+  geometry::LimbSolution<J> sj;
+  const J z1(st.theta1), z2(st.omega1), z3(st.alpha1), z4(st.theta2), z5(st.omega2), z6(st.alpha2);
+  if (!geometry::limb_inverse(p, z1, z2, z3, z4, z5, z6, seeded(r), &sj)) {
+    throw InputError("accelerometers", "", "singular placement: the two accelerometers of a segment coincide");
+  }
+  double var3 = 0, var4 = 0, var_k = 0;
+  AngleUncertainty u;
+  for (int k = 0; k < 8; ++k) {
+    u.calf_bound += std::abs(sj.calf.theta.v[k]) * sigma[k];
+    u.thigh_bound += std::abs(sj.thigh.theta.v[k]) * sigma[k];
+    var3 += std::pow(sj.calf.theta.v[k] * sigma[k], 2);
+    var4 += std::pow(sj.thigh.theta.v[k] * sigma[k], 2);
+    var_k += std::pow(sj.calf.sin_form.v[k] * sigma[k], 2);
+  }
+  u.calf = std::sqrt(var3);
+  u.thigh = std::sqrt(var4);
+  // Eq. 3.72: S_theta = S_k / |cos theta03| with k = sin theta03.
+  u.calf_thesis_form = std::sqrt(var_k) / std::abs(std::cos(st.theta03));
+  return u;
+}
 
 SensorError sensor_error(const PedallingSetup& setup, const SensorErrorOptions& o) {
   if (!(o.precision > 0) || !std::isfinite(o.precision)) {
@@ -65,35 +99,20 @@ SensorError sensor_error(const PedallingSetup& setup, const SensorErrorOptions& 
   for (int i = 0; i < o.crank_samples; ++i) {
     const double th1 = kTwoPi * i / o.crank_samples;
     const geometry::LimbState<double> st = pedalling_state(setup, th1);
-    Readings<double> r = geometry::accelerometer_readings(p, st);
+    const Readings<double> r = geometry::accelerometer_readings(p, st);
     double sigma[8];
-    for (int k = 0; k < 8; ++k) {
-      sigma[k] = o.basis == PrecisionBasis::kRelative ? o.precision * std::abs(*component(r, k)) : o.precision * o.full_scale;
-    }
-    geometry::LimbSolution<J> sj;
-    const J z1(st.theta1), z2(st.omega1), z3(st.alpha1), z4(st.theta2), z5(st.omega2), z6(st.alpha2);
-    if (!geometry::limb_inverse(p, z1, z2, z3, z4, z5, z6, seeded(r), &sj)) {
-      throw InputError("accelerometers", "", "singular placement");
-    }
-    double var3 = 0, var4 = 0, var_k = 0, b3 = 0, b4 = 0;
-    for (int k = 0; k < 8; ++k) {
-      b3 += std::abs(sj.calf.theta.v[k]) * sigma[k];
-      b4 += std::abs(sj.thigh.theta.v[k]) * sigma[k];
-      var3 += std::pow(sj.calf.theta.v[k] * sigma[k], 2);
-      var4 += std::pow(sj.thigh.theta.v[k] * sigma[k], 2);
-      var_k += std::pow(sj.calf.sin_form.v[k] * sigma[k], 2);
-    }
+    noise_scales(r, o, sigma);
+    const AngleUncertainty u = linear_uncertainty(setup, th1, o);
     out.crank_deg.push_back(rad_to_deg(th1));
-    out.calf.linear_deg.push_back(rad_to_deg(std::sqrt(var3)));
-    out.thigh.linear_deg.push_back(rad_to_deg(std::sqrt(var4)));
-    out.calf.bound_deg.push_back(rad_to_deg(b3));
-    out.thigh.bound_deg.push_back(rad_to_deg(b4));
-    // Eq. 3.72: S_theta = S_k / |cos theta03| with k = sin theta03.
-    out.calf.thesis_form_deg.push_back(rad_to_deg(std::sqrt(var_k) / std::abs(std::cos(st.theta03))));
+    out.calf.linear_deg.push_back(rad_to_deg(u.calf));
+    out.thigh.linear_deg.push_back(rad_to_deg(u.thigh));
+    out.calf.bound_deg.push_back(rad_to_deg(u.calf_bound));
+    out.thigh.bound_deg.push_back(rad_to_deg(u.thigh_bound));
+    out.calf.thesis_form_deg.push_back(rad_to_deg(u.calf_thesis_form));
     if (o.monte_carlo > 0) {
       double s3 = 0, s4 = 0;
       for (int m = 0; m < o.monte_carlo; ++m) {
-        Readings<double> q = r;
+        Readings<double> q = r;  // copy of the exact readings
         for (int k = 0; k < 8; ++k) *component(q, k) += sigma[k] * unit_noise(rng);
         geometry::LimbSolution<double> sol;
         geometry::limb_inverse(p, st.theta1, st.omega1, st.alpha1, st.theta2, st.omega2, st.alpha2, q, &sol);

@@ -37,6 +37,14 @@ struct SensorError {
   SegmentError calf, thigh;
 };
 
+// The linearized uncertainties (rad) at one crank angle.
+struct AngleUncertainty {
+  double calf = 0, thigh = 0;              // RSS
+  double calf_bound = 0, thigh_bound = 0;  // worst-case sum
+  double calf_thesis_form = 0;             // via k = sin(theta03)
+};
+AngleUncertainty linear_uncertainty(const PedallingSetup& setup, double theta1, const SensorErrorOptions& options);
+
 // Throws InputError for precision <= 0 or coincident accelerometers.
 SensorError sensor_error(const PedallingSetup& setup, const SensorErrorOptions& options);
 

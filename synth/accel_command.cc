@@ -11,6 +11,7 @@
 #include "common/read_file.h"
 #include "common/units.h"
 #include "problems/sensor_error.h"
+#include "problems/sensor_placement.h"
 #include "synth/atomic_file.h"
 #include "synth/csv_table.h"
 #include "synth/number_list.h"
@@ -234,12 +235,44 @@ int run_sensors(const SensorsCommandOptions& o, std::ostream& out, std::ostream&
       }
     }
   }
+  json placements = json::array();
+  if (o.optimize) {
+    const std::vector<double> band = parse_number_list(o.offset_band, ',', 2, "--offset-band", "MIN,MAX in metres");
+    problems::PlacementOptions po;
+    po.joint_margin = o.joint_margin;
+    po.y_min = band[0];
+    po.y_max = band[1];
+    po.min_separation = o.min_separation;
+    po.seed = o.seed;
+    po.error = eo;
+    // At the largest precision asked for, against the thesis's widest separation.
+    po.error.precision = precision.back() / 100.0;
+    const double reference_separation = sep[0] + (count - 1) * sep[2];
+    const problems::PedallingSetup setup = problems::thesis_setup(reference_separation, mode);
+    for (const char* segment : {"calf", "thigh"}) {
+      if (o.segment != "both" && o.segment != segment) continue;
+      po.segment = segment;
+      if (!o.quiet) err << "  optimizing the " << segment << " placement\n";
+      const problems::Placement pl = problems::optimize_placement(setup, po);
+      placements.push_back({{"segment", segment},
+                            {"precision_percent", precision.back()},
+                            {"r1_m", {pl.r1.x, pl.r1.y}},
+                            {"r2_m", {pl.r2.x, pl.r2.y}},
+                            {"separation_m", std::hypot(pl.r2.x - pl.r1.x, pl.r2.y - pl.r1.y)},
+                            {"max_deg", pl.max_deg},
+                            {"reference_separation_m", reference_separation},
+                            {"reference_max_deg", pl.reference_max_deg},
+                            {"status", pl.status},
+                            {"starts", pl.starts}});
+    }
+  }
   json doc;
   doc["synth_version"] = SYNTH_VERSION;
   doc["input"] = {{"preset", o.preset}, {"precision", o.precision}, {"separation", o.separation},
                   {"segment", o.segment}, {"basis", o.basis}, {"samples", o.samples},
                   {"monte_carlo", o.monte_carlo}, {"seed", o.seed}};
   doc["error"] = rows;
+  if (o.optimize) doc["placement"] = placements;
   const std::string text = doc.dump(1) + "\n";
   if (!o.output_file.empty()) write_file_atomically(o.output_file, text);
   if (o.json_stdout) {
@@ -254,6 +287,13 @@ int run_sensors(const SensorsCommandOptions& o, std::ostream& out, std::ostream&
         << r.at("max_deg_linear").get<double>() << std::setw(15) << r.at("mean_deg_linear").get<double>();
     if (r.at("max_deg_monte_carlo").is_null()) out << std::setw(19) << "-"; else out << std::setw(19) << r.at("max_deg_monte_carlo").get<double>();
     out << std::setw(13) << r.at("max_deg_bound").get<double>() << "\n";
+  }
+  for (const json& p : placements) {
+    out << "optimal " << p.at("segment").get<std::string>() << " placement at " << p.at("precision_percent").get<double>()
+        << " %: r1 (" << p.at("r1_m")[0].get<double>() << ", " << p.at("r1_m")[1].get<double>() << "), r2 ("
+        << p.at("r2_m")[0].get<double>() << ", " << p.at("r2_m")[1].get<double>() << ") m, worst case "
+        << p.at("max_deg").get<double>() << " deg against " << p.at("reference_max_deg").get<double>()
+        << " deg for the thesis's placement at " << p.at("reference_separation_m").get<double>() << " m\n";
   }
   if (!o.output_file.empty()) out << "written to " << o.output_file << "\n";
   return 0;

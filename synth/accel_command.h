@@ -33,6 +33,10 @@ struct SensorsCommandOptions {
   int samples = 360;
   int monte_carlo = 2000;
   uint64_t seed = 1;
+  bool optimize = false;            // also the placement minimizing the worst case
+  double joint_margin = 0.0;        // m, with --optimize
+  std::string offset_band = "-0.07,-0.03";  // m, allowed skin offsets y, with --optimize
+  double min_separation = 0.02;     // m, with --optimize
   std::string output_file;
   bool json_stdout = false;
   bool quiet = false;

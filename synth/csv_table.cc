@@ -1,24 +1,31 @@
 #include "synth/csv_table.h"
 
+#include <charconv>
 #include <cmath>
-#include <iomanip>
-#include <sstream>
+#include <string_view>
 
 #include "common/input_error.h"
 
 namespace synth {
 namespace {
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) {
-    const size_t a = cell.find_first_not_of(" \t\r"), b = cell.find_last_not_of(" \t\r");
-    out.push_back(a == std::string::npos ? "" : cell.substr(a, b - a + 1));
+std::string_view trim(std::string_view s) {
+  const size_t a = s.find_first_not_of(" \t\r");
+  if (a == std::string_view::npos) return {};
+  const size_t b = s.find_last_not_of(" \t\r");
+  return s.substr(a, b - a + 1);
+}
+
+// Cells of one line (trimmed); a trailing comma makes an empty last cell.
+void split(std::string_view line, std::vector<std::string_view>* out) {
+  out->clear();
+  size_t start = 0;
+  while (true) {
+    const size_t comma = line.find(',', start);
+    out->push_back(trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
   }
-  if (!line.empty() && line.back() == ',') out.push_back("");
-  return out;
 }
 
 }  // namespace
@@ -32,38 +39,40 @@ size_t CsvTable::column(const std::string& name, const std::string& origin) cons
 
 CsvTable parse_csv_table(const std::string& text, const std::string& origin) {
   CsvTable t;
-  std::istringstream in(text);
-  std::string line;
+  std::vector<std::string_view> cells;
+  const std::string_view all(text);
+  size_t pos = 0;
   int number = 0;
-  while (std::getline(in, line)) {
+  while (pos <= all.size()) {
+    const size_t end = all.find('\n', pos);
+    const std::string_view raw = all.substr(pos, end == std::string_view::npos ? std::string_view::npos : end - pos);
+    pos = end == std::string_view::npos ? all.size() + 1 : end + 1;
     ++number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.find_first_not_of(" \t") == std::string::npos || line[line.find_first_not_of(" \t")] == '#') continue;
-    const std::vector<std::string> cells = split(line);
+    const std::string_view line = trim(raw);
+    if (line.empty() || line.front() == '#') continue;
+    split(line, &cells);
     if (t.header.empty()) {
-      t.header = cells;
+      for (std::string_view c : cells) t.header.emplace_back(c);
       continue;
     }
     if (cells.size() != t.header.size()) {
       throw InputError(origin + ":" + std::to_string(number), std::to_string(cells.size()) + " cells",
                        "expected " + std::to_string(t.header.size()) + " (one per header column)");
     }
-    std::vector<double> row;
+    std::vector<double> row(cells.size());
     for (size_t c = 0; c < cells.size(); ++c) {
-      size_t used = 0;
+      const std::string_view cell = cells[c];
       double v = 0;
-      try {
-        v = std::stod(cells[c], &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used == 0 || used != cells[c].size() || !std::isfinite(v)) {
-        throw InputError(origin + ":" + std::to_string(number) + " column " + t.header[c], cells[c],
+      const char* first = cell.data();
+      if (!cell.empty() && *first == '+') ++first;
+      const auto [ptr, ec] = std::from_chars(first, cell.data() + cell.size(), v);
+      if (cell.empty() || ec != std::errc() || ptr != cell.data() + cell.size() || !std::isfinite(v)) {
+        throw InputError(origin + ":" + std::to_string(number) + " column " + t.header[c], std::string(cell),
                          "must be a finite number");
       }
-      row.push_back(v);
+      row[c] = v;
     }
-    t.rows.push_back(row);
+    t.rows.push_back(std::move(row));
     t.lines.push_back(number);
   }
   if (t.header.empty()) throw InputError(origin, "", "empty file: expected a header row");
@@ -72,14 +81,21 @@ CsvTable parse_csv_table(const std::string& text, const std::string& origin) {
 }
 
 std::string format_csv_table(const std::vector<std::string>& header, const std::vector<std::vector<double>>& rows) {
-  std::ostringstream s;
-  for (size_t i = 0; i < header.size(); ++i) s << (i ? "," : "") << header[i];
-  s << "\n" << std::setprecision(15);
+  std::string s;
+  for (size_t i = 0; i < header.size(); ++i) s += (i ? "," : "") + header[i];
+  s += '\n';
+  s.reserve(s.size() + rows.size() * header.size() * 20);
+  char buf[64];
   for (const auto& r : rows) {
-    for (size_t i = 0; i < r.size(); ++i) s << (i ? "," : "") << r[i];
-    s << "\n";
+    for (size_t i = 0; i < r.size(); ++i) {
+      if (i) s += ',';
+      // Shortest text that reads back to the same double.
+      const auto res = std::to_chars(buf, buf + sizeof buf, r[i]);
+      s.append(buf, res.ptr);
+    }
+    s += '\n';
   }
-  return s.str();
+  return s;
 }
 
 }  // namespace synth

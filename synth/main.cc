@@ -8,6 +8,7 @@
 #include "synth/timing_command.h"
 #include "synth/cam_command.h"
 #include "synth/accel_command.h"
+#include "synth/kinematics_command.h"
 
 namespace {
 
@@ -162,10 +163,40 @@ void add_sensors_command(CLI::App& app, synth::SensorsCommandOptions& o) {
       ->capture_default_str();
   c->add_option("--samples", o.samples, "Crank angles over the cycle")->capture_default_str();
   c->add_option("--monte-carlo", o.monte_carlo, "Monte Carlo draws per crank angle (0: none)")->capture_default_str();
-  c->add_option("--seed", o.seed, "Seed of the Monte Carlo")->capture_default_str();
+  c->add_option("--seed", o.seed, "Seed of the Monte Carlo and of the placement multistart")->capture_default_str();
+  c->add_flag("--optimize", o.optimize, "Also find the placement minimizing the worst-case error (largest precision given)");
+  c->add_option("--joint-margin", o.joint_margin, "With --optimize: distance kept from both joints, m")->capture_default_str();
+  c->add_option("--offset-band", o.offset_band, "With --optimize: allowed skin offsets MIN,MAX, m")->capture_default_str();
+  c->add_option("--min-separation", o.min_separation, "With --optimize: smallest accelerometer separation, m")
+      ->capture_default_str();
   c->add_option("-o,--output", o.output_file, "Write the rows as JSON to this file");
   c->add_flag("--json", o.json_stdout, "Print the JSON document on stdout instead of the table");
   c->add_flag("-q,--quiet", o.quiet, "No progress on stderr");
+}
+
+void add_kinematics_commands(CLI::App& app, synth::KinematicsCommandOptions& k, synth::SimulateRecordingOptions& r) {
+  CLI::App* c = app.add_subcommand("kinematics", "Limb kinematics per sample from an ergometer recording (CSV)");
+  c->add_option("--recording", k.recording_file, "CSV: time_s, crank_counts|crank_deg, pedal_counts|pedal_deg, a_c1x..a_t2y")
+      ->required();
+  c->add_option("--preset", k.preset, "Accelerometer parameters: thesis (m, default) | appendix (cm)")
+      ->check(CLI::IsMember({"appendix", "thesis"}));
+  c->add_option("--params", k.params_file, "Accelerometer parameters as JSON (see synth accel)");
+  c->add_option("--counts-per-rev", k.counts_per_rev, "Encoder counts per revolution")->capture_default_str();
+  c->add_option("--window", k.half_window, "Differentiator: quadratic fit over +- this many seconds")->capture_default_str();
+  c->add_flag("--fill-gaps", k.fill_gaps, "Interpolate over timestamp gaps and encoder jumps instead of refusing");
+  c->add_option("-o,--output", k.output_file, "Write the kinematics here (.csv, or .json with a summary)");
+  c->add_flag("--json", k.json_stdout, "Print JSON (summary and rows) on stdout");
+  c->add_flag("-q,--quiet", k.quiet, "No summary on stderr");
+  CLI::App* s = app.add_subcommand("simulate-recording", "Write a recording of the pedalling model, with noise and encoder counts");
+  s->add_option("--preset", r.preset, "Motion: thesis | consistent")->check(CLI::IsMember({"thesis", "consistent"}))->capture_default_str();
+  s->add_option("--separation", r.separation, "Accelerometer separation, m")->capture_default_str();
+  s->add_option("--rate", r.rate, "Samples per second")->capture_default_str();
+  s->add_option("--seconds", r.seconds, "Length of the recording, s")->capture_default_str();
+  s->add_option("--noise", r.noise_percent, "Reading noise, percent of each reading (standard deviation)")->capture_default_str();
+  s->add_option("--counts-per-rev", r.counts_per_rev, "Encoder counts per revolution")->capture_default_str();
+  s->add_option("--seed", r.seed, "Noise seed")->capture_default_str();
+  s->add_option("-o,--output", r.output_file, "Write the CSV here instead of stdout");
+  s->add_flag("-q,--quiet", r.quiet, "No progress on stderr");
 }
 
 }  // namespace
@@ -187,6 +218,9 @@ int main(int argc, char** argv) {
   add_accel_command(app, accel_forward, accel_inverse);
   synth::SensorsCommandOptions sensors;
   add_sensors_command(app, sensors);
+  synth::KinematicsCommandOptions kinematics;
+  synth::SimulateRecordingOptions simulate;
+  add_kinematics_commands(app, kinematics, simulate);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -213,6 +247,8 @@ int main(int argc, char** argv) {
       return synth::run_accel(inverse ? accel_inverse : accel_forward, std::cout, std::cerr);
     }
     if (app.got_subcommand("sensors")) return synth::run_sensors(sensors, std::cout, std::cerr);
+    if (app.got_subcommand("kinematics")) return synth::run_kinematics(kinematics, std::cout, std::cerr);
+    if (app.got_subcommand("simulate-recording")) return synth::run_simulate_recording(simulate, std::cout, std::cerr);
   } catch (const synth::InputError& e) {
     std::cerr << "synth: " << e.what() << "\n";
     return 2;

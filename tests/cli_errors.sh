@@ -120,5 +120,30 @@ expect_error "zero separation" sensors --separation 0:0.3:0.1
 expect_error "rc2 = \[-0.6, -0.05\]: lies outside its segment" sensors --separation 0.5:0.5:0.1
 expect_error "--preset" sensors --preset fast
 
+# synth kinematics on a simulated recording
+"$synth" simulate-recording -q --seconds 2 -o "$dir/rec.csv" || { echo "FAIL: simulate-recording"; exit 1; }
+python3 - "$dir" <<'PY'
+import sys
+d = sys.argv[1]
+lines = open(d + "/rec.csv").read().splitlines()
+open(d + "/gap.csv", "w").write("\n".join(lines[:50] + lines[54:]) + "\n")          # 4 samples lost
+back = lines[:]; back[20] = lines[19]                                                 # repeated timestamp
+open(d + "/back.csv", "w").write("\n".join(back) + "\n")
+nan = lines[:]; cells = nan[30].split(","); cells[4] = "nan"; nan[30] = ",".join(cells)
+open(d + "/recnan.csv", "w").write("\n".join(nan) + "\n")
+open(d + "/nocrank.csv", "w").write("\n".join(l.split(",", 2)[0] + "," + l.split(",", 2)[2] for l in lines) + "\n")
+PY
+expect_error "time_gap at sample 50 (line 51)" kinematics --recording "$dir/gap.csv"
+expect_error "time does not increase" kinematics --recording "$dir/back.csv"
+expect_error "recnan.csv:31 column a_c1y" kinematics --recording "$dir/recnan.csv"
+expect_error "missing column crank_deg" kinematics --recording "$dir/nocrank.csv"
+expect_error "--window" kinematics --recording "$dir/rec.csv" --window 0
+rm -f "$dir/out.csv"
+if "$synth" kinematics -q --fill-gaps --recording "$dir/gap.csv" -o "$dir/out.csv" && [ "$(wc -l < "$dir/out.csv")" -eq "$(wc -l < "$dir/rec.csv")" ]; then
+  pass=$((pass+1))
+else
+  echo "FAIL (--fill-gaps): not one row per sample of the original"; fail=$((fail+1))
+fi
+
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -112,3 +112,45 @@ TEST(SensorError, DeterministicForASeed) {
 
 }  // namespace
 }  // namespace synth::problems
+
+#include "problems/sensor_placement.h"
+
+namespace synth::problems {
+namespace {
+
+TEST(SensorPlacement, NoWorseThanTheThesisAndNoGridPointBeatsIt) {
+  const PedallingSetup setup = thesis_setup(0.30, MotionMode::kThesis);
+  PlacementOptions o;
+  o.error.precision = 0.03;
+  o.crank_samples = 36;
+  o.starts = 3;
+  const Placement p = optimize_placement(setup, o);
+  EXPECT_LE(p.max_deg, p.reference_max_deg + 1e-9);
+  // Brute force over positions along the calf at the allowed offsets.
+  double grid_best = INFINITY;
+  for (double x1 = 0.0; x1 >= -0.4001; x1 -= 0.1) {
+    for (double x2 = 0.0; x2 >= -0.4001; x2 -= 0.1) {
+      for (double y : {-0.07, -0.05, -0.03}) {
+        if (std::abs(x1 - x2) < 0.05) continue;
+        PedallingSetup s = setup;
+        s.params.rc1 = {x1, y};
+        s.params.rc2 = {x2, y};
+        double worst = 0;
+        for (int i = 0; i < 360; ++i) worst = std::max(worst, rad_to_deg(linear_uncertainty(s, kTwoPi * i / 360, o.error).calf));
+        grid_best = std::min(grid_best, worst);
+      }
+    }
+  }
+  EXPECT_LE(p.max_deg, grid_best + 1e-6);
+  EXPECT_GE(p.r1.y, o.y_min - 1e-12);
+  EXPECT_LE(p.r1.y, o.y_max + 1e-12);
+}
+
+TEST(SensorPlacement, RejectsImpossibleBounds) {
+  PlacementOptions o;
+  o.joint_margin = 0.3;  // nothing left of a 0.40 m calf
+  EXPECT_THROW(optimize_placement(thesis_setup(0.3, MotionMode::kThesis), o), InputError);
+}
+
+}  // namespace
+}  // namespace synth::problems

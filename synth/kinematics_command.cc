@@ -1,0 +1,199 @@
+#include "synth/kinematics_command.h"
+
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "common/input_error.h"
+#include "common/read_file.h"
+#include "common/units.h"
+#include "problems/pedalling_motion.h"
+#include "problems/recording.h"
+#include "synth/accel_command.h"
+#include "synth/atomic_file.h"
+#include "synth/csv_table.h"
+
+namespace synth {
+namespace {
+
+using nlohmann::json;
+
+const char* kReadings[] = {"a_c1x", "a_c1y", "a_c2x", "a_c2y", "a_t1x", "a_t1y", "a_t2x", "a_t2y"};
+
+bool has_column(const CsvTable& t, const std::string& name) {
+  for (const std::string& h : t.header) {
+    if (h == name) return true;
+  }
+  return false;
+}
+
+// Angle column: `<name>_counts` (encoder counts, unwrapped if the counter
+// rolls over) or `<name>_deg`.
+std::vector<double> angles(const CsvTable& t, const std::string& name, double cpr, const std::string& origin) {
+  std::vector<double> out;
+  if (has_column(t, name + "_counts")) {
+    const size_t c = t.column(name + "_counts", origin);
+    double offset = 0, previous = NAN;
+    for (const auto& r : t.rows) {
+      const double v = r[c];
+      if (std::isfinite(previous) && std::abs(v - previous) > cpr / 2) offset += (v < previous ? cpr : -cpr);
+      previous = v;
+      out.push_back(kTwoPi * (v + offset) / cpr);
+    }
+    return out;
+  }
+  const size_t c = t.column(name + "_deg", origin);
+  for (const auto& r : t.rows) out.push_back(deg_to_rad(r[c]));
+  return out;
+}
+
+}  // namespace
+
+int run_kinematics(const KinematicsCommandOptions& o, std::ostream& out, std::ostream& err) {
+  if (o.recording_file.empty()) throw InputError("--recording", "", "required: a CSV recording");
+  if (!(o.counts_per_rev >= 1)) throw InputError("--counts-per-rev", std::to_string(o.counts_per_rev), "must be >= 1");
+  if (!(o.half_window > 0)) throw InputError("--window", std::to_string(o.half_window), "must be > 0 s");
+  const geometry::AccelParams params = accel_params(o.preset.empty() && o.params_file.empty() ? "thesis" : o.preset, o.params_file);
+  const CsvTable t = parse_csv_table(read_text_file(o.recording_file, "--recording"), o.recording_file);
+  const size_t tc = t.column("time_s", o.recording_file);
+  std::vector<size_t> rc;
+  for (const char* c : kReadings) rc.push_back(t.column(c, o.recording_file));
+  const std::vector<double> crank = angles(t, "crank", o.counts_per_rev, o.recording_file);
+  const std::vector<double> pedal = angles(t, "pedal", o.counts_per_rev, o.recording_file);
+  const bool truth = has_column(t, "theta03_true_deg") && has_column(t, "theta04_true_deg") &&
+                     has_column(t, "omega3_true") && has_column(t, "omega4_true");
+  std::vector<problems::RecordingSample> samples;
+  for (size_t i = 0; i < t.rows.size(); ++i) {
+    const auto& r = t.rows[i];
+    problems::RecordingSample s;
+    s.time = r[tc];
+    s.crank = crank[i];
+    s.pedal = pedal[i];
+    s.readings = {{r[rc[0]], r[rc[1]]}, {r[rc[2]], r[rc[3]]}, {r[rc[4]], r[rc[5]]}, {r[rc[6]], r[rc[7]]}};
+    if (truth) {
+      s.has_truth = true;
+      s.theta03_true = deg_to_rad(r[t.column("theta03_true_deg", o.recording_file)]);
+      s.theta04_true = deg_to_rad(r[t.column("theta04_true_deg", o.recording_file)]);
+      s.omega3_true = r[t.column("omega3_true", o.recording_file)];
+      s.omega4_true = r[t.column("omega4_true", o.recording_file)];
+    }
+    samples.push_back(s);
+  }
+  problems::IntegrityOptions io;
+  io.counts_per_rev = o.counts_per_rev;
+  std::vector<problems::IntegrityIssue> issues;
+  try {
+    issues = problems::check_integrity(samples, io);
+  } catch (const InputError& e) {
+    // Name the file line of the sample.
+    throw InputError(o.recording_file, "", e.what());
+  }
+  if (!issues.empty()) {
+    std::ostringstream s;
+    for (size_t k = 0; k < issues.size() && k < 5; ++k) {
+      const auto& is = issues[k];
+      s << (k ? "; " : "") << is.kind << " at sample " << is.sample << " (line " << t.lines[static_cast<size_t>(is.sample - 1)]
+        << "): " << is.value << " > " << is.bound;
+    }
+    if (issues.size() > 5) s << "; and " << issues.size() - 5 << " more";
+    if (!o.fill_gaps) throw InputError(o.recording_file, "", "recording integrity: " + s.str() + " (--fill-gaps interpolates)");
+    if (!o.quiet) err << "synth kinematics: filling: " << s.str() << "\n";
+    samples = problems::fill_gaps(samples, issues, io);
+  }
+  const std::vector<problems::KinematicsSample> k = problems::process_recording(params, samples, o.half_window);
+  double sq3 = 0, sq4 = 0, sw3 = 0, sw4 = 0;
+  int nt = 0;
+  for (size_t i = 0; i < k.size(); ++i) {
+    if (!samples[i].has_truth) continue;
+    sq3 += std::pow(std::remainder(k[i].theta03 - samples[i].theta03_true, kTwoPi), 2);
+    sq4 += std::pow(std::remainder(k[i].theta04 - samples[i].theta04_true, kTwoPi), 2);
+    sw3 += std::pow(k[i].omega3 - samples[i].omega3_true, 2);
+    sw4 += std::pow(k[i].omega4 - samples[i].omega4_true, 2);
+    ++nt;
+  }
+  std::vector<std::string> header = {"time_s",  "theta1_deg", "omega1",      "alpha1",  "theta2_deg", "omega2",
+                                     "alpha2",  "omega3",     "alpha3",      "theta03_deg", "omega4", "alpha4",
+                                     "theta04_deg", "knee_ax", "knee_ay",    "hip_ax",  "hip_ay"};
+  std::vector<std::vector<double>> rows;
+  for (const auto& x : k) {
+    rows.push_back({x.time, rad_to_deg(x.theta1), x.omega1, x.alpha1, rad_to_deg(x.theta2), x.omega2, x.alpha2, x.omega3,
+                    x.alpha3, rad_to_deg(x.theta03), x.omega4, x.alpha4, rad_to_deg(x.theta04), x.knee.x, x.knee.y, x.hip.x,
+                    x.hip.y});
+  }
+  json summary = {{"samples", k.size()},
+                  {"input_samples", t.rows.size()},
+                  {"issues_filled", issues.size()},
+                  {"omega_sign", "continuity (alpha integrated), overall sign from d omega/dt against alpha"},
+                  {"differentiator", "local quadratic least squares over +-" + std::to_string(o.half_window) + " s"}};
+  if (nt > 0) {
+    summary["theta03_rms_error_deg"] = rad_to_deg(std::sqrt(sq3 / nt));
+    summary["theta04_rms_error_deg"] = rad_to_deg(std::sqrt(sq4 / nt));
+    summary["omega3_rms_error"] = std::sqrt(sw3 / nt);
+    summary["omega4_rms_error"] = std::sqrt(sw4 / nt);
+  }
+  const bool as_json = o.json_stdout || (o.output_file.size() >= 5 && o.output_file.substr(o.output_file.size() - 5) == ".json");
+  std::string text;
+  if (as_json) {
+    json doc;
+    doc["synth_version"] = SYNTH_VERSION;
+    doc["summary"] = summary;
+    doc["columns"] = header;
+    doc["rows"] = rows;
+    text = doc.dump(1) + "\n";
+  } else {
+    text = format_csv_table(header, rows);
+  }
+  if (!o.output_file.empty()) write_file_atomically(o.output_file, text);
+  if (o.output_file.empty() || o.json_stdout) out << text;
+  if (!o.quiet) err << "synth kinematics: " << summary.dump() << "\n";
+  return 0;
+}
+
+int run_simulate_recording(const SimulateRecordingOptions& o, std::ostream& out, std::ostream& err) {
+  problems::MotionMode mode;
+  if (o.preset == "thesis") {
+    mode = problems::MotionMode::kThesis;
+  } else if (o.preset == "consistent") {
+    mode = problems::MotionMode::kConsistent;
+  } else {
+    throw InputError("--preset", o.preset, "must be thesis or consistent");
+  }
+  if (!(o.separation > 0) || o.separation > 0.3) throw InputError("--separation", std::to_string(o.separation), "must be in (0, 0.3] m");
+  if (!(o.rate > 0) || !(o.seconds > 0) || o.rate * o.seconds > 1e7) {
+    throw InputError("--rate", std::to_string(o.rate), "rate and seconds must be > 0 (at most 1e7 samples)");
+  }
+  if (!(o.noise_percent >= 0)) throw InputError("--noise", std::to_string(o.noise_percent), "must be >= 0 percent");
+  problems::SimulatedRecordingOptions so;
+  so.rate = o.rate;
+  so.seconds = o.seconds;
+  so.noise = o.noise_percent / 100.0;
+  so.counts_per_rev = o.counts_per_rev;
+  so.seed = o.seed;
+  const std::vector<problems::RecordingSample> s = problems::simulate_recording(problems::thesis_setup(o.separation, mode), so);
+  std::vector<std::string> header = {"time_s", "crank_counts", "pedal_counts"};
+  for (const char* c : kReadings) header.push_back(c);
+  header.push_back("theta03_true_deg");
+  header.push_back("theta04_true_deg");
+  header.push_back("omega3_true");
+  header.push_back("omega4_true");
+  std::vector<std::vector<double>> rows;
+  for (const auto& x : s) {
+    const auto& r = x.readings;
+    rows.push_back({x.time, std::round(x.crank / kTwoPi * o.counts_per_rev), std::round(x.pedal / kTwoPi * o.counts_per_rev),
+                    r.c1.x, r.c1.y, r.c2.x, r.c2.y, r.t1.x, r.t1.y, r.t2.x, r.t2.y, rad_to_deg(x.theta03_true),
+                    rad_to_deg(x.theta04_true), x.omega3_true, x.omega4_true});
+  }
+  const std::string text = format_csv_table(header, rows);
+  if (o.output_file.empty()) {
+    out << text;
+  } else {
+    write_file_atomically(o.output_file, text);
+    if (!o.quiet) err << "synth simulate-recording: " << rows.size() << " samples written to " << o.output_file << "\n";
+  }
+  return 0;
+}
+
+}  // namespace synth

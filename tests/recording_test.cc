@@ -1,0 +1,82 @@
+// Ergometer recordings: integrity checks, the differentiator, end to end.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "common/input_error.h"
+#include "common/units.h"
+#include "problems/pedalling_motion.h"
+#include "problems/recording.h"
+
+namespace synth::problems {
+namespace {
+
+std::vector<RecordingSample> recording(double noise, double rate = 200) {
+  SimulatedRecordingOptions o;
+  o.noise = noise;
+  o.rate = rate;
+  o.seconds = 3;
+  return simulate_recording(thesis_setup(0.2, MotionMode::kConsistent), o);
+}
+
+TEST(Recording, DifferentiatorIsExactForQuadraticsAtUnevenTimes) {
+  std::vector<double> t, v;
+  for (int i = 0; i < 200; ++i) {
+    t.push_back(0.01 * i + 0.003 * std::sin(i));
+    v.push_back(1.5 - 2.0 * t.back() + 3.5 * t.back() * t.back());
+  }
+  std::vector<double> d1, d2;
+  smooth_derivatives(t, v, 0.05, &d1, &d2);
+  for (size_t i = 0; i < t.size(); ++i) {
+    EXPECT_NEAR(d1[i], -2.0 + 7.0 * t[i], 1e-9);
+    EXPECT_NEAR(d2[i], 7.0, 1e-8);
+  }
+}
+
+TEST(Recording, GapsAndEncoderJumpsAreFoundAndFilled) {
+  std::vector<RecordingSample> s = recording(0.0);
+  const size_t n = s.size();
+  s.erase(s.begin() + 100, s.begin() + 103);  // three lost samples: the gap ends at sample 101
+  s[300].crank += 0.5;                         // a jump at sample 301
+  IntegrityOptions o;
+  const std::vector<IntegrityIssue> issues = check_integrity(s, o);
+  bool gap = false, jump = false;
+  for (const IntegrityIssue& i : issues) {
+    gap |= i.kind == "time_gap" && i.sample == 101;
+    jump |= i.kind == "encoder_jump" && (i.sample == 301 || i.sample == 302);
+  }
+  EXPECT_TRUE(gap);
+  EXPECT_TRUE(jump);
+  const std::vector<RecordingSample> filled = fill_gaps(s, issues, o);
+  EXPECT_EQ(filled.size(), n);
+  EXPECT_TRUE(check_integrity(filled, o).empty());
+}
+
+TEST(Recording, NonMonotoneTimeIsAnError) {
+  std::vector<RecordingSample> s = recording(0.0);
+  s[10].time = s[9].time;
+  EXPECT_THROW(check_integrity(s, IntegrityOptions{}), InputError);
+}
+
+TEST(Recording, EndToEndOrientationError) {
+  const PedallingSetup setup = thesis_setup(0.2, MotionMode::kConsistent);
+  for (double rate : {200.0, 1000.0}) {
+    const std::vector<RecordingSample> s = recording(0.005, rate);
+    const std::vector<KinematicsSample> k = process_recording(setup.params, s, 0.1);
+    double sq = 0, sq_omega = 0;
+    int nw = 0;
+    for (size_t i = 0; i < k.size(); ++i) {
+      sq += std::pow(std::remainder(k[i].theta03 - s[i].theta03_true, kTwoPi), 2);
+      const double w = pedalling_state(setup, setup.crank_speed * s[i].time).omega3;
+      if (std::abs(w) > 0.5) {  // away from the sign changes
+        sq_omega += std::pow(k[i].omega3 - w, 2);
+        ++nw;
+      }
+    }
+    EXPECT_LT(rad_to_deg(std::sqrt(sq / static_cast<double>(k.size()))), 0.5) << "rate " << rate;
+    EXPECT_LT(std::sqrt(sq_omega / nw), 0.3) << "rate " << rate;
+  }
+}
+
+}  // namespace
+}  // namespace synth::problems
