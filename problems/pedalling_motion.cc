@@ -25,6 +25,12 @@ bool solve2(Vec2<double> u, Vec2<double> v, Vec2<double> r, double* x, double* y
 
 }  // namespace
 
+MotionMode motion_mode(const std::string& name, const std::string& option) {
+  if (name == "thesis") return MotionMode::kThesis;
+  if (name == "consistent") return MotionMode::kConsistent;
+  throw InputError(option, name, "must be thesis or consistent");
+}
+
 PedallingSetup thesis_setup(double separation, MotionMode mode) {
   PedallingSetup s;
   s.params.crank = 0.175;

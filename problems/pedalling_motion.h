@@ -12,6 +12,8 @@
 namespace synth::problems {
 
 enum class MotionMode { kThesis, kConsistent };
+// "thesis" | "consistent"; throws InputError naming `option` otherwise.
+MotionMode motion_mode(const std::string& name, const std::string& option);
 
 struct PedallingSetup {
   geometry::AccelParams params;          // lengths (m), accelerometer positions, g

@@ -177,14 +177,7 @@ int run_accel(const AccelCommandOptions& o, std::ostream& out, std::ostream& err
 }
 
 int run_sensors(const SensorsCommandOptions& o, std::ostream& out, std::ostream& err) {
-  problems::MotionMode mode;
-  if (o.preset == "thesis") {
-    mode = problems::MotionMode::kThesis;
-  } else if (o.preset == "consistent") {
-    mode = problems::MotionMode::kConsistent;
-  } else {
-    throw InputError("--preset", o.preset, "must be thesis or consistent");
-  }
+  const problems::MotionMode mode = problems::motion_mode(o.preset, "--preset");
   if (o.segment != "calf" && o.segment != "thigh" && o.segment != "both") {
     throw InputError("--segment", o.segment, "must be calf, thigh or both");
   }

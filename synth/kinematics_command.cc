@@ -153,14 +153,7 @@ int run_kinematics(const KinematicsCommandOptions& o, std::ostream& out, std::os
 }
 
 int run_simulate_recording(const SimulateRecordingOptions& o, std::ostream& out, std::ostream& err) {
-  problems::MotionMode mode;
-  if (o.preset == "thesis") {
-    mode = problems::MotionMode::kThesis;
-  } else if (o.preset == "consistent") {
-    mode = problems::MotionMode::kConsistent;
-  } else {
-    throw InputError("--preset", o.preset, "must be thesis or consistent");
-  }
+  const problems::MotionMode mode = problems::motion_mode(o.preset, "--preset");
   if (!(o.separation > 0) || o.separation > 0.3) throw InputError("--separation", std::to_string(o.separation), "must be in (0, 0.3] m");
   if (!(o.rate > 0) || !(o.seconds > 0) || o.rate * o.seconds > 1e7) {
     throw InputError("--rate", std::to_string(o.rate), "rate and seconds must be > 0 (at most 1e7 samples)");
