@@ -80,6 +80,32 @@ std::vector<double> parse_list(const std::string& text, const std::string& optio
 
 }  // namespace
 
+problems::PedallingSetup pedalling_setup(const MotionOptions& m, problems::MotionMode mode, double separation) {
+  problems::PedallingSetup s = problems::thesis_setup(separation, mode);
+  const std::vector<double> hip = parse_number_list(m.hip, ',', 2, "--hip", "X,Y in metres");
+  s.hip = {hip[0], hip[1]};
+  const std::pair<const char*, double> lengths[] = {{"--crank-length", m.crank_length}, {"--pedal-length", m.pedal_length},
+                                                    {"--calf-length", m.calf_length}, {"--thigh-length", m.thigh_length}};
+  for (const auto& [name, v] : lengths) {
+    if (!(v > 0) || !std::isfinite(v)) throw InputError(name, str(v), "must be a length > 0 in m");
+  }
+  if (!std::isfinite(m.crank_speed) || m.crank_speed == 0) throw InputError("--crank-speed", str(m.crank_speed), "must be non-zero");
+  s.params.crank = m.crank_length;
+  s.params.pedal = m.pedal_length;
+  s.params.calf = m.calf_length;
+  s.params.thigh = m.thigh_length;
+  s.crank_speed = m.crank_speed;
+  // The hip must reach the foot joint all round the crank.
+  for (int i = 0; i < 360; ++i) {
+    try {
+      problems::pedalling_state(s, kTwoPi * i / 360);
+    } catch (const InfeasibleError& e) {
+      throw InputError("--hip", m.hip, std::string("the leg cannot follow the pedal: ") + e.what());
+    }
+  }
+  return s;
+}
+
 geometry::AccelParams accel_params(const std::string& preset, const std::string& params_file) {
   if (!preset.empty() && !params_file.empty()) throw InputError("--params", params_file, "give either --preset or --params");
   geometry::AccelParams p;
@@ -206,7 +232,7 @@ int run_sensors(const SensorsCommandOptions& o, std::ostream& out, std::ostream&
   const int count = static_cast<int>(std::floor((sep[1] - sep[0]) / sep[2] + 1e-9)) + 1;
   for (int k = 0; k < count; ++k) {
     const double s = sep[0] + k * sep[2];
-    problems::PedallingSetup setup = problems::thesis_setup(s, mode);
+    problems::PedallingSetup setup = pedalling_setup(o.motion, mode, s);
     check_params(setup.params, "--separation " + str(s) + " m");
     for (double pr : precision) {
       eo.precision = pr / 100.0;
@@ -241,7 +267,7 @@ int run_sensors(const SensorsCommandOptions& o, std::ostream& out, std::ostream&
     // At the largest precision asked for, against the thesis's widest separation.
     po.error.precision = precision.back() / 100.0;
     const double reference_separation = sep[0] + (count - 1) * sep[2];
-    const problems::PedallingSetup setup = problems::thesis_setup(reference_separation, mode);
+    const problems::PedallingSetup setup = pedalling_setup(o.motion, mode, reference_separation);
     for (const char* segment : {"calf", "thigh"}) {
       if (o.segment != "both" && o.segment != segment) continue;
       po.segment = segment;
@@ -262,6 +288,9 @@ int run_sensors(const SensorsCommandOptions& o, std::ostream& out, std::ostream&
   json doc;
   doc["synth_version"] = SYNTH_VERSION;
   doc["input"] = {{"preset", o.preset}, {"precision", o.precision}, {"separation", o.separation},
+                  {"hip_m", o.motion.hip}, {"crank_length_m", o.motion.crank_length},
+                  {"pedal_length_m", o.motion.pedal_length}, {"calf_length_m", o.motion.calf_length},
+                  {"thigh_length_m", o.motion.thigh_length}, {"crank_speed", o.motion.crank_speed},
                   {"segment", o.segment}, {"basis", o.basis}, {"samples", o.samples},
                   {"monte_carlo", o.monte_carlo}, {"seed", o.seed}};
   doc["error"] = rows;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "geometry/limb_accel.h"
+#include "problems/pedalling_motion.h"
 
 namespace synth {
 
@@ -24,7 +25,18 @@ geometry::AccelParams accel_params(const std::string& preset, const std::string&
 
 int run_accel(const AccelCommandOptions& o, std::ostream& out, std::ostream& err);
 
+// The five-bar of the pedalling model (defaults: problems::thesis_setup).
+struct MotionOptions {
+  std::string hip = "-0.15,0.60";  // m from the crank centre, x forward, y up
+  double crank_length = 0.175, pedal_length = 0.10, calf_length = 0.40, thigh_length = 0.40;  // m
+  double crank_speed = 6.0;  // rad/s
+};
+// The setup for a separation of the second accelerometer on each segment;
+// throws InputError naming the option.
+problems::PedallingSetup pedalling_setup(const MotionOptions& m, problems::MotionMode mode, double separation);
+
 struct SensorsCommandOptions {
+  MotionOptions motion;
   std::string preset = "thesis";  // thesis | consistent (the motion model's rates)
   std::string precision = "1,3,5,10";  // percent
   std::string separation = "0.2:0.3:0.1";  // m, A:B:STEP

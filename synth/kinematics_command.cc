@@ -165,7 +165,7 @@ int run_simulate_recording(const SimulateRecordingOptions& o, std::ostream& out,
   so.noise = o.noise_percent / 100.0;
   so.counts_per_rev = o.counts_per_rev;
   so.seed = o.seed;
-  const std::vector<problems::RecordingSample> s = problems::simulate_recording(problems::thesis_setup(o.separation, mode), so);
+  const std::vector<problems::RecordingSample> s = problems::simulate_recording(pedalling_setup(o.motion, mode, o.separation), so);
   std::vector<std::string> header = {"time_s", "crank_counts", "pedal_counts"};
   for (const char* c : kReadings) header.push_back(c);
   header.push_back("theta03_true_deg");

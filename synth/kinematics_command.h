@@ -5,6 +5,8 @@
 #include <iosfwd>
 #include <string>
 
+#include "synth/accel_command.h"
+
 namespace synth {
 
 struct KinematicsCommandOptions {
@@ -21,6 +23,7 @@ struct KinematicsCommandOptions {
 int run_kinematics(const KinematicsCommandOptions& o, std::ostream& out, std::ostream& err);
 
 struct SimulateRecordingOptions {
+  MotionOptions motion;
   std::string preset = "consistent";  // motion: thesis | consistent
   double separation = 0.20;  // m: the `thesis` accelerometer preset of synth kinematics
   double rate = 200, seconds = 5, noise_percent = 1.0, counts_per_rev = 2048;

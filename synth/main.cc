@@ -150,6 +150,15 @@ void add_accel_command(CLI::App& app, synth::AccelCommandOptions& fwd, synth::Ac
   inv.inverse = true;
 }
 
+void add_motion_options(CLI::App* c, synth::MotionOptions& m) {
+  c->add_option("--hip", m.hip, "Hip position X,Y from the crank centre, m (static)")->capture_default_str();
+  c->add_option("--crank-length", m.crank_length, "Crank length, m")->capture_default_str();
+  c->add_option("--pedal-length", m.pedal_length, "Pedal spindle to foot joint, m (kept horizontal)")->capture_default_str();
+  c->add_option("--calf-length", m.calf_length, "Calf length, m")->capture_default_str();
+  c->add_option("--thigh-length", m.thigh_length, "Thigh length, m")->capture_default_str();
+  c->add_option("--crank-speed", m.crank_speed, "Crank speed, rad/s (constant)")->capture_default_str();
+}
+
 void add_sensors_command(CLI::App& app, synth::SensorsCommandOptions& o) {
   CLI::App* c = app.add_subcommand("sensors", "Calf/thigh angle uncertainty from accelerometer precision over the pedal cycle");
   c->add_option("--preset", o.preset, "thesis (constant segment rates) | consistent (rates from the five-bar)")
@@ -164,6 +173,7 @@ void add_sensors_command(CLI::App& app, synth::SensorsCommandOptions& o) {
   c->add_option("--samples", o.samples, "Crank angles over the cycle")->capture_default_str();
   c->add_option("--monte-carlo", o.monte_carlo, "Monte Carlo draws per crank angle (0: none)")->capture_default_str();
   c->add_option("--seed", o.seed, "Seed of the Monte Carlo and of the placement multistart")->capture_default_str();
+  add_motion_options(c, o.motion);
   c->add_flag("--optimize", o.optimize, "Also find the placement minimizing the worst-case error (largest precision given)");
   c->add_option("--joint-margin", o.joint_margin, "With --optimize: distance kept from both joints, m")->capture_default_str();
   c->add_option("--offset-band", o.offset_band, "With --optimize: allowed skin offsets MIN,MAX, m")->capture_default_str();
@@ -195,6 +205,7 @@ void add_kinematics_commands(CLI::App& app, synth::KinematicsCommandOptions& k, 
   s->add_option("--noise", r.noise_percent, "Reading noise, percent of each reading (standard deviation)")->capture_default_str();
   s->add_option("--counts-per-rev", r.counts_per_rev, "Encoder counts per revolution")->capture_default_str();
   s->add_option("--seed", r.seed, "Noise seed")->capture_default_str();
+  add_motion_options(s, r.motion);
   s->add_option("-o,--output", r.output_file, "Write the CSV here instead of stdout");
   s->add_flag("-q,--quiet", r.quiet, "No progress on stderr");
 }

@@ -119,6 +119,8 @@ expect_error "--precision = 0" sensors --precision 0
 expect_error "zero separation" sensors --separation 0:0.3:0.1
 expect_error "rc2 = \[-0.6, -0.05\]: lies outside its segment" sensors --separation 0.5:0.5:0.1
 expect_error "--preset" sensors --preset fast
+expect_error "--hip = -0.15,0.60: the leg cannot follow" sensors --crank-length 0.2
+expect_error "--calf-length = -1" sensors --calf-length -1
 
 # synth kinematics on a simulated recording
 "$synth" simulate-recording -q --seconds 2 -o "$dir/rec.csv" || { echo "FAIL: simulate-recording"; exit 1; }

@@ -154,3 +154,19 @@ TEST(SensorPlacement, RejectsImpossibleBounds) {
 
 }  // namespace
 }  // namespace synth::problems
+
+namespace synth::problems {
+namespace {
+
+TEST(SensorError, NearSingularPlacementGivesALargeFiniteError) {
+  SensorErrorOptions o;
+  o.crank_samples = 36;
+  o.monte_carlo = 0;
+  const SensorError normal = sensor_error(thesis_setup(0.2, MotionMode::kThesis), o);
+  const SensorError tiny = sensor_error(thesis_setup(1e-5, MotionMode::kThesis), o);
+  EXPECT_TRUE(std::isfinite(tiny.calf.max_linear));
+  EXPECT_GT(tiny.calf.max_linear, 1000 * normal.calf.max_linear);
+}
+
+}  // namespace
+}  // namespace synth::problems
