@@ -250,6 +250,8 @@ int run_sensors(const SensorsCommandOptions& o, std::ostream& out, std::ostream&
                     {"max_deg_monte_carlo", o.monte_carlo > 0 ? json(x.max_monte_carlo) : json(nullptr)},
                     {"mean_deg_monte_carlo", o.monte_carlo > 0 ? json(x.mean_monte_carlo) : json(nullptr)}};
         if (std::string(segment) == "calf") row["max_deg_thesis_form"] = x.max_thesis_form;
+        // Over the cycle, as the thesis's Figures 3.4-3.5 plot it.
+        row["curve"] = {{"crank_deg", e.crank_deg}, {"linear_deg", x.linear_deg}, {"monte_carlo_deg", x.monte_carlo_deg}};
         rows.push_back(row);
       }
     }
