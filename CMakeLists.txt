@@ -79,7 +79,7 @@ add_library(synth_problems STATIC
 target_link_libraries(synth_problems PUBLIC synth_geometry synth_solvers nlohmann_json::nlohmann_json)
 
 # --- synth: the command line --------------------------------------------------
-add_library(synth_app STATIC synth/linkage_command.cc synth/timing_command.cc synth/cam_command.cc synth/cam_drawing.cc synth/accel_command.cc synth/kinematics_command.cc synth/csv_table.cc synth/points_file.cc synth/atomic_file.cc)
+add_library(synth_app STATIC synth/linkage_command.cc synth/timing_command.cc synth/cam_command.cc synth/cam_drawing.cc synth/accel_command.cc synth/kinematics_command.cc synth/design_command.cc synth/csv_table.cc synth/points_file.cc synth/atomic_file.cc)
 target_link_libraries(synth_app PUBLIC synth_problems PRIVATE PkgConfig::DXFLIB)
 add_executable(synth synth/main.cc)
 target_link_libraries(synth PRIVATE synth_app CLI11::CLI11)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # One entry point for a fresh Debian 12 machine:
-#   bash scripts/bootstrap.sh design   install what is missing, build, design the default linkage, its timing and its cam
+#   bash scripts/bootstrap.sh design   install what is missing, build, design the trainer for H = 1.75 m (synth design)
 #   bash scripts/bootstrap.sh test     install what is missing, build, run the whole test suite
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -28,9 +28,7 @@ cmake --build build -j"$jobs"
 
 case "$mode" in
   design)
-    ./build/synth linkage --height 1.75 -o build/linkage-H1.75.json
-    ./build/synth timing --linkage build/linkage-H1.75.json -o build/timing-H1.75.json
-    ./build/synth cam --timing build/timing-H1.75.json -o build/cam-H1.75.json --dxf build/cam-H1.75.dxf
+    ./build/synth design --height 1.75 -o build/design-H1.75
     ;;
   test)
     ctest --test-dir build --output-on-failure -j"$jobs"

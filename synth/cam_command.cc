@@ -23,15 +23,17 @@ namespace {
 
 using nlohmann::json;
 
-problems::TimingDocument load_timing(const std::string& path) {
+json load_timing_json(const std::string& path) {
   if (path.empty()) throw InputError("--timing", "", "required: a JSON file written by synth timing");
-  json doc;
   try {
-    doc = json::parse(read_text_file(path, "--timing"));
+    return json::parse(read_text_file(path, "--timing"));
   } catch (const json::parse_error& e) {
     throw InputError("--timing", path, std::string("not valid JSON: ") + e.what());
   }
-  return problems::timing_document_from_json(doc, path);
+}
+
+problems::TimingDocument load_timing(const std::string& path) {
+  return problems::timing_document_from_json(load_timing_json(path), path);
 }
 
 int direction_sign(const std::string& d) {
@@ -54,8 +56,9 @@ problems::CamProfile::Source profile_source(const std::string& s) {
 
 }  // namespace
 
-int run_cam(const CamCommandOptions& o, std::ostream& out, std::ostream& err) {
-  problems::CamSpec spec;
+CamStage cam_stage(const CamCommandOptions& o, const json& timing_doc, const std::string& origin, std::ostream& err) {
+  CamStage stage;
+  problems::CamSpec& spec = stage.spec;
   spec.cam_direction = direction_sign(o.direction);
   spec.objective = objective_of(o.objective);
   spec.alpha_max = deg_to_rad(o.alpha_max_deg);
@@ -69,14 +72,14 @@ int run_cam(const CamCommandOptions& o, std::ostream& out, std::ostream& err) {
   if (!(o.alpha_max_deg > 0 && o.alpha_max_deg < 90)) {
     throw InputError("--alpha-max", std::to_string(o.alpha_max_deg), "must be between 0 and 90 deg (exclusive)");
   }
-  const problems::TimingDocument t = load_timing(o.timing_file);
+  const problems::TimingDocument t = problems::timing_document_from_json(timing_doc, origin);
   spec.follower = problems::cam_profile(t, profile_source(o.profile));
   spec.crank_direction = t.direction;
-  if (!o.quiet) err << "synth cam: " << o.timing_file << ", alpha_max " << o.alpha_max_deg << " deg, " << o.direction << "\n";
-  const problems::CamDesign d = problems::design_cam(spec);
+  if (!o.quiet) err << "synth cam: " << origin << ", alpha_max " << o.alpha_max_deg << " deg, " << o.direction << "\n";
+  stage.design = problems::design_cam(spec);
+  const problems::CamDesign& d = stage.design;
   if (!d.feasible) throw InfeasibleError(d.infeasible_reason);
-
-  json doc;
+  json& doc = stage.doc;
   doc["synth_version"] = SYNTH_VERSION;
   doc["input"] = {{"timing_file", o.timing_file}, {"alpha_max_deg", o.alpha_max_deg}, {"direction", o.direction},
                   {"follower_length_m", o.follower_length_m}, {"roller_ratio", o.roller_ratio},
@@ -84,9 +87,17 @@ int run_cam(const CamCommandOptions& o, std::ostream& out, std::ostream& err) {
                   {"shaft_radius_m", o.shaft_radius_m}, {"samples", o.samples}};
   doc["cam"] = problems::cam_to_json(spec, d);
   doc["region"] = problems::region_to_json(spec, d);
-  const problems::CamSimulation sim = problems::simulate_cam(t, spec, d, o.shaft_radius_m);
-  doc["simulation"] = problems::simulation_to_json(sim);
-  const std::string text = doc.dump(1) + "\n";
+  stage.simulation = problems::simulate_cam(t, spec, d, o.shaft_radius_m);
+  doc["simulation"] = problems::simulation_to_json(stage.simulation);
+  return stage;
+}
+
+int run_cam(const CamCommandOptions& o, std::ostream& out, std::ostream& err) {
+  const CamStage stage = cam_stage(o, load_timing_json(o.timing_file), o.timing_file, err);
+  const problems::CamSpec& spec = stage.spec;
+  const problems::CamDesign& d = stage.design;
+  const problems::CamSimulation& sim = stage.simulation;
+  const std::string text = stage.doc.dump(1) + "\n";
   if (!o.output_file.empty()) write_file_atomically(o.output_file, text);
   if (!o.dxf_file.empty()) write_cam_dxf(o.dxf_file, d);
   if (!o.csv_file.empty()) write_cam_csv(o.csv_file, d);

@@ -4,6 +4,11 @@
 #include <iosfwd>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
+#include "problems/cam_design.h"
+#include "problems/cam_simulation.h"
+
 namespace synth {
 
 struct CamCommandOptions {
@@ -21,6 +26,17 @@ struct CamCommandOptions {
   bool json_stdout = false;
   bool quiet = false;
 };
+
+// The cam stage on a `synth timing` document: design, drawing and
+// simulation. Throws InfeasibleError if no cam exists.
+struct CamStage {
+  nlohmann::json doc;
+  problems::CamSpec spec;
+  problems::CamDesign design;
+  problems::CamSimulation simulation;
+};
+CamStage cam_stage(const CamCommandOptions& o, const nlohmann::json& timing_doc, const std::string& origin,
+                   std::ostream& err);
 
 // Exit status: 0 designed, 3 infeasible (no output file). Throws InputError.
 int run_cam(const CamCommandOptions& o, std::ostream& out, std::ostream& err);

@@ -177,16 +177,19 @@ problems::SearchOptions search_options(const LinkageCommandOptions& o) {
   return so;
 }
 
-int run_linkage(const LinkageCommandOptions& o, std::ostream& out, std::ostream& err) {
-  std::string description;
-  const problems::SynthesisSpec spec = linkage_spec(o, &description);
+LinkageStage linkage_stage(const LinkageCommandOptions& o, std::ostream& err) {
+  LinkageStage stage;
+  std::string& description = stage.description;
+  stage.spec = linkage_spec(o, &description);
+  const problems::SynthesisSpec& spec = stage.spec;
   problems::SearchOptions so = search_options(o);
   if (!o.quiet) {
     err << "synth linkage: " << description << "\n";
     so.progress = [&err](const std::string& s) { err << "  " << s << "\n"; };
   }
-  const problems::SearchResult result = problems::synthesize_path(spec, so);
-  nlohmann::json doc;
+  stage.result = problems::synthesize_path(spec, so);
+  const problems::SearchResult& result = stage.result;
+  nlohmann::json& doc = stage.doc;
   doc["synth_version"] = SYNTH_VERSION;
   doc["input"] = {{"description", description},
                   {"seed", o.seed},
@@ -205,7 +208,13 @@ int run_linkage(const LinkageCommandOptions& o, std::ostream& out, std::ostream&
                   {"gait_file", o.gait_file}};
   if (spec.leg) doc["input"]["leg"] = {{"thigh_m", spec.leg->leg.thigh}, {"shank_m", spec.leg->leg.shank}};
   doc.update(problems::design_to_json(spec, result));
-  const std::string text = doc.dump(1) + "\n";
+  return stage;
+}
+
+int run_linkage(const LinkageCommandOptions& o, std::ostream& out, std::ostream& err) {
+  const LinkageStage stage = linkage_stage(o, err);
+  const problems::SearchResult& result = stage.result;
+  const std::string text = stage.doc.dump(1) + "\n";
   if (!o.output_file.empty()) write_file_atomically(o.output_file, text);
   if (o.json_stdout) {
     out << text;

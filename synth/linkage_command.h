@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "problems/path_synthesis_search.h"
 
 namespace synth {
@@ -37,6 +39,16 @@ problems::SynthesisSpec linkage_spec(const LinkageCommandOptions& o, std::string
 
 // The search settings of the options (no progress reporting).
 problems::SearchOptions search_options(const LinkageCommandOptions& o);
+
+// The linkage stage: the search and its JSON document (result.found says
+// whether every condition is met).
+struct LinkageStage {
+  nlohmann::json doc;
+  problems::SynthesisSpec spec;
+  problems::SearchResult result;
+  std::string description;
+};
+LinkageStage linkage_stage(const LinkageCommandOptions& o, std::ostream& err);
 
 // Returns the process exit status: 0 design found, 3 no design meets every
 // condition (the closest is still reported). Throws InputError on bad input.

@@ -9,6 +9,7 @@
 #include "synth/cam_command.h"
 #include "synth/accel_command.h"
 #include "synth/kinematics_command.h"
+#include "synth/design_command.h"
 
 namespace {
 
@@ -210,6 +211,20 @@ void add_kinematics_commands(CLI::App& app, synth::KinematicsCommandOptions& k, 
   s->add_flag("-q,--quiet", r.quiet, "No progress on stderr");
 }
 
+void add_design_command(CLI::App& app, synth::DesignCommandOptions& o, synth::DesignShortcuts& s) {
+  CLI::App* c = app.add_subcommand("design", "Patient to complete trainer: linkage, timing, gears, cam, simulation");
+  c->add_option("--height", s.height, "Patient height, m (as synth linkage)");
+  c->add_option("--thigh", s.thigh, "Measured thigh, m (with --shank)");
+  c->add_option("--shank", s.shank, "Measured shank, m (with --thigh)");
+  c->add_option("--gait", s.gait, "Gait table (JSON or CSV)");
+  c->add_option("--config", o.config_file, "Configuration JSON (synth design --print-config writes the defaults)");
+  c->add_option("--set", o.settings, "Override one option: section.key=value (repeatable), e.g. cam.alpha_max_deg=55");
+  c->add_flag("--print-config", o.print_config, "Print the configuration (defaults, config file, --set) and stop");
+  c->add_option("-o,--output", o.output_dir, "Directory for design.json")->capture_default_str();
+  c->add_flag("--json", o.json_stdout, "Print design.json on stdout too");
+  c->add_flag("-q,--quiet", o.quiet, "No progress on stderr");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -232,6 +247,9 @@ int main(int argc, char** argv) {
   synth::KinematicsCommandOptions kinematics;
   synth::SimulateRecordingOptions simulate;
   add_kinematics_commands(app, kinematics, simulate);
+  synth::DesignCommandOptions design;
+  synth::DesignShortcuts design_shortcuts;
+  add_design_command(app, design, design_shortcuts);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -258,6 +276,16 @@ int main(int argc, char** argv) {
       return synth::run_accel(inverse ? accel_inverse : accel_forward, std::cout, std::cerr);
     }
     if (app.got_subcommand("sensors")) return synth::run_sensors(sensors, std::cout, std::cerr);
+    if (app.got_subcommand("design")) {
+      // The shortcuts are --set lines, applied after the config file and before explicit --set.
+      std::vector<std::string> pre;
+      if (design_shortcuts.height) pre.push_back("linkage.height_m=" + std::to_string(*design_shortcuts.height));
+      if (design_shortcuts.thigh) pre.push_back("linkage.thigh_m=" + std::to_string(*design_shortcuts.thigh));
+      if (design_shortcuts.shank) pre.push_back("linkage.shank_m=" + std::to_string(*design_shortcuts.shank));
+      if (!design_shortcuts.gait.empty()) pre.push_back("linkage.gait_file=" + nlohmann::json(design_shortcuts.gait).dump());
+      design.settings.insert(design.settings.begin(), pre.begin(), pre.end());
+      return synth::run_design(design, std::cout, std::cerr);
+    }
     if (app.got_subcommand("kinematics")) return synth::run_kinematics(kinematics, std::cout, std::cerr);
     if (app.got_subcommand("simulate-recording")) return synth::run_simulate_recording(simulate, std::cout, std::cerr);
   } catch (const synth::InputError& e) {

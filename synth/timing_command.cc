@@ -50,8 +50,7 @@ problems::TimingContext timing_context_from_linkage(const std::string& text, con
   return problems::timing_context_from_json(doc, origin, gait_override, gait_source);
 }
 
-int run_timing(const TimingCommandOptions& o, std::ostream& out, std::ostream& err) {
-  if (o.linkage_file.empty()) throw InputError("--linkage", "", "required: a JSON file written by synth linkage");
+TimingStage timing_stage(const TimingCommandOptions& o, const json& source, const std::string& origin, std::ostream& err) {
   problems::TimingBasis basis;
   if (o.basis == "polynomial") {
     basis = problems::TimingBasis::kPolynomial;
@@ -76,10 +75,10 @@ int run_timing(const TimingCommandOptions& o, std::ostream& out, std::ostream& e
   fo.pin_start_weight = o.pin_start_weight;
 
   std::string gait_source;
-  const problems::TimingContext ctx =
-      timing_context_from_linkage(read_text_file(o.linkage_file, "--linkage"), o.linkage_file, o.gait_file, &gait_source);
-  if (!o.quiet) err << "synth timing: " << o.linkage_file << " (gait " << gait_source << ")\n";
-  problems::TimingMap map;
+  const problems::TimingContext ctx = problems::timing_context_from_json(source, origin, o.gait_file, &gait_source);
+  if (!o.quiet) err << "synth timing: " << origin << " (gait " << gait_source << ")\n";
+  TimingStage stage;
+  problems::TimingMap& map = stage.map;
   if (o.crank_angles == "design") {
     if (ctx.design_theta.empty() || ctx.design_direction == 0) {
       throw InputError("--crank-angles", "design", "the linkage file has no crank_deg per target or no crank_direction");
@@ -90,11 +89,10 @@ int run_timing(const TimingCommandOptions& o, std::ostream& out, std::ostream& e
   } else {
     throw InputError("--crank-angles", o.crank_angles, "must be matched or design");
   }
-  const problems::TimingResult timing = problems::fit_timing(ctx, map, to);
-  const problems::FollowerResult follower = problems::fit_follower(ctx, timing, fo);
-  const std::vector<problems::GearOption> gears = problems::gear_options(map.direction);
-
-  json doc;
+  stage.timing = problems::fit_timing(ctx, map, to);
+  stage.follower = problems::fit_follower(ctx, stage.timing, fo);
+  stage.gears = problems::gear_options(map.direction);
+  json& doc = stage.doc;
   doc["synth_version"] = SYNTH_VERSION;
   doc["input"] = {{"linkage_file", o.linkage_file},
                   {"gait", gait_source},
@@ -107,15 +105,30 @@ int run_timing(const TimingCommandOptions& o, std::ostream& out, std::ostream& e
                   {"follower_degree", o.follower_degree ? json(*o.follower_degree) : json(nullptr)},
                   {"p0_slope", o.p0_slope},
                   {"pin_start_weight", o.pin_start_weight}};
-  const json source = json::parse(read_text_file(o.linkage_file, "--linkage"));
   doc["source_linkage"] = {{"linkage", source.at("linkage")},
                            {"crank_direction", source.value("crank_direction", "")},
                            {"input", source.at("input")},
                            {"targets", source.at("targets")}};
-  doc["timing"] = problems::timing_to_json(timing, to);
-  doc["follower"] = problems::follower_to_json(follower, fo);
-  doc["gears"] = problems::gears_to_json(gears);
-  const std::string text = doc.dump(1) + "\n";
+  doc["timing"] = problems::timing_to_json(stage.timing, to);
+  doc["follower"] = problems::follower_to_json(stage.follower, fo);
+  doc["gears"] = problems::gears_to_json(stage.gears);
+  return stage;
+}
+
+int run_timing(const TimingCommandOptions& o, std::ostream& out, std::ostream& err) {
+  if (o.linkage_file.empty()) throw InputError("--linkage", "", "required: a JSON file written by synth linkage");
+  json source;
+  try {
+    source = json::parse(read_text_file(o.linkage_file, "--linkage"));
+  } catch (const json::parse_error& e) {
+    throw InputError("--linkage", o.linkage_file, std::string("not valid JSON: ") + e.what());
+  }
+  const TimingStage stage = timing_stage(o, source, o.linkage_file, err);
+  const problems::TimingMap& map = stage.map;
+  const problems::TimingResult& timing = stage.timing;
+  const problems::FollowerResult& follower = stage.follower;
+  const std::vector<problems::GearOption>& gears = stage.gears;
+  const std::string text = stage.doc.dump(1) + "\n";
   if (!o.output_file.empty()) write_file_atomically(o.output_file, text);
   if (o.json_stdout) {
     out << text;

@@ -6,7 +6,12 @@
 #include <string>
 
 #include "problems/follower_profile.h"
+#include "problems/gear_train.h"
 #include "problems/timing_function.h"
+#include "problems/timing_map.h"
+
+#include <nlohmann/json.hpp>
+#include <vector>
 
 namespace synth {
 
@@ -36,6 +41,17 @@ problems::DegreeRange parse_degree_range(const std::string& text, const std::str
 // Throws InputError naming the file and field.
 problems::TimingContext timing_context_from_linkage(const std::string& linkage_text, const std::string& origin,
                                                     const std::string& gait_override, std::string* gait_source);
+
+// The timing stage on a `synth linkage` document (`origin` names it in errors).
+struct TimingStage {
+  nlohmann::json doc;
+  problems::TimingMap map;
+  problems::TimingResult timing;
+  problems::FollowerResult follower;
+  std::vector<problems::GearOption> gears;
+};
+TimingStage timing_stage(const TimingCommandOptions& o, const nlohmann::json& linkage_doc, const std::string& origin,
+                         std::ostream& err);
 
 // Returns the exit status (0). Throws InputError / InfeasibleError.
 int run_timing(const TimingCommandOptions& o, std::ostream& out, std::ostream& err);

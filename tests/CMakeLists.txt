@@ -23,6 +23,7 @@ synth_test(cam_test PkgConfig::DXFLIB)
 synth_test(limb_accel_test)
 synth_test(pedalling_test)
 synth_test(recording_test)
+synth_test(design_command_test)
 target_compile_definitions(cam_test PRIVATE SYNTH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:synth>)

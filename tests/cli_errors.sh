@@ -147,5 +147,15 @@ else
   echo "FAIL (--fill-gaps): not one row per sample of the original"; fail=$((fail+1))
 fi
 
+# synth design: an infeasible stage exits 3 and writes nothing
+rm -rf "$dir/design"
+"$synth" design -q --set linkage.starts=20 --set cam.alpha_max_deg=45 -o "$dir/design" >"$dir/stdout" 2>"$dir/stderr"
+rc=$?
+if [ $rc -ne 3 ] || ! grep -q "stage cam: the permissible region is empty" "$dir/stderr" || [ -e "$dir/design" ]; then
+  echo "FAIL (design infeasible): exit $rc"; cat "$dir/stderr"; fail=$((fail+1))
+else pass=$((pass+1)); fi
+expect_error "--set: cam.alpha: unknown option" design --set cam.alpha=45
+expect_error "not valid JSON" design --config "$dir/truncated.json"
+
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

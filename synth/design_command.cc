@@ -1,0 +1,266 @@
+#include "synth/design_command.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "common/input_error.h"
+#include "common/read_file.h"
+#include "common/units.h"
+#include "problems/linkage_evaluation.h"
+#include "synth/atomic_file.h"
+#include "synth/cam_drawing.h"
+
+namespace synth {
+namespace {
+
+using nlohmann::json;
+
+json opt(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+json opt(const std::optional<int>& v) { return v ? json(*v) : json(nullptr); }
+
+// One typed field of the configuration: read from JSON with the path in errors.
+template <typename T>
+void read(const json& j, const std::string& key, const std::string& where, T* out) {
+  try {
+    *out = j.get<T>();
+  } catch (const json::exception&) {
+    throw InputError(where + "." + key, j.dump(), "has the wrong type");
+  }
+}
+template <typename T>
+void read(const json& j, const std::string& key, const std::string& where, std::optional<T>* out) {
+  if (j.is_null()) {
+    out->reset();
+    return;
+  }
+  T v{};
+  read(j, key, where, &v);
+  *out = v;
+}
+
+struct Field {
+  const char* name;
+  std::function<json(const DesignConfig&)> get;
+  std::function<void(const json&, const std::string&, DesignConfig*)> set;
+};
+
+#define SYNTH_FIELD(section, key, member)                                                              \
+  Field {                                                                                              \
+    key, [](const DesignConfig& c) { return json_of(c.section.member); },                              \
+        [](const json& j, const std::string& where, DesignConfig* c) { read(j, key, where, &c->section.member); } \
+  }
+
+template <typename T>
+json json_of(const T& v) {
+  return json(v);
+}
+json json_of(const std::optional<double>& v) { return opt(v); }
+json json_of(const std::optional<int>& v) { return opt(v); }
+json json_of(const problems::Objective& v) { return problems::to_string(v); }
+json json_of(const problems::Backend& v) { return problems::to_string(v); }
+
+void read(const json& j, const std::string& key, const std::string& where, problems::Objective* out) {
+  if (j == "distance") {
+    *out = problems::Objective::kDistance;
+  } else if (j == "joints") {
+    *out = problems::Objective::kJoints;
+  } else {
+    throw InputError(where + "." + key, j.dump(), "must be \"distance\" or \"joints\"");
+  }
+}
+void read(const json& j, const std::string& key, const std::string& where, problems::Backend* out) {
+  if (j == "ceres") {
+    *out = problems::Backend::kCeres;
+  } else if (j == "ipopt") {
+    *out = problems::Backend::kIpopt;
+  } else {
+    throw InputError(where + "." + key, j.dump(), "must be \"ceres\" or \"ipopt\"");
+  }
+}
+
+const std::vector<std::pair<std::string, std::vector<Field>>>& sections() {
+  static const std::vector<std::pair<std::string, std::vector<Field>>> s = {
+      {"linkage",
+       {SYNTH_FIELD(linkage, "height_m", height_m), SYNTH_FIELD(linkage, "thigh_m", thigh_m),
+        SYNTH_FIELD(linkage, "shank_m", shank_m), SYNTH_FIELD(linkage, "gait_file", gait_file),
+        SYNTH_FIELD(linkage, "seed", seed), SYNTH_FIELD(linkage, "starts", starts), SYNTH_FIELD(linkage, "refine", refine),
+        SYNTH_FIELD(linkage, "min_transmission_deg", min_transmission_deg), SYNTH_FIELD(linkage, "band_sd", band_sd),
+        SYNTH_FIELD(linkage, "knee_margin_deg", knee_margin_deg), SYNTH_FIELD(linkage, "pivot_region", pivot_region),
+        SYNTH_FIELD(linkage, "max_lag_range_deg", max_lag_range_deg), SYNTH_FIELD(linkage, "objective", objective),
+        SYNTH_FIELD(linkage, "backend", backend)}},
+      {"timing",
+       {SYNTH_FIELD(timing, "crank_angles", crank_angles), SYNTH_FIELD(timing, "degree", degree),
+        SYNTH_FIELD(timing, "degree_range", degree_range), SYNTH_FIELD(timing, "follower_degree", follower_degree),
+        SYNTH_FIELD(timing, "follower_degree_range", follower_degree_range), SYNTH_FIELD(timing, "continuity", continuity),
+        SYNTH_FIELD(timing, "basis", basis), SYNTH_FIELD(timing, "p0_slope", p0_slope),
+        SYNTH_FIELD(timing, "pin_start_weight", pin_start_weight)}},
+      {"cam",
+       {SYNTH_FIELD(cam, "alpha_max_deg", alpha_max_deg), SYNTH_FIELD(cam, "direction", direction),
+        SYNTH_FIELD(cam, "follower_length_m", follower_length_m), SYNTH_FIELD(cam, "roller_ratio", roller_ratio),
+        SYNTH_FIELD(cam, "objective", objective), SYNTH_FIELD(cam, "profile", profile),
+        SYNTH_FIELD(cam, "allow_undercut", allow_undercut), SYNTH_FIELD(cam, "shaft_radius_m", shaft_radius_m),
+        SYNTH_FIELD(cam, "samples", samples)}}};
+  return s;
+}
+
+#undef SYNTH_FIELD
+
+struct Check {
+  std::string stage, check;
+  double value = 0, bound = 0;
+  bool pass = true;
+};
+
+}  // namespace
+
+json config_to_json(const DesignConfig& c) {
+  json j = json::object();
+  for (const auto& [section, fields] : sections()) {
+    for (const Field& f : fields) j[section][f.name] = f.get(c);
+  }
+  return j;
+}
+
+void apply_config_json(const json& j, const std::string& origin, DesignConfig* c) {
+  if (!j.is_object()) throw InputError(origin, "", "the configuration must be a JSON object");
+  for (const auto& [section, value] : j.items()) {
+    const auto s = std::find_if(sections().begin(), sections().end(), [&](const auto& x) { return x.first == section; });
+    if (s == sections().end()) throw InputError(origin + ": " + section, "", "unknown section (linkage, timing, cam)");
+    if (!value.is_object()) throw InputError(origin + ": " + section, "", "must be an object");
+    for (const auto& [key, v] : value.items()) {
+      const auto f = std::find_if(s->second.begin(), s->second.end(), [&](const Field& x) { return key == x.name; });
+      if (f == s->second.end()) throw InputError(origin + ": " + section + "." + key, "", "unknown option");
+      f->set(v, origin + ": " + section, c);
+    }
+  }
+}
+
+void apply_config_setting(const std::string& setting, DesignConfig* c) {
+  const size_t eq = setting.find('='), dot = setting.find('.');
+  if (eq == std::string::npos || dot == std::string::npos || dot > eq) {
+    throw InputError("--set", setting, "expected section.key=value, e.g. cam.alpha_max_deg=55");
+  }
+  const std::string section = setting.substr(0, dot), key = setting.substr(dot + 1, eq - dot - 1);
+  const std::string text = setting.substr(eq + 1);
+  json value;
+  try {
+    value = json::parse(text);
+  } catch (const json::parse_error&) {
+    value = text;  // a bare word: a string
+  }
+  apply_config_json(json{{section, {{key, value}}}}, "--set", c);
+}
+
+int run_design(const DesignCommandOptions& o, std::ostream& out, std::ostream& err) {
+  DesignConfig config;
+  if (!o.config_file.empty()) {
+    json j;
+    try {
+      j = json::parse(read_text_file(o.config_file, "--config"));
+    } catch (const json::parse_error& e) {
+      throw InputError("--config", o.config_file, std::string("not valid JSON: ") + e.what());
+    }
+    apply_config_json(j, o.config_file, &config);
+  }
+  for (const std::string& s : o.settings) apply_config_setting(s, &config);
+  if (o.print_config) {
+    out << config_to_json(config).dump(1) << "\n";
+    return 0;
+  }
+  if (o.output_dir.empty()) throw InputError("-o", "", "needs a directory");
+  config.linkage.quiet = config.timing.quiet = config.cam.quiet = o.quiet;
+  std::vector<Check> checks;
+  auto require = [&](const std::string& stage, const std::string& check, double value, double bound, bool pass) {
+    checks.push_back({stage, check, value, bound, pass});
+    if (!pass) {
+      std::ostringstream s;
+      s << "stage " << stage << ": check " << check << " failed: " << value << " (bound " << bound << ")";
+      throw InfeasibleError(s.str());
+    }
+  };
+
+  // Each stage's own infeasibility is reported with the stage's name.
+  auto stage = [](const char* name, auto&& run) {
+    try {
+      return run();
+    } catch (const InfeasibleError& e) {
+      throw InfeasibleError(std::string("stage ") + name + ": " + e.what());
+    }
+  };
+  // 1. Linkage.
+  const LinkageStage linkage = stage("linkage", [&] { return linkage_stage(config.linkage, err); });
+  const problems::LinkageEvaluation& ev = linkage.result.evaluation;
+  if (!linkage.result.found) {
+    const std::string first = ev.violations.empty() ? "no design found" : problems::describe(ev.violations.front());
+    throw InfeasibleError("stage linkage: no design meets every condition; closest misses " + first);
+  }
+  require("linkage", "ik_failures", ev.ik_failures, 0, ev.ik_failures == 0);
+  require("linkage", "outside_band", ev.outside_band, 0, ev.outside_band == 0);
+  // 2. Timing, follower profile, gears.
+  const TimingStage timing = stage("timing", [&] { return timing_stage(config.timing, linkage.doc, "linkage stage", err); });
+  require("timing", "seam_residual", timing.timing.fit.seam_residual, 1e-9, timing.timing.fit.seam_residual <= 1e-9);
+  require("timing", "ik_failures", timing.timing.joints.ik_failures, 0, timing.timing.joints.ik_failures == 0);
+  // 3. Cam and 4. simulation.
+  const CamStage cam = stage("cam", [&] { return cam_stage(config.cam, timing.doc, "timing stage", err); });
+  const problems::CamDesign& d = cam.design;
+  const problems::CamSimulation& sim = cam.simulation;
+  const double alpha = deg_to_rad(config.cam.alpha_max_deg);
+  require("cam", "max_pressure_angle_deg", rad_to_deg(d.max_pressure_angle), rad_to_deg(alpha) + 0.01,
+          d.max_pressure_angle <= alpha + deg_to_rad(0.01));
+  require("cam", "undercut", d.undercut ? 1 : 0, 0, config.cam.allow_undercut || !d.undercut);
+  require("cam", "base_radius_m", d.base_radius, 0, d.positive_base);
+  require("simulation", "max_crank_error_deg", sim.max_crank_error_deg, 0.05, sim.max_crank_error_deg <= 0.05);
+  if (config.cam.profile == "timing") {
+    require("simulation", "max_timing_error_deg", sim.max_timing_error_deg, 0.05, sim.max_timing_error_deg <= 0.05);
+  }
+  const int outside = sim.right.outside_band + sim.left.outside_band;
+  require("simulation", "outside_band", outside, 2 * sim.linkage_outside_band, outside <= 2 * sim.linkage_outside_band);
+  require("simulation", "phase_shift_percent", sim.phase_shift_percent, 50.0, std::abs(sim.phase_shift_percent - 50.0) <= 1.0);
+
+  json doc;
+  doc["synth_version"] = SYNTH_VERSION;
+  doc["config"] = config_to_json(config);
+  doc["input"] = {{"description", linkage.description}, {"config_file", o.config_file}, {"settings", o.settings}};
+  doc["linkage"] = linkage.doc;
+  doc["timing"] = timing.doc;
+  doc["cam"] = cam.doc;
+  json cj = json::array();
+  for (const Check& c : checks) {
+    cj.push_back({{"stage", c.stage}, {"check", c.check}, {"value", c.value}, {"bound", c.bound}, {"pass", c.pass}});
+  }
+  doc["checks"] = cj;
+  doc["passed"] = true;
+  std::error_code ec;
+  std::filesystem::create_directories(o.output_dir, ec);
+  if (ec) throw InputError("-o", o.output_dir, "cannot create the directory: " + ec.message());
+  const std::string text = doc.dump(1) + "\n";
+  write_file_atomically(o.output_dir + "/design.json", text);
+  write_cam_dxf(o.output_dir + "/cam.dxf", d);
+  if (o.json_stdout) {
+    out << text;
+    return 0;
+  }
+  const geometry::FourBar& fb = linkage.result.design.linkage;
+  out << std::fixed << std::setprecision(4);
+  out << "design: every check passed (" << checks.size() << " checks); written to " << o.output_dir << "/design.json\n";
+  out << "  linkage: J " << ev.sum_distance << " m, crank " << fb.crank() << " m, transmission "
+      << std::setprecision(1) << rad_to_deg(ev.transmission_min) << "-" << rad_to_deg(ev.transmission_max)
+      << " deg, timing lag range " << rad_to_deg(ev.lag_range) << " deg\n";
+  out << std::setprecision(2) << "  timing: degree " << timing.timing.degree << ", hip F " << timing.timing.joints.hip_F_deg2
+      << ", knee F " << timing.timing.joints.knee_F_deg2 << " deg^2; follower amplitude "
+      << timing.follower.fit.amplitude_deg << " deg\n";
+  out << std::setprecision(4) << "  cam (" << config.cam.direction << ", alpha_max " << config.cam.alpha_max_deg
+      << " deg): pivot distance " << d.pivot_distance << " m, prime radius " << d.prime_radius << " m, base radius "
+      << d.base_radius << " m\n";
+  out << "  simulation: crank error " << std::scientific << std::setprecision(2) << sim.max_crank_error_deg << std::fixed
+      << " deg, phase " << sim.phase_shift_percent << " %, outside +-1 SD " << outside << ", shaft clearance "
+      << std::setprecision(4) << sim.shaft_clearance_m << " m\n";
+  return 0;
+}
+
+}  // namespace synth

@@ -1,0 +1,51 @@
+#pragma once
+// `synth design`: patient to complete trainer design. Runs the linkage,
+// timing (with follower profile and gears), cam and simulation stages,
+// checks each before the next, and writes DIR/design.json with every
+// stage's document, the configuration and the version, so the design can
+// be reproduced from its file alone.
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "synth/cam_command.h"
+#include "synth/linkage_command.h"
+#include "synth/timing_command.h"
+
+namespace synth {
+
+// Every option of every stage (file paths and output flags excluded).
+struct DesignConfig {
+  LinkageCommandOptions linkage;
+  TimingCommandOptions timing;
+  CamCommandOptions cam;
+};
+
+nlohmann::json config_to_json(const DesignConfig& c);
+// Overlays the fields present in j (unknown fields are an InputError naming them).
+void apply_config_json(const nlohmann::json& j, const std::string& origin, DesignConfig* c);
+// "section.key=value": the value is parsed as JSON, or taken as a string.
+void apply_config_setting(const std::string& setting, DesignConfig* c);
+
+struct DesignCommandOptions {
+  std::string config_file;
+  std::vector<std::string> settings;  // --set, applied after the config file
+  bool print_config = false;
+  std::string output_dir = "design";
+  bool json_stdout = false;
+  bool quiet = false;
+};
+
+// Patient shortcuts of the command line (turned into --set lines).
+struct DesignShortcuts {
+  std::optional<double> height, thigh, shank;
+  std::string gait;
+};
+
+// Exit status: 0 design written; 3 a stage or check failed (nothing written).
+int run_design(const DesignCommandOptions& o, std::ostream& out, std::ostream& err);
+
+}  // namespace synth

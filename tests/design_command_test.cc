@@ -1,0 +1,84 @@
+#include "synth/design_command.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "common/input_error.h"
+#include "common/read_file.h"
+
+namespace synth {
+namespace {
+
+TEST(DesignConfig, RoundTripsThroughJson) {
+  DesignConfig a;
+  a.linkage.height_m = 1.6;
+  a.timing.degree = 9;
+  a.cam.alpha_max_deg = 55;
+  a.cam.direction = "ccw";
+  a.linkage.objective = problems::Objective::kJoints;
+  const nlohmann::json j = config_to_json(a);
+  DesignConfig b;
+  apply_config_json(j, "test", &b);
+  EXPECT_EQ(config_to_json(b), j);
+  EXPECT_EQ(*b.linkage.height_m, 1.6);
+  EXPECT_EQ(*b.timing.degree, 9);
+}
+
+TEST(DesignConfig, SettingsAndErrorsNameTheField) {
+  DesignConfig c;
+  apply_config_setting("cam.alpha_max_deg=57.5", &c);
+  apply_config_setting("cam.direction=ccw", &c);  // a bare word is a string
+  apply_config_setting("linkage.height_m=null", &c);
+  EXPECT_EQ(c.cam.alpha_max_deg, 57.5);
+  EXPECT_EQ(c.cam.direction, "ccw");
+  EXPECT_FALSE(c.linkage.height_m.has_value());
+  auto field_of = [&](const std::string& s) {
+    try {
+      apply_config_setting(s, &c);
+    } catch (const InputError& e) {
+      return e.field();
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(field_of("cam.alpha=1"), "--set: cam.alpha");
+  EXPECT_EQ(field_of("pump.rate=1"), "--set: pump");
+  EXPECT_EQ(field_of("linkage.starts=\"many\""), "--set: linkage.starts");
+  EXPECT_EQ(field_of("nodot=1"), "--set");
+}
+
+TEST(Design, WholePipelinePassesAndReproducesFromItsConfig) {
+  const std::string dir = ::testing::TempDir() + "/synth_design_test";
+  std::filesystem::remove_all(dir);
+  DesignCommandOptions o;
+  o.output_dir = dir;
+  o.quiet = true;
+  o.settings = {"linkage.starts=40", "linkage.refine=2", "cam.samples=1800"};
+  std::ostringstream out, err;
+  ASSERT_EQ(run_design(o, out, err), 0) << err.str();
+  const nlohmann::json doc = nlohmann::json::parse(read_text_file(dir + "/design.json", "test"));
+  EXPECT_TRUE(doc.at("passed").get<bool>());
+  for (const auto& c : doc.at("checks")) EXPECT_TRUE(c.at("pass").get<bool>()) << c.dump();
+  for (const char* key : {"linkage", "timing", "cam", "config", "synth_version"}) EXPECT_TRUE(doc.contains(key)) << key;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/cam.dxf"));
+  // The config in the file alone reproduces the design.
+  const std::string config = dir + "/config.json";
+  {
+    std::ofstream f(config);
+    f << doc.at("config").dump();
+  }
+  DesignCommandOptions again;
+  again.config_file = config;
+  again.output_dir = dir + "/again";
+  again.quiet = true;
+  ASSERT_EQ(run_design(again, out, err), 0);
+  const nlohmann::json doc2 = nlohmann::json::parse(read_text_file(dir + "/again/design.json", "test"));
+  EXPECT_EQ(doc2.at("linkage"), doc.at("linkage"));
+  EXPECT_EQ(doc2.at("cam"), doc.at("cam"));
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace synth
