@@ -14,6 +14,10 @@ missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# npm bundles the report's charting library at build time; the tests open
+# the report in Debian's Chromium. Either may come from elsewhere already.
+command -v npm > /dev/null || missing+=(nodejs npm)
+if [ "$mode" = test ]; then command -v chromium > /dev/null || missing+=(chromium); fi
 if [ ${#missing[@]} -gt 0 ]; then
   echo "installing: ${missing[*]}" >&2
   sudo=""

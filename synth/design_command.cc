@@ -14,6 +14,8 @@
 #include "problems/linkage_evaluation.h"
 #include "synth/atomic_file.h"
 #include "synth/cam_drawing.h"
+#include "synth/report_figures.h"
+#include "synth/report_html.h"
 
 namespace synth {
 namespace {
@@ -241,6 +243,7 @@ int run_design(const DesignCommandOptions& o, std::ostream& out, std::ostream& e
   const std::string text = doc.dump(1) + "\n";
   write_file_atomically(o.output_dir + "/design.json", text);
   write_cam_dxf(o.output_dir + "/cam.dxf", d);
+  write_file_atomically(o.output_dir + "/report.html", report_html(doc, report_figures(linkage, timing, cam)));
   if (o.json_stdout) {
     out << text;
     return 0;

@@ -1,0 +1,14 @@
+#pragma once
+// The data behind the report's figures, computed from the stages of a
+// design (everything the page plots is here; the page computes nothing).
+#include <nlohmann/json.hpp>
+
+#include "synth/cam_command.h"
+#include "synth/linkage_command.h"
+#include "synth/timing_command.h"
+
+namespace synth {
+
+nlohmann::json report_figures(const LinkageStage& linkage, const TimingStage& timing, const CamStage& cam);
+
+}  // namespace synth
