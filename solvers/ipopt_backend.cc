@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 
 #include "solvers/constrained_lsq.h"
 
@@ -311,6 +312,10 @@ const char* status_name(Ipopt::SolverReturn s) {
 }  // namespace
 
 SolveResult solve_with_ipopt(ConstrainedLeastSquares& problem, const IpoptOptions& options) {
+  // Debian's Ipopt solves with the sequential MUMPS, which keeps global
+  // state: one solve at a time across threads (sweeps run designs in parallel).
+  static std::mutex serial;
+  const std::lock_guard<std::mutex> lock(serial);
   Ipopt::SmartPtr<TnlpAdapter> nlp = new TnlpAdapter(problem);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetStringValue("sb", "yes");

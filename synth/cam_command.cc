@@ -66,6 +66,7 @@ CamStage cam_stage(const CamCommandOptions& o, const json& timing_doc, const std
   spec.roller_ratio = o.roller_ratio;
   spec.allow_undercut = o.allow_undercut;
   spec.samples = o.samples;
+  spec.cross_check = o.cross_check;
   if (!(o.shaft_radius_m >= 0) || !std::isfinite(o.shaft_radius_m)) {
     throw InputError("--shaft-radius", std::to_string(o.shaft_radius_m), "must be a length >= 0 in m");
   }

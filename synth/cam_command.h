@@ -22,6 +22,7 @@ struct CamCommandOptions {
   bool allow_undercut = false;
   double shaft_radius_m = 0.015;
   int samples = 3600;
+  bool cross_check = true;  // also solve the pressure-only problem with Ipopt and compare with CGAL
   std::string dxf_file, csv_file, output_file;
   bool json_stdout = false;
   bool quiet = false;

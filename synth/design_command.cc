@@ -106,17 +106,11 @@ const std::vector<std::pair<std::string, std::vector<Field>>>& sections() {
         SYNTH_FIELD(cam, "follower_length_m", follower_length_m), SYNTH_FIELD(cam, "roller_ratio", roller_ratio),
         SYNTH_FIELD(cam, "objective", objective), SYNTH_FIELD(cam, "profile", profile),
         SYNTH_FIELD(cam, "allow_undercut", allow_undercut), SYNTH_FIELD(cam, "shaft_radius_m", shaft_radius_m),
-        SYNTH_FIELD(cam, "samples", samples)}}};
+        SYNTH_FIELD(cam, "samples", samples), SYNTH_FIELD(cam, "cross_check", cross_check)}}};
   return s;
 }
 
 #undef SYNTH_FIELD
-
-struct Check {
-  std::string stage, check;
-  double value = 0, bound = 0;
-  bool pass = true;
-};
 
 }  // namespace
 
@@ -158,6 +152,61 @@ void apply_config_setting(const std::string& setting, DesignConfig* c) {
   apply_config_json(json{{section, {{key, value}}}}, "--set", c);
 }
 
+DesignRun run_pipeline(const DesignConfig& config, std::ostream& err) {
+  DesignRun run;
+  std::vector<DesignCheck>& checks = run.checks;
+  auto require = [&](const std::string& stage, const std::string& check, double value, double bound, bool pass) {
+    checks.push_back({stage, check, value, bound, pass});
+    if (!pass) {
+      std::ostringstream s;
+      s << "stage " << stage << ": check " << check << " failed: " << value << " (bound " << bound << ")";
+      throw InfeasibleError(s.str());
+    }
+  };
+
+  // Each stage's own infeasibility is reported with the stage's name.
+  auto stage = [](const char* name, auto&& body) {
+    try {
+      return body();
+    } catch (const InfeasibleError& e) {
+      throw InfeasibleError(std::string("stage ") + name + ": " + e.what());
+    }
+  };
+  // 1. Linkage.
+  run.linkage = stage("linkage", [&] { return linkage_stage(config.linkage, err); });
+  const LinkageStage& linkage = run.linkage;
+  const problems::LinkageEvaluation& ev = linkage.result.evaluation;
+  if (!linkage.result.found) {
+    const std::string first = ev.violations.empty() ? "no design found" : problems::describe(ev.violations.front());
+    throw InfeasibleError("stage linkage: no design meets every condition; closest misses " + first);
+  }
+  require("linkage", "ik_failures", ev.ik_failures, 0, ev.ik_failures == 0);
+  require("linkage", "outside_band", ev.outside_band, 0, ev.outside_band == 0);
+  // 2. Timing, follower profile, gears.
+  run.timing = stage("timing", [&] { return timing_stage(config.timing, linkage.doc, "linkage stage", err); });
+  const TimingStage& timing = run.timing;
+  require("timing", "seam_residual", timing.timing.fit.seam_residual, 1e-9, timing.timing.fit.seam_residual <= 1e-9);
+  require("timing", "ik_failures", timing.timing.joints.ik_failures, 0, timing.timing.joints.ik_failures == 0);
+  // 3. Cam and 4. simulation.
+  run.cam = stage("cam", [&] { return cam_stage(config.cam, timing.doc, "timing stage", err); });
+  const CamStage& cam = run.cam;
+  const problems::CamDesign& d = cam.design;
+  const problems::CamSimulation& sim = cam.simulation;
+  const double alpha = deg_to_rad(config.cam.alpha_max_deg);
+  require("cam", "max_pressure_angle_deg", rad_to_deg(d.max_pressure_angle), rad_to_deg(alpha) + 0.01,
+          d.max_pressure_angle <= alpha + deg_to_rad(0.01));
+  require("cam", "undercut", d.undercut ? 1 : 0, 0, config.cam.allow_undercut || !d.undercut);
+  require("cam", "base_radius_m", d.base_radius, 0, d.positive_base);
+  require("simulation", "max_crank_error_deg", sim.max_crank_error_deg, 0.05, sim.max_crank_error_deg <= 0.05);
+  if (config.cam.profile == "timing") {
+    require("simulation", "max_timing_error_deg", sim.max_timing_error_deg, 0.05, sim.max_timing_error_deg <= 0.05);
+  }
+  const int outside = sim.right.outside_band + sim.left.outside_band;
+  require("simulation", "outside_band", outside, 2 * sim.linkage_outside_band, outside <= 2 * sim.linkage_outside_band);
+  require("simulation", "phase_shift_percent", sim.phase_shift_percent, 50.0, std::abs(sim.phase_shift_percent - 50.0) <= 1.0);
+  return run;
+}
+
 int run_design(const DesignCommandOptions& o, std::ostream& out, std::ostream& err) {
   DesignConfig config;
   if (!o.config_file.empty()) {
@@ -176,53 +225,15 @@ int run_design(const DesignCommandOptions& o, std::ostream& out, std::ostream& e
   }
   if (o.output_dir.empty()) throw InputError("-o", "", "needs a directory");
   config.linkage.quiet = config.timing.quiet = config.cam.quiet = o.quiet;
-  std::vector<Check> checks;
-  auto require = [&](const std::string& stage, const std::string& check, double value, double bound, bool pass) {
-    checks.push_back({stage, check, value, bound, pass});
-    if (!pass) {
-      std::ostringstream s;
-      s << "stage " << stage << ": check " << check << " failed: " << value << " (bound " << bound << ")";
-      throw InfeasibleError(s.str());
-    }
-  };
-
-  // Each stage's own infeasibility is reported with the stage's name.
-  auto stage = [](const char* name, auto&& run) {
-    try {
-      return run();
-    } catch (const InfeasibleError& e) {
-      throw InfeasibleError(std::string("stage ") + name + ": " + e.what());
-    }
-  };
-  // 1. Linkage.
-  const LinkageStage linkage = stage("linkage", [&] { return linkage_stage(config.linkage, err); });
+  const DesignRun run = run_pipeline(config, err);
+  const LinkageStage& linkage = run.linkage;
+  const TimingStage& timing = run.timing;
+  const CamStage& cam = run.cam;
+  const std::vector<DesignCheck>& checks = run.checks;
   const problems::LinkageEvaluation& ev = linkage.result.evaluation;
-  if (!linkage.result.found) {
-    const std::string first = ev.violations.empty() ? "no design found" : problems::describe(ev.violations.front());
-    throw InfeasibleError("stage linkage: no design meets every condition; closest misses " + first);
-  }
-  require("linkage", "ik_failures", ev.ik_failures, 0, ev.ik_failures == 0);
-  require("linkage", "outside_band", ev.outside_band, 0, ev.outside_band == 0);
-  // 2. Timing, follower profile, gears.
-  const TimingStage timing = stage("timing", [&] { return timing_stage(config.timing, linkage.doc, "linkage stage", err); });
-  require("timing", "seam_residual", timing.timing.fit.seam_residual, 1e-9, timing.timing.fit.seam_residual <= 1e-9);
-  require("timing", "ik_failures", timing.timing.joints.ik_failures, 0, timing.timing.joints.ik_failures == 0);
-  // 3. Cam and 4. simulation.
-  const CamStage cam = stage("cam", [&] { return cam_stage(config.cam, timing.doc, "timing stage", err); });
   const problems::CamDesign& d = cam.design;
   const problems::CamSimulation& sim = cam.simulation;
-  const double alpha = deg_to_rad(config.cam.alpha_max_deg);
-  require("cam", "max_pressure_angle_deg", rad_to_deg(d.max_pressure_angle), rad_to_deg(alpha) + 0.01,
-          d.max_pressure_angle <= alpha + deg_to_rad(0.01));
-  require("cam", "undercut", d.undercut ? 1 : 0, 0, config.cam.allow_undercut || !d.undercut);
-  require("cam", "base_radius_m", d.base_radius, 0, d.positive_base);
-  require("simulation", "max_crank_error_deg", sim.max_crank_error_deg, 0.05, sim.max_crank_error_deg <= 0.05);
-  if (config.cam.profile == "timing") {
-    require("simulation", "max_timing_error_deg", sim.max_timing_error_deg, 0.05, sim.max_timing_error_deg <= 0.05);
-  }
   const int outside = sim.right.outside_band + sim.left.outside_band;
-  require("simulation", "outside_band", outside, 2 * sim.linkage_outside_band, outside <= 2 * sim.linkage_outside_band);
-  require("simulation", "phase_shift_percent", sim.phase_shift_percent, 50.0, std::abs(sim.phase_shift_percent - 50.0) <= 1.0);
 
   json doc;
   doc["synth_version"] = SYNTH_VERSION;
@@ -232,7 +243,7 @@ int run_design(const DesignCommandOptions& o, std::ostream& out, std::ostream& e
   doc["timing"] = timing.doc;
   doc["cam"] = cam.doc;
   json cj = json::array();
-  for (const Check& c : checks) {
+  for (const DesignCheck& c : checks) {
     cj.push_back({{"stage", c.stage}, {"check", c.check}, {"value", c.value}, {"bound", c.bound}, {"pass", c.pass}});
   }
   doc["checks"] = cj;

@@ -39,6 +39,22 @@ struct DesignCommandOptions {
   bool quiet = false;
 };
 
+struct DesignCheck {
+  std::string stage, check;
+  double value = 0, bound = 0;
+  bool pass = true;
+};
+
+// One run of the pipeline: every stage, checked in order. Throws
+// InfeasibleError naming the stage (and the check and bound) that failed.
+struct DesignRun {
+  LinkageStage linkage;
+  TimingStage timing;
+  CamStage cam;
+  std::vector<DesignCheck> checks;
+};
+DesignRun run_pipeline(const DesignConfig& config, std::ostream& err);
+
 // Patient shortcuts of the command line (turned into --set lines).
 struct DesignShortcuts {
   std::optional<double> height, thigh, shank;

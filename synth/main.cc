@@ -10,6 +10,7 @@
 #include "synth/accel_command.h"
 #include "synth/kinematics_command.h"
 #include "synth/design_command.h"
+#include "synth/sweep_command.h"
 
 namespace {
 
@@ -102,6 +103,7 @@ void add_cam_command(CLI::App& app, synth::CamCommandOptions& o) {
   c->add_option("--shaft-radius", o.shaft_radius_m, "Radius of the main input shaft on the carrier axis, m")
       ->capture_default_str();
   c->add_option("--samples", o.samples, "Cam angles sampled (re-checked on 10x as many)")->capture_default_str();
+  c->add_flag("!--no-cross-check", o.cross_check, "Skip the Ipopt cross-check of the exact optimum");
   c->add_option("--dxf", o.dxf_file, "Write the drawing (profile, pitch curve, base circle, pivots) as DXF, mm");
   c->add_option("--csv", o.csv_file, "Write the profile points as CSV, mm");
   c->add_option("-o,--output", o.output_file, "Write the result as JSON to this file");
@@ -109,9 +111,29 @@ void add_cam_command(CLI::App& app, synth::CamCommandOptions& o) {
   c->add_flag("-q,--quiet", o.quiet, "No progress on stderr");
 }
 
-void add_sweep_command(CLI::App& app, synth::SweepPressureOptions& o) {
+void add_sweep_command(CLI::App& app, synth::SweepPressureOptions& o, synth::SweepHeightsOptions& h,
+                       synth::SweepMergeOptions& m) {
   CLI::App* sweep = app.add_subcommand("sweep", "Sweeps of a design parameter");
   sweep->require_subcommand(1);
+  CLI::App* hs = sweep->add_subcommand("heights", "Whole designs over patient heights (and leg proportions)");
+  hs->add_option("--from", h.from, "First height, m")->capture_default_str();
+  hs->add_option("--to", h.to, "Last height, m")->capture_default_str();
+  hs->add_option("--step", h.step, "Height step, m")->capture_default_str();
+  hs->add_option("--thigh-ratio", h.thigh_ratio, "Thigh / H values A:B:STEP (default Winter's 0.245)");
+  hs->add_option("--shank-ratio", h.shank_ratio, "Shank / H values A:B:STEP (default Winter's 0.246)");
+  hs->add_option("--config", h.config_file, "Design configuration JSON (as synth design)");
+  hs->add_option("--set", h.settings, "Override one design option: section.key=value (repeatable)");
+  hs->add_option("--jobs", h.jobs, "Designs run in parallel (OpenMP threads)")->capture_default_str();
+  hs->add_option("--shard", h.shard, "Run the K-th of N interleaved slices: K/N (join them with synth sweep merge)")
+      ->capture_default_str();
+  hs->add_option("-o,--output", h.output_file, "Write the table as JSON");
+  hs->add_option("--csv", h.csv_file, "Write the table as CSV");
+  hs->add_flag("--json", h.json_stdout, "Print the JSON on stdout instead of the table");
+  hs->add_flag("-q,--quiet", h.quiet, "No progress on stderr");
+  CLI::App* mg = sweep->add_subcommand("merge", "Join the JSON tables of sweep shards");
+  mg->add_option("FILES", m.inputs, "Shard tables (JSON)")->required();
+  mg->add_option("-o,--output", m.output_file, "Write the merged table as JSON");
+  mg->add_option("--csv", m.csv_file, "Write the merged table as CSV");
   CLI::App* c = sweep->add_subcommand("pressure", "Smallest cam against the pressure-angle limit (Table 3.6)");
   c->add_option("--timing", o.timing_file, "JSON written by synth timing")->required();
   c->add_option("--alpha", o.alpha, "alpha_max values A:B:STEP, degrees")->capture_default_str();
@@ -239,7 +261,9 @@ int main(int argc, char** argv) {
   synth::CamCommandOptions cam;
   add_cam_command(app, cam);
   synth::SweepPressureOptions sweep;
-  add_sweep_command(app, sweep);
+  synth::SweepHeightsOptions sweep_heights;
+  synth::SweepMergeOptions sweep_merge;
+  add_sweep_command(app, sweep, sweep_heights, sweep_merge);
   synth::AccelCommandOptions accel_forward, accel_inverse;
   add_accel_command(app, accel_forward, accel_inverse);
   synth::SensorsCommandOptions sensors;
@@ -270,7 +294,12 @@ int main(int argc, char** argv) {
     }
     if (app.got_subcommand("timing")) return synth::run_timing(timing, std::cout, std::cerr);
     if (app.got_subcommand("cam")) return synth::run_cam(cam, std::cout, std::cerr);
-    if (app.got_subcommand("sweep")) return synth::run_sweep_pressure(sweep, std::cout, std::cerr);
+    if (app.got_subcommand("sweep")) {
+      CLI::App* s = app.get_subcommand("sweep");
+      if (s->got_subcommand("heights")) return synth::run_sweep_heights(sweep_heights, std::cout, std::cerr);
+      if (s->got_subcommand("merge")) return synth::run_sweep_merge(sweep_merge, std::cout, std::cerr);
+      return synth::run_sweep_pressure(sweep, std::cout, std::cerr);
+    }
     if (app.got_subcommand("accel")) {
       const bool inverse = app.get_subcommand("accel")->got_subcommand("inverse");
       return synth::run_accel(inverse ? accel_inverse : accel_forward, std::cout, std::cerr);

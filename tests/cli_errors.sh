@@ -155,6 +155,10 @@ if [ $rc -ne 3 ] || ! grep -q "stage cam: the permissible region is empty" "$dir
   echo "FAIL (design infeasible): exit $rc"; cat "$dir/stderr"; fail=$((fail+1))
 else pass=$((pass+1)); fi
 expect_error "--set: cam.alpha: unknown option" design --set cam.alpha=45
+expect_error "--shard = 3/2" sweep heights --shard 3/2
+expect_error "--jobs = 0" sweep heights --jobs 0
+expect_error "within 0.5-2.5 m" sweep heights --from 2.4 --to 2.6 --step 0.1
+expect_error "--thigh-ratio" sweep heights --thigh-ratio 0.3:0.2:0.01
 expect_error "not valid JSON" design --config "$dir/truncated.json"
 
 echo "$pass passed, $fail failed"

@@ -1,0 +1,240 @@
+#include "synth/sweep_command.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "common/input_error.h"
+#include "common/read_file.h"
+#include "common/units.h"
+#include "synth/atomic_file.h"
+#include "synth/number_list.h"
+
+namespace synth {
+namespace {
+
+using nlohmann::json;
+
+// The columns of the table, in order (CSV header and JSON keys).
+const std::vector<std::string> kColumns = {
+    "height_m", "thigh_m", "shank_m", "passed", "sum_distance_m", "rms_distance_m", "crank_m", "b_over_a", "c_over_a",
+    "d_over_a", "e_over_a", "gamma_deg", "transmission_min_deg", "transmission_max_deg", "timing_lag_range_deg",
+    "timing_degree", "hip_F_deg2", "knee_F_deg2", "follower_amplitude_deg", "pivot_distance_m", "prime_radius_m",
+    "base_radius_m", "max_pressure_angle_deg", "max_crank_error_deg", "phase_shift_percent", "shaft_clearance_m"};
+
+std::vector<double> range_values(const std::string& text, const std::string& option) {
+  const std::vector<double> v = parse_number_list(text, ':', 3, option, "A:B:STEP");
+  if (!(v[2] > 0) || v[0] > v[1] || (v[1] - v[0]) / v[2] > 10000) throw InputError(option, text, "needs A <= B, STEP > 0");
+  std::vector<double> out;
+  const int n = static_cast<int>(std::floor((v[1] - v[0]) / v[2] + 1e-9));
+  for (int k = 0; k <= n; ++k) out.push_back(std::round((v[0] + k * v[2]) * 1e9) / 1e9);
+  return out;
+}
+
+std::string csv(const json& rows) {
+  std::ostringstream s;
+  for (size_t i = 0; i < kColumns.size(); ++i) s << (i ? "," : "") << kColumns[i];
+  s << ",failure\n" << std::setprecision(10);
+  for (const json& r : rows) {
+    for (size_t i = 0; i < kColumns.size(); ++i) {
+      s << (i ? "," : "");
+      const json& v = r.value(kColumns[i], json());
+      if (v.is_boolean()) s << (v.get<bool>() ? "true" : "false");
+      else if (v.is_number()) s << v.get<double>();
+    }
+    std::string f = r.value("failure", std::string());
+    std::replace(f.begin(), f.end(), ',', ';');
+    s << "," << f << "\n";
+  }
+  return s.str();
+}
+
+void sort_rows(json* rows) {
+  std::sort(rows->begin(), rows->end(), [](const json& a, const json& b) {
+    return std::make_tuple(a.at("height_m").get<double>(), a.at("thigh_m").get<double>(), a.at("shank_m").get<double>()) <
+           std::make_tuple(b.at("height_m").get<double>(), b.at("thigh_m").get<double>(), b.at("shank_m").get<double>());
+  });
+}
+
+int write_table(json rows, const json& input, const std::string& output_file, const std::string& csv_file, bool json_stdout,
+                std::ostream& out) {
+  sort_rows(&rows);
+  json doc;
+  doc["synth_version"] = SYNTH_VERSION;
+  doc["input"] = input;
+  doc["columns"] = kColumns;
+  doc["rows"] = rows;
+  const std::string text = doc.dump(1) + "\n";
+  if (!output_file.empty()) write_file_atomically(output_file, text);
+  if (!csv_file.empty()) write_file_atomically(csv_file, csv(rows));
+  if (json_stdout) {
+    out << text;
+    return 0;
+  }
+  int passed = 0;
+  for (const json& r : rows) passed += r.at("passed").get<bool>() ? 1 : 0;
+  out << std::fixed << std::setprecision(4);
+  out << "  H (m)  thigh  shank  pass      J (m)  crank (m)   b/a    c/a    d/a    e/a  gamma  lag (deg)  cam pivot (m)\n";
+  for (const json& r : rows) {
+    out << std::setw(7) << r.at("height_m").get<double>() << std::setw(7) << r.at("thigh_m").get<double>() << std::setw(7)
+        << r.at("shank_m").get<double>() << std::setw(6) << (r.at("passed").get<bool>() ? "yes" : "NO");
+    if (!r.contains("sum_distance_m")) {
+      out << "  " << r.value("failure", std::string()) << "\n";
+      continue;
+    }
+    out << std::setw(11) << r.at("sum_distance_m").get<double>() << std::setw(11) << r.at("crank_m").get<double>()
+        << std::setprecision(3);
+    for (const char* k : {"b_over_a", "c_over_a", "d_over_a", "e_over_a"}) out << std::setw(7) << r.at(k).get<double>();
+    out << std::setprecision(2) << std::setw(7) << r.at("gamma_deg").get<double>() << std::setw(11)
+        << r.at("timing_lag_range_deg").get<double>() << std::setprecision(4);
+    if (r.contains("pivot_distance_m")) out << std::setw(15) << r.at("pivot_distance_m").get<double>();
+    if (!r.at("passed").get<bool>()) out << "  " << r.value("failure", std::string());
+    out << "\n";
+  }
+  out << passed << " of " << rows.size() << " designs passed every check\n";
+  if (!output_file.empty()) out << "written to " << output_file << "\n";
+  return 0;
+}
+
+}  // namespace
+
+json sweep_row(double height, double thigh, double shank, const DesignRun* run, const std::string& failure) {
+  json r = {{"height_m", height}, {"thigh_m", thigh}, {"shank_m", shank}, {"passed", run != nullptr && failure.empty()}};
+  if (!failure.empty()) r["failure"] = failure;
+  if (!run) return r;
+  const problems::LinkageEvaluation& ev = run->linkage.result.evaluation;
+  const geometry::FourBar& fb = run->linkage.result.design.linkage;
+  r["sum_distance_m"] = ev.sum_distance;
+  r["rms_distance_m"] = ev.rms_distance;
+  r["crank_m"] = fb.crank();
+  r["b_over_a"] = fb.coupler() / fb.crank();
+  r["c_over_a"] = fb.rocker() / fb.crank();
+  r["d_over_a"] = fb.frame() / fb.crank();
+  r["e_over_a"] = fb.p[geometry::kPointDistance] / fb.crank();
+  r["gamma_deg"] = rad_to_deg(std::remainder(fb.p[geometry::kPointAngle], kTwoPi));
+  r["transmission_min_deg"] = rad_to_deg(ev.transmission_min);
+  r["transmission_max_deg"] = rad_to_deg(ev.transmission_max);
+  r["timing_lag_range_deg"] = rad_to_deg(ev.lag_range);
+  r["timing_degree"] = run->timing.timing.degree;
+  r["hip_F_deg2"] = run->timing.timing.joints.hip_F_deg2;
+  r["knee_F_deg2"] = run->timing.timing.joints.knee_F_deg2;
+  r["follower_amplitude_deg"] = run->timing.follower.fit.amplitude_deg;
+  const problems::CamDesign& d = run->cam.design;
+  r["pivot_distance_m"] = d.pivot_distance;
+  r["prime_radius_m"] = d.prime_radius;
+  r["base_radius_m"] = d.base_radius;
+  r["max_pressure_angle_deg"] = rad_to_deg(d.max_pressure_angle);
+  r["max_crank_error_deg"] = run->cam.simulation.max_crank_error_deg;
+  r["phase_shift_percent"] = run->cam.simulation.phase_shift_percent;
+  r["shaft_clearance_m"] = run->cam.simulation.shaft_clearance_m;
+  return r;
+}
+
+int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostream& err) {
+  if (o.jobs < 1) throw InputError("--jobs", std::to_string(o.jobs), "must be >= 1");
+  const std::vector<double> shard = parse_number_list(o.shard, '/', 2, "--shard", "K/N with 1 <= K <= N");
+  if (shard[0] != std::floor(shard[0]) || shard[1] != std::floor(shard[1]) || !(shard[0] >= 1) || shard[0] > shard[1]) {
+    throw InputError("--shard", o.shard, "expected K/N with whole numbers 1 <= K <= N");
+  }
+  const std::vector<double> heights = range_values(std::to_string(o.from) + ":" + std::to_string(o.to) + ":" +
+                                                       std::to_string(o.step), "--from/--to/--step");
+  for (double h : heights) {
+    if (h < 0.5 || h > 2.5) throw InputError("--from/--to", std::to_string(h), "heights must be within 0.5-2.5 m");
+  }
+  const std::vector<double> thigh = o.thigh_ratio.empty() ? std::vector<double>{0.245} : range_values(o.thigh_ratio, "--thigh-ratio");
+  const std::vector<double> shank = o.shank_ratio.empty() ? std::vector<double>{0.246} : range_values(o.shank_ratio, "--shank-ratio");
+  DesignConfig base;
+  base.cam.cross_check = false;  // the Ipopt cross-check of every cam is for single designs (set it back with --set)
+  if (!o.config_file.empty()) {
+    json j;
+    try {
+      j = json::parse(read_text_file(o.config_file, "--config"));
+    } catch (const json::parse_error& e) {
+      throw InputError("--config", o.config_file, std::string("not valid JSON: ") + e.what());
+    }
+    apply_config_json(j, o.config_file, &base);
+  }
+  for (const std::string& s : o.settings) apply_config_setting(s, &base);
+  base.linkage.quiet = base.timing.quiet = base.cam.quiet = true;
+  base.cam.samples = std::min(base.cam.samples, 3600);
+  // The whole grid, then this shard's interleaved slice of it.
+  struct Case {
+    double height, thigh, shank;
+  };
+  std::vector<Case> cases;
+  for (double h : heights) {
+    for (double t : thigh) {
+      for (double s : shank) cases.push_back({h, t * h, s * h});
+    }
+  }
+  const size_t k = static_cast<size_t>(shard[0]) - 1, n = static_cast<size_t>(shard[1]);
+  std::vector<Case> mine;
+  for (size_t i = k; i < cases.size(); i += n) mine.push_back(cases[i]);
+  std::vector<json> rows(mine.size());
+  int done = 0;
+  const bool measured = !o.thigh_ratio.empty() || !o.shank_ratio.empty();
+#pragma omp parallel for schedule(dynamic) num_threads(o.jobs)
+  for (long i = 0; i < static_cast<long>(mine.size()); ++i) {
+    const Case& c = mine[static_cast<size_t>(i)];
+    DesignConfig config = base;
+    if (measured) {
+      config.linkage.height_m.reset();
+      config.linkage.thigh_m = c.thigh;
+      config.linkage.shank_m = c.shank;
+    } else {
+      config.linkage.height_m = c.height;
+    }
+    std::ostringstream quiet;
+    try {
+      const DesignRun run = run_pipeline(config, quiet);
+      rows[static_cast<size_t>(i)] = sweep_row(c.height, c.thigh, c.shank, &run, "");
+    } catch (const InfeasibleError& e) {
+      rows[static_cast<size_t>(i)] = sweep_row(c.height, c.thigh, c.shank, nullptr, e.what());
+    } catch (const InputError& e) {
+      rows[static_cast<size_t>(i)] = sweep_row(c.height, c.thigh, c.shank, nullptr, std::string("input: ") + e.what());
+    }
+#pragma omp critical
+    {
+      ++done;
+      if (!o.quiet) err << "  " << done << "/" << mine.size() << " H = " << c.height << " m\n";
+    }
+  }
+  json input = {{"from", o.from}, {"to", o.to}, {"step", o.step}, {"thigh_ratio", o.thigh_ratio},
+                {"shank_ratio", o.shank_ratio}, {"config", config_to_json(base)}, {"shard", o.shard}};
+  return write_table(json(rows), input, o.output_file, o.csv_file, o.json_stdout, out);
+}
+
+int run_sweep_merge(const SweepMergeOptions& o, std::ostream& out, std::ostream&) {
+  if (o.inputs.empty()) throw InputError("FILES", "", "give the shard JSON files to merge");
+  json rows = json::array(), input;
+  for (const std::string& f : o.inputs) {
+    json doc;
+    try {
+      doc = json::parse(read_text_file(f, "FILES"));
+    } catch (const json::parse_error& e) {
+      throw InputError(f, "", std::string("not valid JSON: ") + e.what());
+    }
+    if (!doc.contains("rows") || !doc.at("rows").is_array()) throw InputError(f + ": rows", "", "missing: not a sweep table");
+    if (input.is_null()) {
+      input = doc.value("input", json());
+    } else if (doc.value("input", json()).value("config", json()) != input.value("config", json())) {
+      throw InputError(f + ": input.config", "", "differs from the first shard's: these shards are not one sweep");
+    }
+    for (const json& r : doc.at("rows")) rows.push_back(r);
+  }
+  sort_rows(&rows);
+  for (size_t i = 1; i < rows.size(); ++i) {
+    if (rows[i].at("height_m") == rows[i - 1].at("height_m") && rows[i].at("thigh_m") == rows[i - 1].at("thigh_m") &&
+        rows[i].at("shank_m") == rows[i - 1].at("shank_m")) {
+      throw InputError("FILES", "", "the same design appears in two shards (height " + rows[i].at("height_m").dump() + ")");
+    }
+  }
+  input["shard"] = "merged from " + std::to_string(o.inputs.size()) + " files";
+  return write_table(rows, input, o.output_file, o.csv_file, false, out);
+}
+
+}  // namespace synth

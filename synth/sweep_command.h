@@ -1,0 +1,38 @@
+#pragma once
+// `synth sweep heights` (whole designs over patient heights and leg
+// proportions, in parallel, shardable) and `synth sweep merge`.
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "synth/design_command.h"
+
+namespace synth {
+
+struct SweepHeightsOptions {
+  double from = 1.37, to = 2.13, step = 0.02;
+  std::string thigh_ratio, shank_ratio;  // A:B:STEP; empty: Winter's 0.245 and 0.246
+  std::string config_file;
+  std::vector<std::string> settings;
+  int jobs = 1;
+  std::string shard = "1/1";  // K/N: the K-th of N interleaved slices
+  std::string output_file, csv_file;
+  bool json_stdout = false;
+  bool quiet = false;
+};
+
+// The table row of one design (or of its failure).
+nlohmann::json sweep_row(double height, double thigh, double shank, const DesignRun* run, const std::string& failure);
+
+int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostream& err);
+
+struct SweepMergeOptions {
+  std::vector<std::string> inputs;
+  std::string output_file, csv_file;
+};
+
+int run_sweep_merge(const SweepMergeOptions& o, std::ostream& out, std::ostream& err);
+
+}  // namespace synth
