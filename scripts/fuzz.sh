@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (clang++, ASan + UBSan) and runs each for a
+# bounded time (FUZZ_SECONDS, default 20) from a seed corpus. Any crash,
+# sanitizer report or exception other than InputError fails it.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+# clang++ and its libFuzzer runtime (Debian: clang, libclang-rt-14-dev).
+if ! command -v clang++ > /dev/null || ! ls /usr/lib/llvm-*/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a > /dev/null 2>&1; then
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y --no-install-recommends clang libclang-rt-14-dev
+fi
+jobs=$(nproc 2>/dev/null || echo 2)
+seconds=${FUZZ_SECONDS:-20}
+CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g" \
+  -DSYNTH_FUZZ=ON -DSYNTH_BUILD_TESTS=OFF -DSYNTH_BUILD_BENCHMARKS=OFF > /dev/null
+targets=(fuzz_gait_json fuzz_gait_csv fuzz_points_csv fuzz_csv_table fuzz_linkage_json fuzz_timing_json fuzz_design_config)
+cmake --build build-fuzz -j"$jobs" --target "${targets[@]}"
+corpus=build-fuzz/corpus
+mkdir -p "$corpus"
+seed() { mkdir -p "$corpus/$1"; cp "$2" "$corpus/$1/"; }
+seed fuzz_gait_json data/normative_gait_young.json
+printf 'hip_mean_deg,hip_sd_deg,knee_mean_deg,knee_sd_deg\n20,5,5,4\n10,5,8,4\n0,5,20,4\n-10,5,50,4\n0,5,60,4\n10,5,40,4\n20,5,20,4\n25,5,5,4\n' > "$corpus/gait.csv"
+seed fuzz_gait_csv "$corpus/gait.csv"
+printf 'x_m,y_m\n0,0\n1,0\n1,1\n0,1\n0.5,2\n' > "$corpus/points.csv"
+seed fuzz_points_csv "$corpus/points.csv"
+seed fuzz_csv_table "$corpus/points.csv"
+seed fuzz_linkage_json tests/data/linkage-H1.75.json
+if [ -x build/synth ]; then
+  build/synth timing -q --linkage tests/data/linkage-H1.75.json -o "$corpus/timing.json"
+  seed fuzz_timing_json "$corpus/timing.json"
+  build/synth design --print-config > "$corpus/config.json"
+  seed fuzz_design_config "$corpus/config.json"
+fi
+export ASAN_OPTIONS=detect_leaks=0
+for t in "${targets[@]}"; do
+  mkdir -p "$corpus/$t"
+  echo "fuzzing $t for ${seconds} s" >&2
+  build-fuzz/tests/fuzz/"$t" -max_total_time="$seconds" -rss_limit_mb=2048 -max_len=200000 "$corpus/$t" 2> "build-fuzz/$t.log" ||
+    { tail -40 "build-fuzz/$t.log"; echo "FAIL: $t" >&2; exit 1; }
+  grep -E "^(#[0-9]+|Done)" "build-fuzz/$t.log" | tail -1 >&2
+done
+echo "all fuzz targets ran clean" >&2
