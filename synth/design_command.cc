@@ -124,11 +124,15 @@ json config_to_json(const DesignConfig& c) {
 
 void apply_config_json(const json& j, const std::string& origin, DesignConfig* c) {
   if (!j.is_object()) throw InputError(origin, "", "the configuration must be a JSON object");
-  for (const auto& [section, value] : j.items()) {
+  for (const auto& item : j.items()) {
+    const std::string section = item.key();
+    const json& value = item.value();
     const auto s = std::find_if(sections().begin(), sections().end(), [&](const auto& x) { return x.first == section; });
     if (s == sections().end()) throw InputError(origin + ": " + section, "", "unknown section (linkage, timing, cam)");
     if (!value.is_object()) throw InputError(origin + ": " + section, "", "must be an object");
-    for (const auto& [key, v] : value.items()) {
+    for (const auto& entry : value.items()) {
+      const std::string key = entry.key();
+      const json& v = entry.value();
       const auto f = std::find_if(s->second.begin(), s->second.end(), [&](const Field& x) { return key == x.name; });
       if (f == s->second.end()) throw InputError(origin + ": " + section + "." + key, "", "unknown option");
       f->set(v, origin + ": " + section, c);
