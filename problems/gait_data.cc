@@ -97,7 +97,7 @@ GaitTable parse_gait_json(const std::string& text, const std::string& origin) {
   nlohmann::json doc;
   try {
     doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
     throw InputError(origin, "", std::string("not valid JSON: ") + e.what());
   }
   if (!doc.is_object()) throw InputError(origin, "", "must be a JSON object");

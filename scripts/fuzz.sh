@@ -37,7 +37,7 @@ export ASAN_OPTIONS=detect_leaks=0
 for t in "${targets[@]}"; do
   mkdir -p "$corpus/$t"
   echo "fuzzing $t for ${seconds} s" >&2
-  build-fuzz/tests/fuzz/"$t" -max_total_time="$seconds" -rss_limit_mb=2048 -max_len=200000 "$corpus/$t" 2> "build-fuzz/$t.log" ||
+  build-fuzz/tests/fuzz/"$t" -max_total_time="$seconds" -rss_limit_mb=2048 -max_len=200000 -artifact_prefix=build-fuzz/ "$corpus/$t" 2> "build-fuzz/$t.log" ||
     { tail -40 "build-fuzz/$t.log"; echo "FAIL: $t" >&2; exit 1; }
   grep -E "^(#[0-9]+|Done)" "build-fuzz/$t.log" | tail -1 >&2
 done

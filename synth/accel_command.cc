@@ -113,7 +113,7 @@ geometry::AccelParams accel_params(const std::string& preset, const std::string&
     json j;
     try {
       j = json::parse(read_text_file(params_file, "--params"));
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {
       throw InputError("--params", params_file, std::string("not valid JSON: ") + e.what());
     }
     p.crank = positive(j, "crank", params_file);

@@ -27,7 +27,7 @@ json load_timing_json(const std::string& path) {
   if (path.empty()) throw InputError("--timing", "", "required: a JSON file written by synth timing");
   try {
     return json::parse(read_text_file(path, "--timing"));
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
     throw InputError("--timing", path, std::string("not valid JSON: ") + e.what());
   }
 }

@@ -150,7 +150,7 @@ void apply_config_setting(const std::string& setting, DesignConfig* c) {
   json value;
   try {
     value = json::parse(text);
-  } catch (const json::parse_error&) {
+  } catch (const json::exception&) {
     value = text;  // a bare word: a string
   }
   apply_config_json(json{{section, {{key, value}}}}, "--set", c);
@@ -217,7 +217,7 @@ int run_design(const DesignCommandOptions& o, std::ostream& out, std::ostream& e
     json j;
     try {
       j = json::parse(read_text_file(o.config_file, "--config"));
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {
       throw InputError("--config", o.config_file, std::string("not valid JSON: ") + e.what());
     }
     apply_config_json(j, o.config_file, &config);

@@ -153,7 +153,7 @@ int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostr
     json j;
     try {
       j = json::parse(read_text_file(o.config_file, "--config"));
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {
       throw InputError("--config", o.config_file, std::string("not valid JSON: ") + e.what());
     }
     apply_config_json(j, o.config_file, &base);
@@ -215,7 +215,7 @@ int run_sweep_merge(const SweepMergeOptions& o, std::ostream& out, std::ostream&
     json doc;
     try {
       doc = json::parse(read_text_file(f, "FILES"));
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {
       throw InputError(f, "", std::string("not valid JSON: ") + e.what());
     }
     if (!doc.contains("rows") || !doc.at("rows").is_array()) throw InputError(f + ": rows", "", "missing: not a sweep table");

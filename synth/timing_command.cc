@@ -44,7 +44,7 @@ problems::TimingContext timing_context_from_linkage(const std::string& text, con
   json doc;
   try {
     doc = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
     throw InputError("--linkage", origin, std::string("not valid JSON: ") + e.what());
   }
   return problems::timing_context_from_json(doc, origin, gait_override, gait_source);
@@ -120,7 +120,7 @@ int run_timing(const TimingCommandOptions& o, std::ostream& out, std::ostream& e
   json source;
   try {
     source = json::parse(read_text_file(o.linkage_file, "--linkage"));
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
     throw InputError("--linkage", o.linkage_file, std::string("not valid JSON: ") + e.what());
   }
   const TimingStage stage = timing_stage(o, source, o.linkage_file, err);

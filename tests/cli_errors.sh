@@ -41,6 +41,9 @@ expect_error "--gait = $dir/missing.json" linkage --gait "$dir/missing.json"
 expect_error "at least 5 distinct target points" linkage --points "$dir/four.csv"
 expect_error "badpts.csv:3 y" linkage --points "$dir/badpts.csv"
 expect_error "--open" linkage --open
+# Found by fuzz_gait_json: a number too large for a double is a JSON error, not an internal one.
+printf '{"hip_flexion_deg": {"mean": [3e612], "sd": [1]}}' > "$dir/overflow.json"
+expect_error "overflow.json: not valid JSON" linkage --gait "$dir/overflow.json"
 
 # synth timing
 fixture=$(dirname "$0")/data/linkage-H1.75.json
