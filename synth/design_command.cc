@@ -211,18 +211,22 @@ DesignRun run_pipeline(const DesignConfig& config, std::ostream& err) {
   return run;
 }
 
-int run_design(const DesignCommandOptions& o, std::ostream& out, std::ostream& err) {
-  DesignConfig config;
-  if (!o.config_file.empty()) {
+void load_design_config(const std::string& config_file, const std::vector<std::string>& settings, DesignConfig* c) {
+  if (!config_file.empty()) {
     json j;
     try {
-      j = json::parse(read_text_file(o.config_file, "--config"));
+      j = json::parse(read_text_file(config_file, "--config"));
     } catch (const json::exception& e) {
-      throw InputError("--config", o.config_file, std::string("not valid JSON: ") + e.what());
+      throw InputError("--config", config_file, std::string("not valid JSON: ") + e.what());
     }
-    apply_config_json(j, o.config_file, &config);
+    apply_config_json(j, config_file, c);
   }
-  for (const std::string& s : o.settings) apply_config_setting(s, &config);
+  for (const std::string& s : settings) apply_config_setting(s, c);
+}
+
+int run_design(const DesignCommandOptions& o, std::ostream& out, std::ostream& err) {
+  DesignConfig config;
+  load_design_config(o.config_file, o.settings, &config);
   if (o.print_config) {
     out << config_to_json(config).dump(1) << "\n";
     return 0;

@@ -29,6 +29,8 @@ nlohmann::json config_to_json(const DesignConfig& c);
 void apply_config_json(const nlohmann::json& j, const std::string& origin, DesignConfig* c);
 // "section.key=value": the value is parsed as JSON, or taken as a string.
 void apply_config_setting(const std::string& setting, DesignConfig* c);
+// A config file (if given) and then the settings, over `c`.
+void load_design_config(const std::string& config_file, const std::vector<std::string>& settings, DesignConfig* c);
 
 struct DesignCommandOptions {
   std::string config_file;

@@ -149,16 +149,7 @@ int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostr
   const std::vector<double> shank = o.shank_ratio.empty() ? std::vector<double>{0.246} : range_values(o.shank_ratio, "--shank-ratio");
   DesignConfig base;
   base.cam.cross_check = false;  // the Ipopt cross-check of every cam is for single designs (set it back with --set)
-  if (!o.config_file.empty()) {
-    json j;
-    try {
-      j = json::parse(read_text_file(o.config_file, "--config"));
-    } catch (const json::exception& e) {
-      throw InputError("--config", o.config_file, std::string("not valid JSON: ") + e.what());
-    }
-    apply_config_json(j, o.config_file, &base);
-  }
-  for (const std::string& s : o.settings) apply_config_setting(s, &base);
+  load_design_config(o.config_file, o.settings, &base);
   base.linkage.quiet = base.timing.quiet = base.cam.quiet = true;
   base.cam.samples = std::min(base.cam.samples, 3600);
   // The whole grid, then this shard's interleaved slice of it.
