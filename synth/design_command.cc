@@ -269,7 +269,7 @@ int run_design(const DesignCommandOptions& o, std::ostream& out, std::ostream& e
   }
   const geometry::FourBar& fb = linkage.result.design.linkage;
   out << std::fixed << std::setprecision(4);
-  out << "design: every check passed (" << checks.size() << " checks); written to " << o.output_dir << "/design.json\n";
+  out << "design: every check passed (" << checks.size() << " checks); written to " << o.output_dir << "/ (design.json, report.html, cam.dxf)\n";
   out << "  linkage: J " << ev.sum_distance << " m, crank " << fb.crank() << " m, transmission "
       << std::setprecision(1) << rad_to_deg(ev.transmission_min) << "-" << rad_to_deg(ev.transmission_max)
       << " deg, timing lag range " << rad_to_deg(ev.lag_range) << " deg\n";
