@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 #include <filesystem>
+#include <unistd.h>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -256,13 +257,33 @@ int run_design(const DesignCommandOptions& o, std::ostream& out, std::ostream& e
   }
   doc["checks"] = cj;
   doc["passed"] = true;
+  // All or nothing: every file is written into a private staging folder
+  // inside DIR and moved into place only when all of them are complete, so
+  // an interrupted or failed run leaves no half-written design in DIR.
+  namespace fs = std::filesystem;
   std::error_code ec;
-  std::filesystem::create_directories(o.output_dir, ec);
+  fs::create_directories(o.output_dir, ec);
   if (ec) throw InputError("-o", o.output_dir, "cannot create the directory: " + ec.message());
+  const fs::path staging = fs::path(o.output_dir) / (".synth-staging-" + std::to_string(static_cast<long>(::getpid())));
+  fs::create_directories(staging, ec);
+  if (ec) throw InputError("-o", staging.string(), "cannot create the staging directory: " + ec.message());
+  const char* files[] = {"design.json", "cam.dxf", "report.html"};
   const std::string text = doc.dump(1) + "\n";
-  write_file_atomically(o.output_dir + "/design.json", text);
-  write_cam_dxf(o.output_dir + "/cam.dxf", d);
-  write_file_atomically(o.output_dir + "/report.html", report_html(doc, report_figures(linkage, timing, cam)));
+  try {
+    write_file_atomically((staging / files[0]).string(), text);
+    write_cam_dxf((staging / files[1]).string(), d);
+    write_file_atomically((staging / files[2]).string(), report_html(doc, report_figures(linkage, timing, cam)));
+    for (const char* f : files) {
+      if (fs::is_directory(fs::path(o.output_dir) / f)) {
+        throw InputError("-o", (fs::path(o.output_dir) / f).string(), "is a directory: cannot write the design there");
+      }
+    }
+    for (const char* f : files) fs::rename(staging / f, fs::path(o.output_dir) / f);
+  } catch (...) {
+    fs::remove_all(staging, ec);
+    throw;
+  }
+  fs::remove_all(staging, ec);
   if (o.json_stdout) {
     out << text;
     return 0;

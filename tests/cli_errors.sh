@@ -158,6 +158,13 @@ if [ $rc -ne 3 ] || ! grep -q "stage cam: the permissible region is empty" "$dir
   echo "FAIL (design infeasible): exit $rc"; cat "$dir/stderr"; fail=$((fail+1))
 else pass=$((pass+1)); fi
 expect_error "--set: cam.alpha: unknown option" design --set cam.alpha=45
+# All or nothing: when one file of a design cannot be written, none is left.
+mkdir -p "$dir/blocked/report.html"
+"$synth" design -q --set linkage.starts=20 -o "$dir/blocked" > /dev/null 2> "$dir/stderr"
+rc=$?
+if [ $rc -ne 2 ] || [ -e "$dir/blocked/design.json" ] || [ -e "$dir/blocked/cam.dxf" ] || ls -d "$dir"/blocked/.synth-staging-* > /dev/null 2>&1; then
+  echo "FAIL (design all or nothing): exit $rc"; ls -la "$dir/blocked"; cat "$dir/stderr"; fail=$((fail+1))
+else pass=$((pass+1)); fi
 expect_error "--shard = 3/2" sweep heights --shard 3/2
 expect_error "--jobs = 0" sweep heights --jobs 0
 expect_error "within 0.5-2.5 m" sweep heights --from 2.4 --to 2.6 --step 0.1
