@@ -6,6 +6,7 @@
 
 #include "common/input_error.h"
 #include "common/read_file.h"
+#include "common/read_json.h"
 #include "problems/embedded_data.h"
 
 namespace synth::problems {
@@ -94,12 +95,7 @@ JointSeries json_series(const nlohmann::json& doc, const std::string& key, const
 }  // namespace
 
 GaitTable parse_gait_json(const std::string& text, const std::string& origin) {
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(origin, "", std::string("not valid JSON: ") + e.what());
-  }
+  const nlohmann::json doc = parse_json_text(text, origin, "");
   if (!doc.is_object()) throw InputError(origin, "", "must be a JSON object");
   GaitTable t;
   t.source = origin;

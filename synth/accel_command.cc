@@ -9,6 +9,7 @@
 
 #include "common/input_error.h"
 #include "common/read_file.h"
+#include "common/read_json.h"
 #include "common/units.h"
 #include "problems/sensor_error.h"
 #include "problems/sensor_placement.h"
@@ -110,12 +111,7 @@ geometry::AccelParams accel_params(const std::string& preset, const std::string&
   if (!preset.empty() && !params_file.empty()) throw InputError("--params", params_file, "give either --preset or --params");
   geometry::AccelParams p;
   if (!params_file.empty()) {
-    json j;
-    try {
-      j = json::parse(read_text_file(params_file, "--params"));
-    } catch (const json::exception& e) {
-      throw InputError("--params", params_file, std::string("not valid JSON: ") + e.what());
-    }
+    const json j = read_json_file(params_file, "--params");
     p.crank = positive(j, "crank", params_file);
     p.pedal = positive(j, "pedal", params_file);
     p.calf = positive(j, "calf", params_file);

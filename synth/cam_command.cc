@@ -9,6 +9,7 @@
 
 #include "common/input_error.h"
 #include "common/read_file.h"
+#include "common/read_json.h"
 #include "common/units.h"
 #include "problems/cam_design.h"
 #include "problems/cam_json.h"
@@ -25,11 +26,7 @@ using nlohmann::json;
 
 json load_timing_json(const std::string& path) {
   if (path.empty()) throw InputError("--timing", "", "required: a JSON file written by synth timing");
-  try {
-    return json::parse(read_text_file(path, "--timing"));
-  } catch (const json::exception& e) {
-    throw InputError("--timing", path, std::string("not valid JSON: ") + e.what());
-  }
+  return read_json_file(path, "--timing");
 }
 
 problems::TimingDocument load_timing(const std::string& path) {

@@ -11,6 +11,7 @@
 
 #include "common/input_error.h"
 #include "common/read_file.h"
+#include "common/read_json.h"
 #include "common/units.h"
 #include "problems/linkage_evaluation.h"
 #include "synth/atomic_file.h"
@@ -214,13 +215,7 @@ DesignRun run_pipeline(const DesignConfig& config, std::ostream& err) {
 
 void load_design_config(const std::string& config_file, const std::vector<std::string>& settings, DesignConfig* c) {
   if (!config_file.empty()) {
-    json j;
-    try {
-      j = json::parse(read_text_file(config_file, "--config"));
-    } catch (const json::exception& e) {
-      throw InputError("--config", config_file, std::string("not valid JSON: ") + e.what());
-    }
-    apply_config_json(j, config_file, c);
+    apply_config_json(read_json_file(config_file, "--config"), config_file, c);
   }
   for (const std::string& s : settings) apply_config_setting(s, c);
 }

@@ -10,6 +10,7 @@
 
 #include "common/input_error.h"
 #include "common/read_file.h"
+#include "common/read_json.h"
 #include "common/units.h"
 #include "synth/atomic_file.h"
 #include "synth/number_list.h"
@@ -203,12 +204,7 @@ int run_sweep_merge(const SweepMergeOptions& o, std::ostream& out, std::ostream&
   if (o.inputs.empty()) throw InputError("FILES", "", "give the shard JSON files to merge");
   json rows = json::array(), input;
   for (const std::string& f : o.inputs) {
-    json doc;
-    try {
-      doc = json::parse(read_text_file(f, "FILES"));
-    } catch (const json::exception& e) {
-      throw InputError(f, "", std::string("not valid JSON: ") + e.what());
-    }
+    const json doc = read_json_file(f, "FILES");
     if (!doc.contains("rows") || !doc.at("rows").is_array()) throw InputError(f + ": rows", "", "missing: not a sweep table");
     if (input.is_null()) {
       input = doc.value("input", json());

@@ -9,6 +9,7 @@
 
 #include "common/input_error.h"
 #include "common/read_file.h"
+#include "common/read_json.h"
 #include "common/units.h"
 #include "problems/ankle_trajectory.h"
 #include "problems/gait_data.h"
@@ -41,13 +42,7 @@ problems::DegreeRange parse_degree_range(const std::string& text, const std::str
 
 problems::TimingContext timing_context_from_linkage(const std::string& text, const std::string& origin,
                                                     const std::string& gait_override, std::string* gait_source) {
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::exception& e) {
-    throw InputError("--linkage", origin, std::string("not valid JSON: ") + e.what());
-  }
-  return problems::timing_context_from_json(doc, origin, gait_override, gait_source);
+  return problems::timing_context_from_json(parse_json_text(text, "--linkage", origin), origin, gait_override, gait_source);
 }
 
 TimingStage timing_stage(const TimingCommandOptions& o, const json& source, const std::string& origin, std::ostream& err) {
@@ -117,12 +112,7 @@ TimingStage timing_stage(const TimingCommandOptions& o, const json& source, cons
 
 int run_timing(const TimingCommandOptions& o, std::ostream& out, std::ostream& err) {
   if (o.linkage_file.empty()) throw InputError("--linkage", "", "required: a JSON file written by synth linkage");
-  json source;
-  try {
-    source = json::parse(read_text_file(o.linkage_file, "--linkage"));
-  } catch (const json::exception& e) {
-    throw InputError("--linkage", o.linkage_file, std::string("not valid JSON: ") + e.what());
-  }
+  const json source = read_json_file(o.linkage_file, "--linkage");
   const TimingStage stage = timing_stage(o, source, o.linkage_file, err);
   const problems::TimingMap& map = stage.map;
   const problems::TimingResult& timing = stage.timing;

@@ -46,10 +46,11 @@ TEST(PedallingMotion, TheInverseModelFindsTheHipAtRestInTheConsistentModel) {
 
 TEST(PedallingMotion, OmegaSignRecoveredByContinuityThroughZero) {
   const PedallingSetup s = thesis_setup(0.3, MotionMode::kConsistent);
-  geometry::OmegaContinuity calf(1), thigh(pedalling_state(s, 0.0).omega4 >= 0 ? 1 : -1);
+  // The starting signs are given (a single row does not carry them); continuity does the rest.
+  const geometry::LimbState<double> start = pedalling_state(s, 0.0);
+  geometry::OmegaContinuity calf(start.omega3 >= 0 ? 1 : -1), thigh(start.omega4 >= 0 ? 1 : -1);
   int sign_changes = 0;
-  double previous = pedalling_state(s, 0.0).omega3;
-  calf = geometry::OmegaContinuity(previous >= 0 ? 1 : -1);
+  double previous = start.omega3;
   for (int i = 0; i < 720; ++i) {
     const geometry::LimbState<double> st = pedalling_state(s, kTwoPi * i / 720);
     geometry::LimbSolution<double> sol;
