@@ -181,7 +181,10 @@ solvers::ConstrainedLeastSquares build_path_problem(const SynthesisSpec& spec, O
   double wsum = 0.0;
   for (double w : spec.weights) wsum += w;
   const bool joints = objective == Objective::kJoints && spec.leg.has_value();
-  const double cos_floor = spec.leg ? std::cos(spec.leg->knee_min * 0.5) : 1.0;
+  // Clamped short of full extension even with no knee margin (the CLI asks
+  // for one): acos has an infinite slope at 1.
+  constexpr double kMinKneeClamp = 1e-3;  // rad
+  const double cos_floor = spec.leg ? std::cos(std::max(spec.leg->knee_min, kMinKneeClamp) * 0.5) : 1.0;
   for (size_t i = 0; i < n; ++i) {
     if (joints) {
       const LegConditions& L = *spec.leg;

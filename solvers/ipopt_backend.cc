@@ -281,7 +281,14 @@ class TnlpAdapter : public Ipopt::TNLP {
     }
     if (jac) for (auto& j : *jac) jptr.push_back(j.data());
     if (!t.function->Evaluate(params.data(), r->data(), jac ? jptr.data() : nullptr)) return false;
+    // A NaN or infinite value reaching MUMPS crashes it; Ipopt handles a
+    // failed evaluation (it backtracks, or stops with INVALID_NUMBER_DETECTED).
     for (double v : *r) if (!std::isfinite(v)) return false;
+    if (jac) {
+      for (const std::vector<double>& j : *jac) {
+        for (double v : j) if (!std::isfinite(v)) return false;
+      }
+    }
     return true;
   }
 

@@ -21,6 +21,7 @@ namespace {
 
 constexpr double kFloorClearance = 0.05;  // m below the lowest ankle point
 constexpr size_t kMinPoints = 5;
+constexpr double kMinKneeMarginDeg = 0.05;
 
 std::string str(double v) {
   std::ostringstream s;
@@ -63,8 +64,10 @@ problems::SynthesisSpec linkage_spec(const LinkageCommandOptions& o, std::string
   require_finite("--band-sd", o.band_sd);
   if (o.band_sd <= 0.0) throw InputError("--band-sd", str(o.band_sd), "must be > 0");
   require_finite("--knee-margin", o.knee_margin_deg);
-  if (o.knee_margin_deg < 0.0 || o.knee_margin_deg > 10.0) {
-    throw InputError("--knee-margin", str(o.knee_margin_deg), "must be in [0, 10] degrees");
+  if (o.knee_margin_deg < kMinKneeMarginDeg || o.knee_margin_deg > 10.0) {
+    throw InputError("--knee-margin", str(o.knee_margin_deg),
+                     "must be in [" + str(kMinKneeMarginDeg) +
+                         ", 10] degrees (at full extension the leg's inverse kinematics is singular)");
   }
 
   problems::SynthesisSpec spec;

@@ -1,4 +1,6 @@
 // Both backends on the same problems with known optima (Drake-style shared examples).
+#include <cmath>
+
 #include <ceres/autodiff_cost_function.h>
 #include <gtest/gtest.h>
 
@@ -67,6 +69,35 @@ INSTANTIATE_TEST_SUITE_P(
     Examples, BothBackends,
     ::testing::Combine(::testing::Values(Case{2, 1, false, 1.5, 0.5}, Case{1, 1, true, 2.1213203435596424, 2.1213203435596424}),
                        ::testing::Bool()));
+
+// |x| as sqrt(x^2) has a 0/0 slope at 0: the start hands Ipopt a NaN
+// Jacobian, which must end as a failed solve, not reach the linear solver.
+struct SqrtResidual {
+  template <typename T>
+  bool operator()(const T* x, T* r) const {
+    using std::sqrt;
+    r[0] = sqrt(x[0] * x[0]) - 1.0;
+    return true;
+  }
+};
+
+TEST(IpoptBackend, NonFiniteJacobianIsAFailedEvaluationNotACrash) {
+  for (bool as_constraint : {false, true}) {
+    double x = 0.0, y = 0.5;
+    ConstrainedLeastSquares p;
+    const int bx = p.add_block(&x, 1), by = p.add_block(&y, 1);
+    p.add_residual(new ceres::AutoDiffCostFunction<Offset, 1, 1>(new Offset{2.0}), {by});
+    if (as_constraint) {
+      p.add_constraint(new ceres::AutoDiffCostFunction<SqrtResidual, 1, 1>(new SqrtResidual), {bx}, {-kUnbounded}, {0.5});
+    } else {
+      p.add_residual(new ceres::AutoDiffCostFunction<SqrtResidual, 1, 1>(new SqrtResidual), {bx});
+    }
+    const SolveResult r = solve_with_ipopt(p, IpoptOptions{});
+    EXPECT_FALSE(r.converged) << r.status;
+    EXPECT_TRUE(std::isfinite(x)) << r.status;
+    EXPECT_TRUE(std::isfinite(y)) << r.status;
+  }
+}
 
 TEST(ConstrainedLsq, ReportsViolationOfBoundsAndConstraints) {
   double x = 5.0, y = 0.0;
