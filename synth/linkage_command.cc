@@ -36,13 +36,22 @@ void require_finite(const char* field, double v) {
 problems::PivotRegion parse_region(const std::string& text, double lowest_y) {
   problems::PivotRegion r;
   if (text == "any") return r;
-  if (text == "floor") {
+  if (text == "floor" || text.rfind("floor:", 0) == 0) {
+    double clearance = kFloorClearance;
+    if (text != "floor") {
+      try {
+        clearance = parse_number_list(text.substr(6), ',', 1, "--pivot-region", "")[0];
+      } catch (const InputError&) {
+        throw InputError("--pivot-region", text, "expected floor:CLEARANCE in metres");
+      }
+      if (std::abs(clearance) > 10.0) throw InputError("--pivot-region", text, "the floor clearance must be within 10 m");
+    }
     r.name = "floor";
-    r.y_max = lowest_y - kFloorClearance;
+    r.y_max = lowest_y - clearance;
     return r;
   }
-  const std::vector<double> v =
-      parse_number_list(text, ',', 4, "--pivot-region", "any, floor or XMIN,XMAX,YMIN,YMAX in metres");
+  const std::vector<double> v = parse_number_list(text, ',', 4, "--pivot-region",
+                                                  "any, floor, floor:CLEARANCE or XMIN,XMAX,YMIN,YMAX in metres");
   if (!(v[0] < v[1]) || !(v[2] < v[3])) throw InputError("--pivot-region", text, "needs XMIN < XMAX and YMIN < YMAX");
   r.name = "box";
   r.x_min = v[0];
@@ -159,6 +168,14 @@ problems::SynthesisSpec linkage_spec(const LinkageCommandOptions& o, std::string
     spec.max_pivot_radius = 10.0 * diag;
   }
   spec.min_link = 0.01 * diag;
+  if (o.max_size_m) {
+    require_finite("--max-size", *o.max_size_m);
+    if (!(*o.max_size_m > 2.0 * spec.min_link) || *o.max_size_m > 100.0) {
+      throw InputError("--max-size", str(*o.max_size_m),
+                       "must be above " + str(2.0 * spec.min_link) + " m (twice the shortest link) and at most 100 m");
+    }
+    spec.max_link = spec.max_pivot_radius = *o.max_size_m;
+  }
   spec.region = parse_region(o.pivot_region, ymin);
   require_finite("--max-lag-range", o.max_lag_range_deg);
   if (o.max_lag_range_deg > 0) {
@@ -205,6 +222,7 @@ LinkageStage linkage_stage(const LinkageCommandOptions& o, std::ostream& err) {
                   {"knee_margin_deg", o.knee_margin_deg},
                   {"pivot_region", o.pivot_region},
                   {"max_lag_range_deg", o.max_lag_range_deg},
+                  {"max_size_m", o.max_size_m ? nlohmann::json(*o.max_size_m) : nlohmann::json()},
                   {"max_link_m", spec.max_link},
                   {"max_pivot_radius_m", spec.max_pivot_radius},
                   {"points_file", o.points_file},

@@ -27,6 +27,10 @@ struct LinkageCommandOptions {
   // Largest range of the crank's timing lag (deg): the follower amplitude a
   // timing cam must produce; <= 0: no limit.
   double max_lag_range_deg = 0.0;
+  // Bound on every link and on both fixed pivots' distance from the hip
+  // (from the path's centre for --points), m; unset: 1.2 H (10x the
+  // targets' bounding-box diagonal for --points).
+  std::optional<double> max_size_m;
   problems::Objective objective = problems::Objective::kDistance;
   problems::Backend backend = problems::Backend::kCeres;
   std::string output_file;

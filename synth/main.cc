@@ -38,8 +38,12 @@ void add_linkage_command(CLI::App& app, synth::LinkageCommandOptions& o, std::st
   c->add_option("--band-sd", o.band_sd, "Hip and knee kept within mean +- K SD at every gait sample")->capture_default_str();
   c->add_option("--knee-margin", o.knee_margin_deg, "Knee kept at least this far from full extension, degrees")
       ->capture_default_str();
-  c->add_option("--pivot-region", o.pivot_region, "Fixed pivots: any | floor | XMIN,XMAX,YMIN,YMAX (m, hip at origin)")
+  c->add_option("--pivot-region", o.pivot_region, "Fixed pivots: any | floor (0.05 m below the lowest target) | floor:CLEARANCE (m; negative: above it) | "
+                "XMIN,XMAX,YMIN,YMAX (m, hip at origin)")
       ->capture_default_str();
+  c->add_option("--max-size", o.max_size_m,
+                "Bound on every link and on the fixed pivots' distance from the hip, m (default 1.2 H; "
+                "--points: 10x the path's diagonal, from its centre)");
   c->add_option("--max-lag-range", o.max_lag_range_deg,
                 "Largest range of the crank's lag behind uniform timing, deg (the cam's follower amplitude; 0: free)")
       ->capture_default_str();
