@@ -29,6 +29,8 @@ expect_error "--height" linkage --height abc
 expect_error "--height = nan" linkage --height nan
 expect_error "--height = 3" linkage --height 3
 expect_error "--knee-margin = 0" linkage --knee-margin 0
+expect_error "--pivot-region = floor:x" linkage --pivot-region floor:x
+expect_error "--max-size = 200" linkage --max-size 200
 expect_error "--height = 0.2" linkage --height 0.2
 expect_error "--seed" linkage --seed 1.5
 expect_error "--seed" linkage --seed -3

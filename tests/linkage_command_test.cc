@@ -77,6 +77,29 @@ TEST(LinkageCommand, BadOptionsAreInputErrorsNamingTheField) {
   o = {};
   o.band_sd = -1;
   expect_error(o, "--band-sd");
+  o = {};
+  o.knee_margin_deg = 0.0;
+  expect_error(o, "--knee-margin");
+  o = {};
+  o.pivot_region = "floor:x";
+  expect_error(o, "--pivot-region");
+  o = {};
+  o.max_size_m = 0.0;
+  expect_error(o, "--max-size");
+}
+
+TEST(LinkageCommand, FloorClearanceAndSizeBoundReachTheSpec) {
+  LinkageCommandOptions o;
+  o.pivot_region = "floor:-0.2";
+  o.max_size_m = 2.8;
+  const problems::SynthesisSpec spec = linkage_spec(o, nullptr);
+  double lowest = 0;
+  for (const auto& q : spec.targets) lowest = std::min(lowest, q.y);
+  EXPECT_NEAR(spec.region.y_max, lowest + 0.2, 1e-12);
+  EXPECT_EQ(spec.max_link, 2.8);
+  EXPECT_EQ(spec.max_pivot_radius, 2.8);
+  // The default is 1.2 H.
+  EXPECT_NEAR(linkage_spec(LinkageCommandOptions{}, nullptr).max_link, 1.2 * 1.75, 1e-12);
 }
 
 }  // namespace
