@@ -32,6 +32,12 @@ std::string describe(const Violation& v) {
 }
 
 std::vector<Violation> check_linkage(const SynthesisSpec& spec, const geometry::FourBar& fb) {
+  std::vector<Violation> out = check_shape(spec, fb);
+  for (Violation& v : check_placement(spec, fb)) out.push_back(std::move(v));
+  return out;
+}
+
+std::vector<Violation> check_shape(const SynthesisSpec& spec, const geometry::FourBar& fb) {
   std::vector<Violation> out;
   const geometry::GrashofClass g = geometry::grashof_class(fb.crank(), fb.coupler(), fb.rocker(), fb.frame());
   if (g != geometry::GrashofClass::kCrankRocker) {
@@ -48,6 +54,11 @@ std::vector<Violation> check_linkage(const SynthesisSpec& spec, const geometry::
     require_at_least(&out, "transmission_angle_min", "linkage", mu_lo, spec.min_transmission, kAngleTol);
     require_at_most(&out, "transmission_angle_max", "linkage", mu_hi, kPi - spec.min_transmission, kAngleTol);
   }
+  return out;
+}
+
+std::vector<Violation> check_placement(const SynthesisSpec& spec, const geometry::FourBar& fb) {
+  std::vector<Violation> out;
   const char* names[] = {"crank", "coupler", "rocker", "frame", "coupler_point_distance"};
   const double lengths[] = {fb.crank(), fb.coupler(), fb.rocker(), fb.frame(), fb.p[geometry::kPointDistance]};
   for (int k = 0; k < 5; ++k) {

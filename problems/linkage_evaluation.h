@@ -45,6 +45,11 @@ LinkageEvaluation evaluate_linkage(const SynthesisSpec& spec, const LinkageState
 // Checks of the linkage alone (no targets): crank-rocker, full turn on one
 // branch, transmission angle, link sizes, pivot placement.
 std::vector<Violation> check_linkage(const SynthesisSpec& spec, const geometry::FourBar& fb);
+// Its two parts: the shape's (crank-rocker, full turn, transmission angle),
+// which a similarity transform does not change, and the placement's (link
+// sizes, pivot distances and region), which it does.
+std::vector<Violation> check_shape(const SynthesisSpec& spec, const geometry::FourBar& fb);
+std::vector<Violation> check_placement(const SynthesisSpec& spec, const geometry::FourBar& fb);
 
 std::string describe(const Violation& v);
 

@@ -123,6 +123,7 @@ bool place_on_targets(const SynthesisSpec& spec, const FourBar& shape, FourBar* 
   }
   for (const Point2& q : spec.targets) ts += std::norm(Cx(q.x, q.y) - tc);
   const double scale = std::sqrt((ts / static_cast<double>(spec.targets.size())) / (cs / nv));
+  const size_t shape_violations = check_shape(spec, shape).size();  // the same for every placement
   double best = std::numeric_limits<double>::infinity();
   for (int r = 0; r < kRotations; ++r) {
     Cx z = std::polar(scale, kTwoPi * r / kRotations);
@@ -138,7 +139,8 @@ bool place_on_targets(const SynthesisSpec& spec, const FourBar& shape, FourBar* 
       if (it == kRefits) {
         const FourBar candidate = transformed(shape, z, t);
         // Prefer placements whose pivots already sit where they must.
-        const double cost = m.cost * (1.0 + static_cast<double>(check_linkage(spec, candidate).size()));
+        const double cost =
+            m.cost * (1.0 + static_cast<double>(shape_violations + check_placement(spec, candidate).size()));
         if (cost < best) {
           best = cost;
           *placed = candidate;
@@ -169,6 +171,26 @@ struct Candidate {
   LinkageState state;
   double score = 0;  // stage-1 objective (Eq. 2.16 plus leftover penalty)
 };
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr int kExploreIterations = 100;  // a stage-1 fit in all
+constexpr int kProbeIterations = 30;     // first part, which every start gets
+constexpr double kKeptFraction = 0.3;    // of the probes, continued to the full count
+
+// Stage-1 fit from c->state: Eq. 2.16 with the linkage and order constraints,
+// one penalty round (stage 1 only ranks starts; stage 2 enforces every
+// constraint). Sets c->score; false if the solve failed.
+bool explore_fit(const SynthesisSpec& spec, int iterations, Candidate* c) {
+  solvers::ConstrainedLeastSquares problem =
+      build_path_problem(spec, Objective::kDistance, ConstraintSet::kLinkageAndOrder, &c->state);
+  solvers::CeresOptions o;
+  o.max_iterations = iterations;
+  o.penalty_rounds = 1;
+  const solvers::SolveResult r = solvers::solve_with_ceres(problem, o);
+  if (!r.converged) return false;
+  c->score = weighted_mean_square_distance(spec, c->state) + r.max_violation * spec.length_scale * spec.length_scale;
+  return std::isfinite(c->score);
+}
 
 bool distinct(const std::vector<Candidate>& kept, const Candidate& c) {
   for (const Candidate& k : kept) {
@@ -235,22 +257,22 @@ SearchResult synthesize_path(const SynthesisSpec& spec, const SearchOptions& opt
     Candidate c;
     c.state.linkage = placed;
     if (!match_targets(spec, 240, &c.state)) continue;
-    solvers::ConstrainedLeastSquares problem =
-        build_path_problem(spec, Objective::kDistance, ConstraintSet::kLinkageAndOrder, &c.state);
-    solvers::CeresOptions o;
-    // One penalty round: stage 1 only ranks starts; stage 2 enforces every constraint.
-    o.max_iterations = 100;
-    o.penalty_rounds = 1;
-    const solvers::SolveResult r = solvers::solve_with_ceres(problem, o);
     ++result.local_solves;
-    if (!r.converged) continue;
-    c.score = weighted_mean_square_distance(spec, c.state) + r.max_violation * spec.length_scale * spec.length_scale;
-    if (std::isfinite(c.score)) pool.push_back(std::move(c));
+    if (explore_fit(spec, kProbeIterations, &c)) pool.push_back(std::move(c));
     if ((s + 1) % 50 == 0) {
       std::ostringstream m;
       m << "stage 1: " << (s + 1) << "/" << options.starts << " starts";
       say(m.str());
     }
+  }
+  // Successive halving: only the most promising probes get the rest of
+  // their iterations (every stage-1 solve runs to its cap, so this is where
+  // stage 1's time goes).
+  std::stable_sort(pool.begin(), pool.end(), [](const Candidate& a, const Candidate& b) { return a.score < b.score; });
+  const size_t kept = std::min(pool.size(), std::max(static_cast<size_t>(std::ceil(kKeptFraction * pool.size())),
+                                                     static_cast<size_t>(3 * options.refine)));
+  for (size_t k = 0; k < kept; ++k) {
+    if (!explore_fit(spec, kExploreIterations - kProbeIterations, &pool[k])) pool[k].score = kInf;
   }
   result.starts = options.starts;
   std::stable_sort(pool.begin(), pool.end(), [](const Candidate& a, const Candidate& b) { return a.score < b.score; });

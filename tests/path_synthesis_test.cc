@@ -71,8 +71,7 @@ TEST(PathSynthesis, CeresAndIpoptAgreeOnASharedInstance) {
   // The default H = 1.75 gait problem, refined with every constraint from the same start.
   LinkageCommandOptions opt;
   const SynthesisSpec spec = linkage_spec(opt, nullptr);
-  SearchOptions o;
-  o.starts = 30;
+  SearchOptions o;  // the default search's start count: its design is the instance
   o.refine = 1;
   const SearchResult seed = synthesize_path(spec, o);
   ASSERT_TRUE(seed.found);
