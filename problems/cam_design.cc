@@ -221,7 +221,24 @@ CamDesign design_cam(const CamSpec& spec) {
           curvature_seeded = true;
         }
         Point2 ci = c;
-        const solvers::SolveResult r = solve_with_ipopt(edges, &curvature, sigma, alpha, kappa_max, target, &ci);
+        solvers::SolveResult r = solve_with_ipopt(edges, &curvature, sigma, alpha, kappa_max, target, &ci);
+        // From the region optimum Ipopt may find no way to the curvature
+        // bound; points deeper in the (convex) region, towards its centroid
+        // and at a few multiples of the cam's size, are larger cams with
+        // flatter pitch curves.
+        Point2 centroid{0, 0};
+        for (const Point2& v : d.region.polygon) {
+          centroid.x += v.x / static_cast<double>(d.region.polygon.size());
+          centroid.y += v.y / static_cast<double>(d.region.polygon.size());
+        }
+        const double inward = std::hypot(centroid.x - c.x, centroid.y - c.y);
+        const double size = std::hypot(c.x - target.x, c.y - target.y);
+        for (double s : {0.25, 1.0, 4.0}) {
+          if (r.converged || !(inward > 0) || s * size > inward) break;
+          const double t = s * size / inward;
+          ci = {c.x + t * (centroid.x - c.x), c.y + t * (centroid.y - c.y)};
+          r = solve_with_ipopt(edges, &curvature, sigma, alpha, kappa_max, target, &ci);
+        }
         d.ipopt_status = r.status;
         d.ipopt_center = ci;
         if (!r.converged) {
@@ -230,17 +247,6 @@ CamDesign design_cam(const CamSpec& spec) {
         }
         c = ci;
       }
-    }
-    if (!curvature_imposed && spec.cross_check) {
-      // Independent check of the exact optimum: Ipopt over every sampled
-      // constraint, started twice as far from the target as CGAL's answer
-      // and off its line, so it has to find its own way back.
-      Point2 ci{target.x + 2.0 * (c.x - target.x) + 0.3 * (c.y - target.y),
-                target.y + 2.0 * (c.y - target.y) - 0.3 * (c.x - target.x)};
-      const solvers::SolveResult r = solve_with_ipopt(pressure, nullptr, sigma, alpha, kappa_max, target, &ci);
-      d.ipopt_status = r.status;
-      d.ipopt_center = ci;
-      d.cgal_ipopt_difference = std::hypot(ci.x - c.x, ci.y - c.y);
     }
     // Re-check on the fine sampling; add what is violated and solve again.
     geometry::CamSetup cam{kUnit, rr, sigma, c};
@@ -257,6 +263,18 @@ CamDesign design_cam(const CamSpec& spec) {
       }
     }
     if (clean || d.refinement_rounds + 1 >= kMaxRounds) break;
+  }
+  if (d.same_problem && spec.cross_check) {
+    // Independent check of the exact optimum, once, on the final sample
+    // set: Ipopt over every sampled constraint, started twice as far from
+    // the target as CGAL's answer and off its line, so it has to find its
+    // own way back.
+    Point2 ci{target.x + 2.0 * (c.x - target.x) + 0.3 * (c.y - target.y),
+              target.y + 2.0 * (c.y - target.y) - 0.3 * (c.x - target.x)};
+    const solvers::SolveResult r = solve_with_ipopt(pressure, nullptr, sigma, alpha, kappa_max, target, &ci);
+    d.ipopt_status = r.status;
+    d.ipopt_center = ci;
+    d.cgal_ipopt_difference = std::hypot(ci.x - c.x, ci.y - c.y);
   }
 
   // Figures on the fine sampling.

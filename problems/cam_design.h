@@ -14,6 +14,7 @@
 // roller at the base circle on +x. For d = +1 the physical frame is the
 // mirror image (y -> -y) of the design frame, and the cam's relative
 // direction flips: sigma_design = -d sigma_physical.
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -55,7 +56,8 @@ struct CamDesign {
   bool feasible = false;
   std::string infeasible_reason;
   double half_amplitude = 0;           // rad: half the stroke of P
-  double smallest_feasible_alpha = 0;  // rad, when infeasible (bisection on the exact region)
+  // rad, when the region is empty (bisection on the exact region); NaN otherwise
+  double smallest_feasible_alpha = std::numeric_limits<double>::quiet_NaN();
   int sigma_design = 1;
   double roller_radius = 0;
   geometry::Point2 center_design, center;  // design and physical frames

@@ -219,11 +219,7 @@ int run_sweep_pressure(const SweepPressureOptions& o, std::ostream& out, std::os
     out << std::setw(9) << r.at("direction").get<std::string>() << std::setprecision(2) << std::setw(11)
         << r.at("alpha_max_deg").get<double>();
     if (!r.at("feasible").get<bool>()) {
-      out << "  infeasible";
-      if (!r.at("smallest_feasible_alpha_deg").is_null()) {
-        out << " (smallest feasible " << r.at("smallest_feasible_alpha_deg").get<double>() << " deg)";
-      }
-      out << "\n";
+      out << "  infeasible: " << r.at("reason").get<std::string>() << "\n";
       continue;
     }
     out << std::setprecision(4) << std::setw(16) << r.at("pivot_distance_m").get<double>() << std::setw(14)

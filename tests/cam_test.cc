@@ -273,6 +273,30 @@ TEST(CamSimulation, TheCamMakesTheTimingItWasDesignedFor) {
   }
 }
 
+TEST(CamDesign, UndercutFreeCamIsFoundWhereTheRegionOptimumUndercuts) {
+  // CCW on the shipped linkage's profile: from about 56 deg the smallest
+  // pressure-feasible cam undercuts, and from the region optimum alone Ipopt
+  // found no undercut-free cam at 62, 66, 68 and 70 deg.
+  const problems::TimingDocument t = fixture_timing();
+  problems::CamSpec spec;
+  spec.follower = problems::cam_profile(t, problems::CamProfile::Source::kTiming);
+  spec.crank_direction = t.direction;
+  spec.cam_direction = 1;
+  spec.cross_check = false;
+  double previous = INFINITY;
+  for (double alpha : {58.0, 62.0, 66.0, 70.0}) {
+    spec.alpha_max = deg_to_rad(alpha);
+    const problems::CamDesign d = problems::design_cam(spec);
+    ASSERT_TRUE(d.feasible) << alpha << " deg: " << d.infeasible_reason;
+    EXPECT_FALSE(d.undercut) << alpha;
+    EXPECT_GE(d.min_convex_pitch_rho, d.roller_radius * (1 + spec.undercut_margin_ratio) * (1 - 1e-6)) << alpha;
+    EXPECT_LE(d.max_pressure_angle, spec.alpha_max + deg_to_rad(0.01)) << alpha;
+    // A larger limit admits every cam a smaller one did.
+    EXPECT_LE(d.prime_radius, previous * (1 + 1e-6)) << alpha;
+    previous = d.prime_radius;
+  }
+}
+
 struct DxfReader : DL_CreationAdapter {
   std::map<std::string, std::vector<Point2>> polylines;
   std::vector<double> circles;
