@@ -11,6 +11,7 @@
 #include "common/read_file.h"
 #include "common/read_json.h"
 #include "common/units.h"
+#include "problems/cam_alpha_choice.h"
 #include "problems/cam_design.h"
 #include "problems/cam_json.h"
 #include "problems/cam_simulation.h"
@@ -23,6 +24,16 @@ namespace synth {
 namespace {
 
 using nlohmann::json;
+
+// Search range of --alpha-max auto.
+const double kAlphaStep = deg_to_rad(0.1);
+const double kAlphaCeiling = deg_to_rad(80.0);
+
+std::string str(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
 
 json load_timing_json(const std::string& path) {
   if (path.empty()) throw InputError("--timing", "", "required: a JSON file written by synth timing");
@@ -53,12 +64,16 @@ problems::CamProfile::Source profile_source(const std::string& s) {
 
 }  // namespace
 
+std::optional<double> parse_alpha_max(const std::string& text) {
+  if (text == "auto") return std::nullopt;
+  return parse_number_list(text, ',', 1, "--alpha-max", "a number of degrees or auto")[0];
+}
+
 CamStage cam_stage(const CamCommandOptions& o, const json& timing_doc, const std::string& origin, std::ostream& err) {
   CamStage stage;
   problems::CamSpec& spec = stage.spec;
   spec.cam_direction = direction_sign(o.direction);
   spec.objective = objective_of(o.objective);
-  spec.alpha_max = deg_to_rad(o.alpha_max_deg);
   spec.follower_length = o.follower_length_m;
   spec.roller_ratio = o.roller_ratio;
   spec.allow_undercut = o.allow_undercut;
@@ -67,23 +82,57 @@ CamStage cam_stage(const CamCommandOptions& o, const json& timing_doc, const std
   if (!(o.shaft_radius_m >= 0) || !std::isfinite(o.shaft_radius_m)) {
     throw InputError("--shaft-radius", std::to_string(o.shaft_radius_m), "must be a length >= 0 in m");
   }
-  if (!(o.alpha_max_deg > 0 && o.alpha_max_deg < 90)) {
-    throw InputError("--alpha-max", std::to_string(o.alpha_max_deg), "must be between 0 and 90 deg (exclusive)");
+  if (o.alpha_max_deg && !(*o.alpha_max_deg > 0 && *o.alpha_max_deg < 90)) {
+    throw InputError("--alpha-max", str(*o.alpha_max_deg), "must be between 0 and 90 deg (exclusive), or auto");
+  }
+  if (!(o.max_pivot_distance_m > 0) || !std::isfinite(o.max_pivot_distance_m)) {
+    throw InputError("--max-pivot-distance", str(o.max_pivot_distance_m), "must be a length > 0 in m");
   }
   const problems::TimingDocument t = problems::timing_document_from_json(timing_doc, origin);
   spec.follower = problems::cam_profile(t, profile_source(o.profile));
   spec.crank_direction = t.direction;
-  if (!o.quiet) err << "synth cam: " << origin << ", alpha_max " << o.alpha_max_deg << " deg, " << o.direction << "\n";
+  // The design (rather than the search) decides when the request is infeasible.
+  auto smallest = [&] { return problems::smallest_alpha_within(spec, o.max_pivot_distance_m, kAlphaCeiling, kAlphaStep); };
+  problems::AlphaChoice choice;
+  if (o.alpha_max_deg) {
+    spec.alpha_max = deg_to_rad(*o.alpha_max_deg);
+  } else {
+    if (!o.quiet) err << "synth cam: " << origin << ": choosing alpha_max for a cam within " << o.max_pivot_distance_m << " m\n";
+    choice = smallest();
+    if (!choice.found) throw InfeasibleError(choice.reason);
+    spec.alpha_max = choice.alpha;
+  }
+  if (!o.quiet) err << "synth cam: " << origin << ", alpha_max " << rad_to_deg(spec.alpha_max) << " deg, " << o.direction << "\n";
   stage.design = problems::design_cam(spec);
   const problems::CamDesign& d = stage.design;
   if (!d.feasible) throw InfeasibleError(d.infeasible_reason);
+  if (d.pivot_distance > o.max_pivot_distance_m) {
+    std::ostringstream m;
+    m << "the cam's pivot distance " << d.pivot_distance << " m at alpha_max " << rad_to_deg(spec.alpha_max)
+      << " deg exceeds the bound " << o.max_pivot_distance_m << " m (--max-pivot-distance)";
+    const problems::AlphaChoice fix = smallest();
+    if (fix.found) {
+      m << "; the smallest alpha_max within it is " << rad_to_deg(fix.alpha) << " deg (--alpha-max auto)";
+    } else {
+      m << "; " << fix.reason;
+    }
+    throw InfeasibleError(m.str());
+  }
   json& doc = stage.doc;
   doc["synth_version"] = SYNTH_VERSION;
-  doc["input"] = {{"timing_file", o.timing_file}, {"alpha_max_deg", o.alpha_max_deg}, {"direction", o.direction},
+  doc["input"] = {{"timing_file", o.timing_file},
+                  {"alpha_max_deg", o.alpha_max_deg ? json(*o.alpha_max_deg) : json("auto")},
+                  {"max_pivot_distance_m", o.max_pivot_distance_m},
+                  {"direction", o.direction},
                   {"follower_length_m", o.follower_length_m}, {"roller_ratio", o.roller_ratio},
                   {"objective", o.objective}, {"profile", o.profile}, {"allow_undercut", o.allow_undercut},
                   {"shaft_radius_m", o.shaft_radius_m}, {"samples", o.samples}};
   doc["cam"] = problems::cam_to_json(spec, d);
+  doc["alpha_choice"] = {{"mode", o.alpha_max_deg ? "given" : "auto"},
+                         {"alpha_max_deg", rad_to_deg(spec.alpha_max)},
+                         {"step_deg", rad_to_deg(kAlphaStep)},
+                         {"ceiling_deg", rad_to_deg(kAlphaCeiling)},
+                         {"cams_designed", choice.designs}};
   doc["region"] = problems::region_to_json(spec, d);
   stage.simulation = problems::simulate_cam(t, spec, d, o.shaft_radius_m);
   doc["simulation"] = problems::simulation_to_json(stage.simulation);
@@ -105,7 +154,9 @@ int run_cam(const CamCommandOptions& o, std::ostream& out, std::ostream& err) {
   }
   const double L = spec.follower_length;
   out << std::fixed << std::setprecision(4);
-  out << "cam (" << o.direction << " relative to the carrier, alpha_max " << o.alpha_max_deg << " deg, L " << L << " m)\n";
+  out << "cam (" << o.direction << " relative to the carrier, alpha_max " << rad_to_deg(spec.alpha_max) << " deg"
+      << (o.alpha_max_deg ? "" : " (auto: the smallest with the pivot within " + str(o.max_pivot_distance_m) + " m)")
+      << ", L " << L << " m)\n";
   out << "  pivot distance " << d.pivot_distance << " m (" << d.pivot_distance / L << " L), prime radius "
       << d.prime_radius << " m (" << d.prime_radius / L << " L), base radius " << d.base_radius << " m ("
       << d.base_radius / L << " L)\n";

@@ -2,6 +2,7 @@
 // `synth cam` and `synth sweep pressure`: the smallest cam for a timing
 // result, its drawing and the simulation that closes the loop.
 #include <iosfwd>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -13,7 +14,10 @@ namespace synth {
 
 struct CamCommandOptions {
   std::string timing_file;
-  double alpha_max_deg = 50.0;
+  // Largest pressure angle, deg; unset ("auto"): the smallest, to 0.1 deg,
+  // whose cam fits max_pivot_distance_m.
+  std::optional<double> alpha_max_deg;
+  double max_pivot_distance_m = 0.5;  // cam centre to follower pivot, m
   std::string direction = "cw";  // cam rotation relative to the carrier
   double follower_length_m = 0.2;
   double roller_ratio = 0.2;
@@ -29,7 +33,7 @@ struct CamCommandOptions {
 };
 
 // The cam stage on a `synth timing` document: design, drawing and
-// simulation. Throws InfeasibleError if no cam exists.
+// simulation. Throws InfeasibleError if no cam exists within the limits.
 struct CamStage {
   nlohmann::json doc;
   problems::CamSpec spec;
@@ -38,6 +42,9 @@ struct CamStage {
 };
 CamStage cam_stage(const CamCommandOptions& o, const nlohmann::json& timing_doc, const std::string& origin,
                    std::ostream& err);
+
+// "auto" -> unset, else the number (InputError naming --alpha-max).
+std::optional<double> parse_alpha_max(const std::string& text);
 
 // Exit status: 0 designed, 3 infeasible (no output file). Throws InputError.
 int run_cam(const CamCommandOptions& o, std::ostream& out, std::ostream& err);

@@ -105,7 +105,8 @@ const std::vector<std::pair<std::string, std::vector<Field>>>& sections() {
         SYNTH_FIELD(timing, "basis", basis), SYNTH_FIELD(timing, "p0_slope", p0_slope),
         SYNTH_FIELD(timing, "pin_start_weight", pin_start_weight)}},
       {"cam",
-       {SYNTH_FIELD(cam, "alpha_max_deg", alpha_max_deg), SYNTH_FIELD(cam, "direction", direction),
+       {SYNTH_FIELD(cam, "alpha_max_deg", alpha_max_deg),
+        SYNTH_FIELD(cam, "max_pivot_distance_m", max_pivot_distance_m), SYNTH_FIELD(cam, "direction", direction),
         SYNTH_FIELD(cam, "follower_length_m", follower_length_m), SYNTH_FIELD(cam, "roller_ratio", roller_ratio),
         SYNTH_FIELD(cam, "objective", objective), SYNTH_FIELD(cam, "profile", profile),
         SYNTH_FIELD(cam, "allow_undercut", allow_undercut), SYNTH_FIELD(cam, "shaft_radius_m", shaft_radius_m),
@@ -199,11 +200,13 @@ DesignRun run_pipeline(const DesignConfig& config, std::ostream& err) {
   const CamStage& cam = run.cam;
   const problems::CamDesign& d = cam.design;
   const problems::CamSimulation& sim = cam.simulation;
-  const double alpha = deg_to_rad(config.cam.alpha_max_deg);
+  const double alpha = cam.spec.alpha_max;
   require("cam", "max_pressure_angle_deg", rad_to_deg(d.max_pressure_angle), rad_to_deg(alpha) + 0.01,
           d.max_pressure_angle <= alpha + deg_to_rad(0.01));
   require("cam", "undercut", d.undercut ? 1 : 0, 0, config.cam.allow_undercut || !d.undercut);
   require("cam", "base_radius_m", d.base_radius, 0, d.positive_base);
+  require("cam", "pivot_distance_m", d.pivot_distance, config.cam.max_pivot_distance_m,
+          d.pivot_distance <= config.cam.max_pivot_distance_m);
   require("simulation", "max_crank_error_deg", sim.max_crank_error_deg, 0.05, sim.max_crank_error_deg <= 0.05);
   if (config.cam.profile == "timing") {
     require("simulation", "max_timing_error_deg", sim.max_timing_error_deg, 0.05, sim.max_timing_error_deg <= 0.05);
@@ -293,8 +296,8 @@ int run_design(const DesignCommandOptions& o, std::ostream& out, std::ostream& e
   out << std::setprecision(2) << "  timing: degree " << timing.timing.degree << ", hip F " << timing.timing.joints.hip_F_deg2
       << ", knee F " << timing.timing.joints.knee_F_deg2 << " deg^2; follower amplitude "
       << timing.follower.fit.amplitude_deg << " deg\n";
-  out << std::setprecision(4) << "  cam (" << config.cam.direction << ", alpha_max " << config.cam.alpha_max_deg
-      << " deg): pivot distance " << d.pivot_distance << " m, prime radius " << d.prime_radius << " m, base radius "
+  out << std::setprecision(4) << "  cam (" << config.cam.direction << ", alpha_max " << rad_to_deg(cam.spec.alpha_max)
+      << (config.cam.alpha_max_deg ? "" : " auto") << " deg): pivot distance " << d.pivot_distance << " m, prime radius " << d.prime_radius << " m, base radius "
       << d.base_radius << " m\n";
   out << "  simulation: crank error " << std::scientific << std::setprecision(2) << sim.max_crank_error_deg << std::fixed
       << " deg, phase " << sim.phase_shift_percent << " %, outside +-1 SD " << outside << ", shaft clearance "

@@ -89,7 +89,12 @@ void add_timing_command(CLI::App& app, synth::TimingCommandOptions& o) {
 void add_cam_command(CLI::App& app, synth::CamCommandOptions& o) {
   CLI::App* c = app.add_subcommand("cam", "Smallest cam for a timing result under a pressure-angle limit");
   c->add_option("--timing", o.timing_file, "JSON written by synth timing")->required();
-  c->add_option("--alpha-max", o.alpha_max_deg, "Largest pressure angle, degrees")->capture_default_str();
+  c->add_option_function<std::string>(
+       "--alpha-max", [&o](const std::string& v) { o.alpha_max_deg = synth::parse_alpha_max(v); },
+       "Largest pressure angle, degrees, or auto: the smallest (to 0.1 deg) whose cam fits --max-pivot-distance")
+      ->default_str("auto");
+  c->add_option("--max-pivot-distance", o.max_pivot_distance_m, "Largest distance from the cam centre to the follower pivot, m")
+      ->capture_default_str();
   c->add_option("--direction", o.direction, "Cam rotation relative to the carrier: cw | ccw")
       ->check(CLI::IsMember({"cw", "ccw"}))
       ->capture_default_str();
@@ -287,6 +292,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
+    std::cerr << "synth: " << e.what() << "\n";
+    return 2;
+  } catch (const synth::InputError& e) {  // from an option's own parser (--alpha-max)
     std::cerr << "synth: " << e.what() << "\n";
     return 2;
   }

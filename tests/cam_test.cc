@@ -12,6 +12,7 @@
 #include "common/units.h"
 #include "geometry/cam.h"
 #include "geometry/cam_region.h"
+#include "problems/cam_alpha_choice.h"
 #include "problems/cam_design.h"
 #include "problems/cam_simulation.h"
 #include "problems/follower_profile.h"
@@ -228,6 +229,27 @@ TEST(CamDesign, InfeasibleLimitReportsTheSmallestFeasible) {
   EXPECT_GT(rad_to_deg(d.smallest_feasible_alpha), 30.0);
   EXPECT_LT(rad_to_deg(d.smallest_feasible_alpha), 30.2);
   EXPECT_NE(d.infeasible_reason.find("smallest feasible"), std::string::npos);
+}
+
+TEST(CamAlphaChoice, SmallestLimitWhoseCamFitsTheBound) {
+  problems::CamSpec spec = cosine_spec(60.0, 45.0);
+  spec.cross_check = false;
+  const double step = deg_to_rad(0.1), bound = 0.5;
+  const problems::AlphaChoice c = problems::smallest_alpha_within(spec, bound, deg_to_rad(80), step);
+  ASSERT_TRUE(c.found) << c.reason;
+  EXPECT_GT(c.alpha, deg_to_rad(30));  // no cam at or below half the stroke
+  EXPECT_NEAR(std::remainder(c.alpha, step), 0.0, 1e-12);
+  spec.alpha_max = c.alpha;
+  const problems::CamDesign at = problems::design_cam(spec);
+  ASSERT_TRUE(at.feasible);
+  EXPECT_LE(at.pivot_distance, bound);
+  spec.alpha_max = c.alpha - step;  // one grid step below: no cam, or one too large
+  const problems::CamDesign below = problems::design_cam(spec);
+  EXPECT_TRUE(!below.feasible || below.pivot_distance > bound) << below.pivot_distance;
+  // A bound no cam meets is reported with the bound.
+  const problems::AlphaChoice none = problems::smallest_alpha_within(spec, 0.01, deg_to_rad(80), step);
+  EXPECT_FALSE(none.found);
+  EXPECT_NE(none.reason.find("pivot distance bound 0.01 m"), std::string::npos) << none.reason;
 }
 
 // --- the stage on the shipped linkage ---------------------------------------

@@ -94,6 +94,8 @@ expect_error "--timing = $dir/missing.json: cannot open" cam --timing "$dir/miss
 expect_error "not valid JSON" cam --timing "$dir/truncated.json"
 expect_error "source_linkage: missing" cam --timing "$fixture"
 expect_error "--direction" cam --timing "$timing" --direction up
+expect_error "--alpha-max = fast" cam --timing "$timing" --alpha-max fast
+expect_error "--max-pivot-distance = -1" cam --timing "$timing" --max-pivot-distance -1
 expect_error "--alpha = 60:50:1" sweep pressure --timing "$timing" --alpha 60:50:1
 expect_error "--alpha = 50:60" sweep pressure --timing "$timing" --alpha 50:60
 
@@ -104,6 +106,13 @@ rc=$?
 if [ $rc -ne 3 ]; then echo "FAIL (infeasible cam): exit $rc, expected 3"; fail=$((fail+1));
 elif ! grep -q "smallest feasible is 49" "$dir/stderr"; then echo "FAIL (infeasible cam): stderr:"; cat "$dir/stderr"; fail=$((fail+1));
 elif [ -e "$dir/out.json" ] || [ -e "$dir/cam.dxf" ]; then echo "FAIL (infeasible cam): output written"; fail=$((fail+1));
+else pass=$((pass+1)); fi
+# A cam larger than the size bound: exit 3, the bound and the alpha_max that meets it named.
+"$synth" cam -q --timing "$timing" --alpha-max 50 -o "$dir/out.json" >"$dir/stdout" 2>"$dir/stderr"
+rc=$?
+if [ $rc -ne 3 ] || ! grep -q "exceeds the bound 0.5 m (--max-pivot-distance); the smallest alpha_max within it is 59.1 deg" "$dir/stderr" ||
+   [ -e "$dir/out.json" ]; then
+  echo "FAIL (cam over the size bound): exit $rc"; cat "$dir/stderr"; fail=$((fail+1))
 else pass=$((pass+1)); fi
 
 # synth accel and synth sensors

@@ -1,10 +1,13 @@
 // Both backends on the same problems with known optima (Drake-style shared examples).
+#include <algorithm>
 #include <cmath>
+#include <set>
 
 #include <ceres/autodiff_cost_function.h>
 #include <gtest/gtest.h>
 
 #include "solvers/constrained_lsq.h"
+#include "solvers/threshold_search.h"
 
 namespace synth::solvers {
 namespace {
@@ -96,6 +99,29 @@ TEST(IpoptBackend, NonFiniteJacobianIsAFailedEvaluationNotACrash) {
     EXPECT_FALSE(r.converged) << r.status;
     EXPECT_TRUE(std::isfinite(x)) << r.status;
     EXPECT_TRUE(std::isfinite(y)) << r.status;
+  }
+}
+
+TEST(ThresholdSearch, FindsTheFirstTrueOfAMonotonePredicate) {
+  for (int lo : {-3, 0, 5}) {
+    for (int hi = lo; hi <= lo + 40; ++hi) {
+      for (int threshold = lo - 2; threshold <= hi + 2; ++threshold) {
+        int calls = 0;
+        std::set<int> seen;
+        auto pred = [&](int k) {
+          ++calls;
+          EXPECT_TRUE(k >= lo && k <= hi) << k;
+          EXPECT_TRUE(seen.insert(k).second) << "asked twice at " << k;
+          return k >= threshold;
+        };
+        const int expected = std::clamp(threshold, lo, hi + 1);
+        EXPECT_EQ(first_true(lo, hi, pred), expected) << lo << " " << hi << " " << threshold;
+        EXPECT_LE(calls, 2 + static_cast<int>(std::ceil(std::log2(hi - lo + 1))));
+        calls = 0;
+        seen.clear();
+        EXPECT_EQ(first_true_near(lo, hi, pred), expected) << lo << " " << hi << " " << threshold;
+      }
+    }
   }
 }
 
