@@ -296,8 +296,9 @@ int run_design(const DesignCommandOptions& o, std::ostream& out, std::ostream& e
   out << std::setprecision(2) << "  timing: degree " << timing.timing.degree << ", hip F " << timing.timing.joints.hip_F_deg2
       << ", knee F " << timing.timing.joints.knee_F_deg2 << " deg^2; follower amplitude "
       << timing.follower.fit.amplitude_deg << " deg\n";
-  out << std::setprecision(4) << "  cam (" << config.cam.direction << ", alpha_max " << rad_to_deg(cam.spec.alpha_max)
-      << (config.cam.alpha_max_deg ? "" : " auto") << " deg): pivot distance " << d.pivot_distance << " m, prime radius " << d.prime_radius << " m, base radius "
+  out << std::setprecision(4) << "  cam (" << config.cam.direction << ", alpha_max " << std::setprecision(1)
+      << rad_to_deg(cam.spec.alpha_max) << (config.cam.alpha_max_deg ? " deg" : " deg, auto") << std::setprecision(4)
+      << "): pivot distance " << d.pivot_distance << " m, prime radius " << d.prime_radius << " m, base radius "
       << d.base_radius << " m\n";
   out << "  simulation: crank error " << std::scientific << std::setprecision(2) << sim.max_crank_error_deg << std::fixed
       << " deg, phase " << sim.phase_shift_percent << " %, outside +-1 SD " << outside << ", shaft clearance "

@@ -137,12 +137,14 @@ void add_sweep_command(CLI::App& app, synth::SweepPressureOptions& o, synth::Swe
       ->capture_default_str();
   hs->add_option("-o,--output", h.output_file, "Write the table as JSON");
   hs->add_option("--csv", h.csv_file, "Write the table as CSV");
+  hs->add_option("--report", h.report_file, "Write a self-contained HTML page plotting the key numbers against the swept variable");
   hs->add_flag("--json", h.json_stdout, "Print the JSON on stdout instead of the table");
   hs->add_flag("-q,--quiet", h.quiet, "No progress on stderr");
   CLI::App* mg = sweep->add_subcommand("merge", "Join the JSON tables of sweep shards");
   mg->add_option("FILES", m.inputs, "Shard tables (JSON)")->required();
   mg->add_option("-o,--output", m.output_file, "Write the merged table as JSON");
   mg->add_option("--csv", m.csv_file, "Write the merged table as CSV");
+  mg->add_option("--report", m.report_file, "Write the merged sweep's HTML report");
   CLI::App* c = sweep->add_subcommand("pressure", "Smallest cam against the pressure-angle limit (Table 3.6)");
   c->add_option("--timing", o.timing_file, "JSON written by synth timing")->required();
   c->add_option("--alpha", o.alpha, "alpha_max values A:B:STEP, degrees")->capture_default_str();

@@ -2,77 +2,18 @@
 
 #include <string>
 
+#include "synth/report_page.h"
+
 namespace synth {
-namespace report {
-extern const unsigned char kChartJs[];
-extern const std::size_t kChartJsSize;
-}  // namespace report
 
 namespace {
-
-// JSON inside a <script> element: "</" would end the element.
-std::string script_safe(const std::string& s) {
-  std::string out;
-  out.reserve(s.size());
-  for (size_t i = 0; i < s.size(); ++i) {
-    if (s[i] == '<' && i + 1 < s.size() && s[i + 1] == '/') {
-      out += "<\\/";
-      ++i;
-    } else {
-      out += s[i];
-    }
-  }
-  return out;
-}
-
-const char* kStyle = R"CSS(
-body { font-family: system-ui, sans-serif; margin: 24px; color: #222; max-width: 1280px; }
-h1 { font-size: 22px; } h2 { font-size: 17px; margin-top: 28px; }
-.grid { display: grid; grid-template-columns: repeat(2, minmax(0, 1fr)); gap: 18px; }
-.figure { border: 1px solid #ddd; border-radius: 6px; padding: 10px; }
-.figure h3 { font-size: 14px; margin: 0 0 6px 0; }
-.figure p { font-size: 12px; color: #555; margin: 4px 0 0 0; }
-table { border-collapse: collapse; font-size: 13px; }
-td, th { border: 1px solid #ccc; padding: 3px 8px; text-align: right; }
-th { background: #f3f3f3; } td.l, th.l { text-align: left; }
-.pass { color: #176b27; font-weight: 600; } .fail { color: #b00020; font-weight: 600; }
-#errors { color: #b00020; white-space: pre-wrap; }
-)CSS";
 
 const char* kScript = R"JS(
 (function () {
   const D = window.SYNTH_DESIGN, F = window.SYNTH_FIGURES;
   const colors = { target: '#d62728', curve: '#1f77b4', matched: '#ff7f0e', timed: '#2ca02c', mean: '#444',
                    band: 'rgba(120,120,120,0.18)', right: '#1f77b4', left: '#d62728', fit: '#9467bd' };
-  function equalBounds(sets, pad) {
-    let xs = [], ys = [];
-    sets.forEach(s => s.forEach(p => { if (p) { xs.push(p.x); ys.push(p.y); } }));
-    const x0 = Math.min(...xs), x1 = Math.max(...xs), y0 = Math.min(...ys), y1 = Math.max(...ys);
-    const half = Math.max(x1 - x0, y1 - y0) / 2 * (1 + (pad || 0.08)), cx = (x0 + x1) / 2, cy = (y0 + y1) / 2;
-    return { x: { min: cx - half, max: cx + half }, y: { min: cy - half, max: cy + half } };
-  }
-  function chart(id, config) {
-    const box = document.getElementById(id);
-    const canvas = document.createElement('canvas');
-    box.appendChild(canvas);
-    config.options = Object.assign({ animation: false, responsive: true, maintainAspectRatio: true }, config.options || {});
-    const c = new Chart(canvas, config);
-    const points = c.data.datasets.reduce((n, d) => n + (d.data ? d.data.length : 0), 0);
-    if (points > 0) box.setAttribute('data-rendered', '1');
-    return c;
-  }
-  function line(label, data, color, extra) {
-    return Object.assign({ label: label, data: data, borderColor: color, backgroundColor: color, showLine: true,
-                           pointRadius: 0, borderWidth: 1.5 }, extra || {});
-  }
-  function dots(label, data, color, r) {
-    return { label: label, data: data, borderColor: color, backgroundColor: color, showLine: false, pointRadius: r || 3 };
-  }
-  function axes(xTitle, yTitle, bounds) {
-    const s = { x: { type: 'linear', title: { display: true, text: xTitle } }, y: { title: { display: true, text: yTitle } } };
-    if (bounds) { Object.assign(s.x, bounds.x); Object.assign(s.y, bounds.y); }
-    return { scales: s };
-  }
+  const { equalBounds, chart, line, dots, axes, table, fmt } = window.SynthReport;
   // Path (Fig. 2.21 / 3.1).
   const P = F.path;
   chart('fig-path', { type: 'scatter', data: { datasets: [
@@ -161,12 +102,6 @@ const char* kScript = R"JS(
   setInterval(show, 80);
   document.getElementById('fig-animation').setAttribute('data-rendered', '1');
   // Tables.
-  function table(id, head, rows) {
-    const t = document.getElementById(id);
-    t.innerHTML = '<tr>' + head.map(h => '<th>' + h + '</th>').join('') + '</tr>' +
-      rows.map(r => '<tr>' + r.map((c, i) => '<td' + (i === 0 ? ' class="l"' : '') + '>' + c + '</td>').join('') + '</tr>').join('');
-  }
-  const fmt = (v, d) => (v === null || v === undefined) ? '-' : (typeof v === 'number' ? v.toFixed(d === undefined ? 3 : d) : v);
   table('checks', ['stage', 'check', 'value', 'bound', 'result'],
         D.checks.map(c => [c.stage, c.check, fmt(c.value, 6), fmt(c.bound, 6), c.pass ? '<span class="pass">pass</span>' : '<span class="fail">FAIL</span>']));
   const Lk = D.linkage, Tm = D.timing, Cm = D.cam.cam, Sm = D.cam.simulation;
@@ -194,19 +129,7 @@ const char* kScript = R"JS(
 
 std::string report_html(const nlohmann::json& design, const nlohmann::json& figures) {
   std::string h;
-  h += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>synth design report</title><style>";
-  h += kStyle;
-  // Uncaught errors and console.error calls are shown on the page (and found by the browser test).
-  h += "</style>\n<script>window.SYNTH_ERRORS = [];\nfunction synthShowErrors() { var el = document.getElementById('errors');"
-       " if (el) el.textContent = window.SYNTH_ERRORS.map(function (m) { return 'error: ' + m; }).join('\\n'); }\n"
-       "function synthError(m) { window.SYNTH_ERRORS.push(String(m)); synthShowErrors(); }\n"
-       "window.addEventListener('DOMContentLoaded', synthShowErrors);\n"
-       "window.addEventListener('error', function (e) { synthError(e.message); });\n"
-       "(function () { var original = console.error; console.error = function () {"
-       " synthError(Array.prototype.join.call(arguments, ' ')); original.apply(console, arguments); }; })();</script>\n";
-  h += "<script>/* Chart.js, MIT License, bundled at build time */\n";
-  h.append(reinterpret_cast<const char*>(report::kChartJs), report::kChartJsSize);
-  h += "\n</script>\n</head><body>\n";
+  h += report_page_head("synth design report");
   h += "<h1>synth: gait trainer design</h1>\n<div id=\"errors\"></div>\n";
   h += "<p>synth " + design.value("synth_version", std::string()) +
        ". Every number here is in design.json next to this page; the configuration there reproduces it.</p>\n";

@@ -14,6 +14,7 @@
 #include "common/units.h"
 #include "synth/atomic_file.h"
 #include "synth/number_list.h"
+#include "synth/sweep_report.h"
 
 namespace synth {
 namespace {
@@ -25,7 +26,7 @@ const std::vector<std::string> kColumns = {
     "height_m", "thigh_m", "shank_m", "passed", "sum_distance_m", "rms_distance_m", "crank_m", "b_over_a", "c_over_a",
     "d_over_a", "e_over_a", "gamma_deg", "transmission_min_deg", "transmission_max_deg", "timing_lag_range_deg",
     "timing_degree", "hip_F_deg2", "knee_F_deg2", "follower_amplitude_deg", "pivot_distance_m", "prime_radius_m",
-    "base_radius_m", "max_pressure_angle_deg", "max_crank_error_deg", "phase_shift_percent", "shaft_clearance_m"};
+    "base_radius_m", "alpha_max_deg", "max_pressure_angle_deg", "max_crank_error_deg", "phase_shift_percent", "shaft_clearance_m"};
 
 std::vector<double> range_values(const std::string& text, const std::string& option) {
   const std::vector<double> v = parse_number_list(text, ':', 3, option, "A:B:STEP");
@@ -61,8 +62,8 @@ void sort_rows(json* rows) {
   });
 }
 
-int write_table(json rows, const json& input, const std::string& output_file, const std::string& csv_file, bool json_stdout,
-                std::ostream& out) {
+int write_table(json rows, const json& input, const std::string& output_file, const std::string& csv_file,
+                const std::string& report_file, bool json_stdout, std::ostream& out) {
   sort_rows(&rows);
   json doc;
   doc["synth_version"] = SYNTH_VERSION;
@@ -72,6 +73,7 @@ int write_table(json rows, const json& input, const std::string& output_file, co
   const std::string text = doc.dump(1) + "\n";
   if (!output_file.empty()) write_file_atomically(output_file, text);
   if (!csv_file.empty()) write_file_atomically(csv_file, csv(rows));
+  if (!report_file.empty()) write_file_atomically(report_file, sweep_report_html(doc));
   if (json_stdout) {
     out << text;
     return 0;
@@ -98,6 +100,7 @@ int write_table(json rows, const json& input, const std::string& output_file, co
   }
   out << passed << " of " << rows.size() << " designs passed every check\n";
   if (!output_file.empty()) out << "written to " << output_file << "\n";
+  if (!report_file.empty()) out << "report: " << report_file << "\n";
   return 0;
 }
 
@@ -128,6 +131,7 @@ json sweep_row(double height, double thigh, double shank, const DesignRun* run, 
   r["pivot_distance_m"] = d.pivot_distance;
   r["prime_radius_m"] = d.prime_radius;
   r["base_radius_m"] = d.base_radius;
+  r["alpha_max_deg"] = rad_to_deg(run->cam.spec.alpha_max);
   r["max_pressure_angle_deg"] = rad_to_deg(d.max_pressure_angle);
   r["max_crank_error_deg"] = run->cam.simulation.max_crank_error_deg;
   r["phase_shift_percent"] = run->cam.simulation.phase_shift_percent;
@@ -197,7 +201,7 @@ int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostr
   }
   json input = {{"from", o.from}, {"to", o.to}, {"step", o.step}, {"thigh_ratio", o.thigh_ratio},
                 {"shank_ratio", o.shank_ratio}, {"config", config_to_json(base)}, {"shard", o.shard}};
-  return write_table(json(rows), input, o.output_file, o.csv_file, o.json_stdout, out);
+  return write_table(json(rows), input, o.output_file, o.csv_file, o.report_file, o.json_stdout, out);
 }
 
 int run_sweep_merge(const SweepMergeOptions& o, std::ostream& out, std::ostream&) {
@@ -221,7 +225,7 @@ int run_sweep_merge(const SweepMergeOptions& o, std::ostream& out, std::ostream&
     }
   }
   input["shard"] = "merged from " + std::to_string(o.inputs.size()) + " files";
-  return write_table(rows, input, o.output_file, o.csv_file, false, out);
+  return write_table(rows, input, o.output_file, o.csv_file, o.report_file, false, out);
 }
 
 }  // namespace synth

@@ -18,7 +18,7 @@ struct SweepHeightsOptions {
   std::vector<std::string> settings;
   int jobs = 1;
   std::string shard = "1/1";  // K/N: the K-th of N interleaved slices
-  std::string output_file, csv_file;
+  std::string output_file, csv_file, report_file;
   bool json_stdout = false;
   bool quiet = false;
 };
@@ -30,7 +30,7 @@ int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostr
 
 struct SweepMergeOptions {
   std::vector<std::string> inputs;
-  std::string output_file, csv_file;
+  std::string output_file, csv_file, report_file;
 };
 
 int run_sweep_merge(const SweepMergeOptions& o, std::ostream& out, std::ostream& err);

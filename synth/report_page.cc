@@ -1,0 +1,106 @@
+#include "synth/report_page.h"
+
+namespace synth {
+namespace report {
+extern const unsigned char kChartJs[];
+extern const std::size_t kChartJsSize;
+}  // namespace report
+
+std::string script_safe(const std::string& s) {
+  std::string out;
+  out.reserve(s.size());
+  for (size_t i = 0; i < s.size(); ++i) {
+    if (s[i] == '<' && i + 1 < s.size() && s[i + 1] == '/') {
+      out += "<\\/";
+      ++i;
+    } else {
+      out += s[i];
+    }
+  }
+  return out;
+}
+
+namespace {
+
+const char* kStyle = R"CSS(
+body { font-family: system-ui, sans-serif; margin: 24px; color: #222; max-width: 1280px; }
+h1 { font-size: 22px; } h2 { font-size: 17px; margin-top: 28px; }
+.grid { display: grid; grid-template-columns: repeat(2, minmax(0, 1fr)); gap: 18px; }
+.figure { border: 1px solid #ddd; border-radius: 6px; padding: 10px; }
+.figure h3 { font-size: 14px; margin: 0 0 6px 0; }
+.figure p { font-size: 12px; color: #555; margin: 4px 0 0 0; }
+table { border-collapse: collapse; font-size: 13px; }
+td, th { border: 1px solid #ccc; padding: 3px 8px; text-align: right; }
+th { background: #f3f3f3; } td.l, th.l { text-align: left; }
+.pass { color: #176b27; font-weight: 600; } .fail { color: #b00020; font-weight: 600; }
+#errors { color: #b00020; white-space: pre-wrap; }
+)CSS";
+
+// Shared by every page: charts that mark their box as rendered (the
+// browser test looks for it), datasets, axes and tables.
+const char* kHelpers = R"JS(
+window.SynthReport = (function () {
+  function equalBounds(sets, pad) {
+    let xs = [], ys = [];
+    sets.forEach(s => s.forEach(p => { if (p) { xs.push(p.x); ys.push(p.y); } }));
+    const x0 = Math.min(...xs), x1 = Math.max(...xs), y0 = Math.min(...ys), y1 = Math.max(...ys);
+    const half = Math.max(x1 - x0, y1 - y0) / 2 * (1 + (pad || 0.08)), cx = (x0 + x1) / 2, cy = (y0 + y1) / 2;
+    return { x: { min: cx - half, max: cx + half }, y: { min: cy - half, max: cy + half } };
+  }
+  function chart(id, config) {
+    const box = document.getElementById(id);
+    const canvas = document.createElement('canvas');
+    box.appendChild(canvas);
+    config.options = Object.assign({ animation: false, responsive: true, maintainAspectRatio: true }, config.options || {});
+    const c = new Chart(canvas, config);
+    const points = c.data.datasets.reduce((n, d) => n + (d.data ? d.data.length : 0), 0);
+    if (points > 0) box.setAttribute('data-rendered', '1');
+    return c;
+  }
+  function line(label, data, color, extra) {
+    return Object.assign({ label: label, data: data, borderColor: color, backgroundColor: color, showLine: true,
+                           pointRadius: 0, borderWidth: 1.5 }, extra || {});
+  }
+  function dots(label, data, color, r) {
+    return { label: label, data: data, borderColor: color, backgroundColor: color, showLine: false, pointRadius: r || 3 };
+  }
+  function axes(xTitle, yTitle, bounds) {
+    const s = { x: { type: 'linear', title: { display: true, text: xTitle } }, y: { title: { display: true, text: yTitle } } };
+    if (bounds) { Object.assign(s.x, bounds.x); Object.assign(s.y, bounds.y); }
+    return { scales: s };
+  }
+  function table(id, head, rows) {
+    const t = document.getElementById(id);
+    t.innerHTML = '<tr>' + head.map(h => '<th>' + h + '</th>').join('') + '</tr>' +
+      rows.map(r => '<tr>' + r.map((c, i) => '<td' + (i === 0 ? ' class="l"' : '') + '>' + c + '</td>').join('') + '</tr>').join('');
+  }
+  const fmt = (v, d) => (v === null || v === undefined) ? '-' : (typeof v === 'number' ? v.toFixed(d === undefined ? 3 : d) : v);
+  return { equalBounds: equalBounds, chart: chart, line: line, dots: dots, axes: axes, table: table, fmt: fmt };
+})();
+)JS";
+
+std::string report_page_helpers() { return std::string("<script>") + kHelpers + "</script>\n"; }
+
+}  // namespace
+
+std::string report_page_head(const std::string& title) {
+  std::string h;
+  h += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" + title + "</title><style>";
+  h += kStyle;
+  // Uncaught errors and console.error calls are shown on the page (and found by the browser test).
+  h += "</style>\n<script>window.SYNTH_ERRORS = [];\nfunction synthShowErrors() { var el = document.getElementById('errors');"
+       " if (el) el.textContent = window.SYNTH_ERRORS.map(function (m) { return 'error: ' + m; }).join('\\n'); }\n"
+       "function synthError(m) { window.SYNTH_ERRORS.push(String(m)); synthShowErrors(); }\n"
+       "window.addEventListener('DOMContentLoaded', synthShowErrors);\n"
+       "window.addEventListener('error', function (e) { synthError(e.message); });\n"
+       "(function () { var original = console.error; console.error = function () {"
+       " synthError(Array.prototype.join.call(arguments, ' ')); original.apply(console, arguments); }; })();</script>\n";
+  h += "<script>/* Chart.js, MIT License, bundled at build time */\n";
+  h.append(reinterpret_cast<const char*>(report::kChartJs), report::kChartJsSize);
+  h += "\n</script>\n";
+  h += report_page_helpers();
+  h += "</head><body>\n";
+  return h;
+}
+
+}  // namespace synth
