@@ -4,11 +4,13 @@
 #include <fstream>
 
 #include "common/input_error.h"
+#include "synth/interrupt_cleanup.h"
 
 namespace synth {
 
 void write_file_atomically(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp";
+  const RemoveOnInterrupt guard(tmp, false);
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
     if (!f) throw InputError("-o", path, "cannot create output file");

@@ -9,6 +9,7 @@
 
 #include "common/input_error.h"
 #include "synth/atomic_file.h"
+#include "synth/interrupt_cleanup.h"
 
 namespace synth {
 namespace {
@@ -26,6 +27,7 @@ void polyline(DL_Dxf& dxf, DL_WriterA& dw, const std::vector<geometry::Point2>& 
 
 void write_cam_dxf(const std::string& path, const problems::CamDesign& d) {
   const std::string tmp = path + ".tmp";
+  const RemoveOnInterrupt guard(tmp, false);
   DL_Dxf dxf;
   std::unique_ptr<DL_WriterA> dw(dxf.out(tmp.c_str(), DL_Codes::AC1015));
   if (!dw) throw InputError("--dxf", path, "cannot write the file");

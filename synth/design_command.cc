@@ -1,12 +1,16 @@
 #include "synth/design_command.h"
 
-#include <algorithm>
-#include <cmath>
-#include <functional>
-#include <filesystem>
+#include <signal.h>
 #include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <filesystem>
+#include <functional>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "common/input_error.h"
@@ -16,6 +20,7 @@
 #include "problems/linkage_evaluation.h"
 #include "synth/atomic_file.h"
 #include "synth/cam_drawing.h"
+#include "synth/interrupt_cleanup.h"
 #include "synth/report_figures.h"
 #include "synth/report_html.h"
 
@@ -23,6 +28,24 @@ namespace synth {
 namespace {
 
 using nlohmann::json;
+
+const std::string kStagingPrefix = ".synth-staging-";
+
+// Staging folders of runs that died without cleaning up (SIGKILL, power
+// loss): their process no longer exists.
+void remove_stale_staging(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind(kStagingPrefix, 0) != 0) continue;
+    const std::string pid = name.substr(kStagingPrefix.size());
+    if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    const long p = std::stol(pid);
+    if (p > 0 && (::kill(static_cast<pid_t>(p), 0) == 0 || errno == EPERM)) continue;  // still running
+    fs::remove_all(e.path(), ec);
+  }
+}
 
 json opt(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
 json opt(const std::optional<int>& v) { return v ? json(*v) : json(nullptr); }
@@ -263,12 +286,20 @@ int run_design(const DesignCommandOptions& o, std::ostream& out, std::ostream& e
   std::error_code ec;
   fs::create_directories(o.output_dir, ec);
   if (ec) throw InputError("-o", o.output_dir, "cannot create the directory: " + ec.message());
-  const fs::path staging = fs::path(o.output_dir) / (".synth-staging-" + std::to_string(static_cast<long>(::getpid())));
+  remove_stale_staging(o.output_dir);
+  const fs::path staging = fs::path(o.output_dir) / (kStagingPrefix + std::to_string(static_cast<long>(::getpid())));
+  // An interrupt (SIGINT, SIGTERM, SIGHUP) removes the staging folder (the
+  // guard is there before the folder is), and, once the files are being
+  // moved into place, the moved ones too: a design is in DIR whole or not
+  // at all.
+  const RemoveOnInterrupt staging_guard(staging.string(), true);
   fs::create_directories(staging, ec);
   if (ec) throw InputError("-o", staging.string(), "cannot create the staging directory: " + ec.message());
   const char* files[] = {"design.json", "cam.dxf", "report.html"};
   const std::string text = doc.dump(1) + "\n";
   try {
+    std::vector<std::unique_ptr<RemoveOnInterrupt>> guards;
+    for (const char* f : files) guards.push_back(std::make_unique<RemoveOnInterrupt>((staging / f).string(), false));
     write_file_atomically((staging / files[0]).string(), text);
     write_cam_dxf((staging / files[1]).string(), d);
     write_file_atomically((staging / files[2]).string(), report_html(doc, report_figures(linkage, timing, cam)));
@@ -277,7 +308,9 @@ int run_design(const DesignCommandOptions& o, std::ostream& out, std::ostream& e
         throw InputError("-o", (fs::path(o.output_dir) / f).string(), "is a directory: cannot write the design there");
       }
     }
+    for (const char* f : files) guards.push_back(std::make_unique<RemoveOnInterrupt>((fs::path(o.output_dir) / f).string(), false));
     for (const char* f : files) fs::rename(staging / f, fs::path(o.output_dir) / f);
+    guards.clear();
   } catch (...) {
     fs::remove_all(staging, ec);
     throw;

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "common/input_error.h"
+#include "synth/interrupt_cleanup.h"
 #include "synth/linkage_command.h"
 #include "synth/timing_command.h"
 #include "synth/cam_command.h"
@@ -285,6 +286,7 @@ int main(int argc, char** argv) {
   synth::DesignCommandOptions design;
   synth::DesignShortcuts design_shortcuts;
   add_design_command(app, design, design_shortcuts);
+  synth::install_interrupt_cleanup();
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
