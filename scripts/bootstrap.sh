@@ -2,6 +2,7 @@
 # One entry point for a fresh Debian 12 machine:
 #   bash scripts/bootstrap.sh design   install what is missing, build, design the trainer for H = 1.75 m (synth design)
 #   bash scripts/bootstrap.sh test     install what is missing, build, run the whole test suite
+#                                      (then again under ASan + UBSan, then the fuzzers)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -36,6 +37,10 @@ case "$mode" in
     ;;
   test)
     ctest --test-dir build --output-on-failure -j"$jobs"
+    # The same suite under AddressSanitizer + UndefinedBehaviorSanitizer,
+    # then every file parser's libFuzzer target for a bounded time.
+    bash scripts/sanitize.sh
+    FUZZ_SECONDS=${FUZZ_SECONDS:-10} bash scripts/fuzz.sh
     ;;
   *)
     echo "usage: bash scripts/bootstrap.sh design|test" >&2
