@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Wall time of each stage, of a whole design, and of the 39-height sweep
 # (1.37-2.13 m, step 0.02) with 1 and 2 jobs, printed as a table with the
-# targets of issue 6. Usage: bash benchmarks/design_benchmarks.sh [build/synth]
+# targets of issues 2 and 6 and each figure's ratio to the linkage stage
+# measured in the same run. Single commands: the median of 3 runs (these
+# machines are shared, single runs vary by up to 50 %).
+# Usage: bash benchmarks/design_benchmarks.sh [build/synth]
 set -eu
 synth=${1:-build/synth}
 dir=$(mktemp -d)
@@ -13,18 +16,24 @@ seconds() {  # seconds COMMAND...: wall time of one run
   t1=$(date +%s.%N)
   awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }'
 }
-linkage=$(seconds "$synth" linkage -q -o "$dir/l.json")
-timing=$(seconds "$synth" timing -q --linkage "$dir/l.json" -o "$dir/t.json")
-cam=$(seconds "$synth" cam -q --timing "$dir/t.json" -o "$dir/c.json")
-cam_fast=$(seconds "$synth" cam -q --no-cross-check --timing "$dir/t.json" -o "$dir/c2.json")
-design=$(seconds "$synth" design -q -o "$dir/d")
+median3() {  # median3 COMMAND...
+  { seconds "$@"; seconds "$@"; seconds "$@"; } | sort -g | sed -n 2p
+}
+linkage=$(median3 "$synth" linkage -q -o "$dir/l.json")
+timing=$(median3 "$synth" timing -q --linkage "$dir/l.json" -o "$dir/t.json")
+cam=$(median3 "$synth" cam -q --timing "$dir/t.json" -o "$dir/c.json")
+cam_fast=$(median3 "$synth" cam -q --no-cross-check --timing "$dir/t.json" -o "$dir/c2.json")
+cam_given=$(median3 "$synth" cam -q --no-cross-check --alpha-max 59.1 --timing "$dir/t.json" -o "$dir/c3.json")
+design=$(median3 "$synth" design -q -o "$dir/d")
 sweep1=$(seconds "$synth" sweep heights -q --jobs 1 -o "$dir/s1.json")
 sweep2=$(seconds "$synth" sweep heights -q --jobs 2 -o "$dir/s2.json")
-printf '%-44s %10s %10s\n' "what" "seconds" "target"
-printf '%-44s %10.2f %10s\n' "synth linkage (H = 1.75 m, defaults)" "$linkage" "< 2"
-printf '%-44s %10.2f %10s\n' "synth timing" "$timing" ""
-printf '%-44s %10.2f %10s\n' "synth cam (with the Ipopt cross-check)" "$cam" ""
-printf '%-44s %10.2f %10s\n' "synth cam --no-cross-check" "$cam_fast" ""
-printf '%-44s %10.2f %10s\n' "synth design (all stages, report, DXF)" "$design" "< 3"
-printf '%-44s %10.2f %10s\n' "synth sweep heights, 39 designs, 1 job" "$sweep1" ""
-printf '%-44s %10.2f %10s\n' "synth sweep heights, 39 designs, 2 jobs" "$sweep2" "< 60"
+row() { printf '%-52s %9.2f %8.2f %8s\n' "$1" "$2" "$(awk -v a="$2" -v b="$linkage" 'BEGIN { print a / b }')" "$3"; }
+printf '%-52s %9s %8s %8s\n' "what" "seconds" "x linkage" "target"
+row "synth linkage (H = 1.75 m, defaults; the baseline)" "$linkage" "< 2"
+row "synth timing" "$timing" ""
+row "synth cam (alpha_max auto, Ipopt cross-check)" "$cam" ""
+row "synth cam --no-cross-check (alpha_max auto)" "$cam_fast" ""
+row "synth cam --no-cross-check --alpha-max 59.1" "$cam_given" ""
+row "synth design (all stages, report, DXF)" "$design" "< 3"
+row "synth sweep heights, 39 designs, 1 job" "$sweep1" ""
+row "synth sweep heights, 39 designs, 2 jobs" "$sweep2" "< 60"

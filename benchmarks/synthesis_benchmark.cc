@@ -54,7 +54,8 @@ void BM_DefaultSynthesis(benchmark::State& state) {
     benchmark::DoNotOptimize(problems::synthesize_path(default_spec(), o));
   }
 }
-BENCHMARK(BM_DefaultSynthesis)->Unit(benchmark::kSecond)->Iterations(1);
+// Three runs, median reported: single runs on these shared machines vary by up to 50 %.
+BENCHMARK(BM_DefaultSynthesis)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
 
 }  // namespace
 

@@ -234,14 +234,13 @@ solvers::SolveResult solve_local(const SynthesisSpec& spec, Objective objective,
   return solvers::solve_with_ceres(problem, o);
 }
 
-SearchResult synthesize_path(const SynthesisSpec& spec, const SearchOptions& options) {
-  SearchResult result;
-  Rng rng(options.seed);
-  auto say = [&](const std::string& s) {
-    if (options.progress) options.progress(s);
-  };
+namespace {
 
-  // Stage 1: explore.
+// Stage 1: random shapes placed on the targets and fitted; the `refine`
+// best distinct fits.
+std::vector<Candidate> explore(const SynthesisSpec& spec, const SearchOptions& options, const std::string& label,
+                               SearchResult* result) {
+  Rng rng(options.seed);
   std::vector<Candidate> pool;
   for (int s = 0; s < options.starts; ++s) {
     FourBar placed;
@@ -257,12 +256,12 @@ SearchResult synthesize_path(const SynthesisSpec& spec, const SearchOptions& opt
     Candidate c;
     c.state.linkage = placed;
     if (!match_targets(spec, 240, &c.state)) continue;
-    ++result.local_solves;
+    ++result->local_solves;
     if (explore_fit(spec, kProbeIterations, &c)) pool.push_back(std::move(c));
-    if ((s + 1) % 50 == 0) {
+    if ((s + 1) % 50 == 0 && options.progress) {
       std::ostringstream m;
-      m << "stage 1: " << (s + 1) << "/" << options.starts << " starts";
-      say(m.str());
+      m << label << "stage 1: " << (s + 1) << "/" << options.starts << " starts";
+      options.progress(m.str());
     }
   }
   // Successive halving: only the most promising probes get the rest of
@@ -274,71 +273,144 @@ SearchResult synthesize_path(const SynthesisSpec& spec, const SearchOptions& opt
   for (size_t k = 0; k < kept; ++k) {
     if (!explore_fit(spec, kExploreIterations - kProbeIterations, &pool[k])) pool[k].score = kInf;
   }
-  result.starts = options.starts;
   std::stable_sort(pool.begin(), pool.end(), [](const Candidate& a, const Candidate& b) { return a.score < b.score; });
   std::vector<Candidate> chosen;
   for (const Candidate& c : pool) {
     if (static_cast<int>(chosen.size()) >= options.refine) break;
     if (distinct(chosen, c)) chosen.push_back(c);
   }
+  return chosen;
+}
 
-  // Stage 2: refine with every constraint, from each design and its crank cognate.
-  bool have_any = false;
-  double best_value = std::numeric_limits<double>::infinity();
-  size_t best_violations = std::numeric_limits<size_t>::max();
-  auto objective_value = [&](const LinkageState& st) {
-    return options.objective == Objective::kJoints ? mean_square_joint_z(spec, st)
-                                                   : weighted_mean_square_distance(spec, st);
-  };
+struct Refined {
+  LinkageState state;
+  std::string status;
+  bool cognate = false;
+};
+
+// Keeps the best design seen: feasible before infeasible, then fewer
+// violations, then the objective.
+class Best {
+ public:
+  Best(const SynthesisSpec& spec, Objective objective, SearchResult* result)
+      : spec_(spec), objective_(objective), result_(result) {}
+  void consider(const Refined& r) {
+    LinkageEvaluation ev = evaluate_linkage(spec_, r.state);
+    const double value = objective_ == Objective::kJoints ? mean_square_joint_z(spec_, r.state)
+                                                          : weighted_mean_square_distance(spec_, r.state);
+    if (ev.feasible()) ++result_->feasible_designs;
+    const bool better = ev.feasible() ? (!result_->found || value < value_)
+                                      : (!result_->found && (ev.violations.size() < violations_ ||
+                                                             (ev.violations.size() == violations_ && value < value_)));
+    if (have_ && !better) return;
+    have_ = true;
+    result_->found = result_->found || ev.feasible();
+    value_ = value;
+    violations_ = ev.violations.size();
+    result_->design = r.state;
+    result_->evaluation = std::move(ev);
+    result_->solver_status = r.status;
+    result_->from_cognate = r.cognate;
+  }
+
+ private:
+  const SynthesisSpec& spec_;
+  Objective objective_;
+  SearchResult* result_;
+  bool have_ = false;
+  double value_ = kInf;
+  size_t violations_ = std::numeric_limits<size_t>::max();
+};
+
+// Stage 2: every constraint, from each chosen design and, where the design
+// breaks a linkage condition its crank cognate may meet, that cognate.
+std::vector<Refined> refine(const SynthesisSpec& spec, const SearchOptions& options, const std::vector<Candidate>& chosen,
+                            const std::string& label, SearchResult* result, Best* best) {
+  std::vector<Refined> out;
   for (size_t k = 0; k < chosen.size(); ++k) {
-    std::vector<std::pair<LinkageState, bool>> starts{{chosen[k].state, false}};
+    std::vector<Refined> starts{{chosen[k].state, "", false}};
     const geometry::CognatePair cog = geometry::roberts_cognates(chosen[k].state.linkage, chosen[k].state.theta[0]);
     LinkageState alt = chosen[k].state;
     alt.linkage = cog.crank_cognate.linkage;
     for (double& t : alt.theta) t += cog.crank_cognate.phase;
-    // The crank cognate traces the same curve with the same timing: worth a
-    // start of its own only where the design itself breaks a linkage condition
-    // (pivot region, size) that the cognate may meet.
     const size_t own = check_linkage(spec, chosen[k].state.linkage).size();
     if (own > 0 && check_linkage(spec, alt.linkage).size() <= own) {
       clamp_to_bounds(spec, &alt.linkage);
-      starts.push_back({alt, true});
+      starts.push_back({alt, "", true});
     }
-    for (auto& [st, cognate] : starts) {
-      solvers::SolveResult r = solve_local(spec, Objective::kDistance, ConstraintSet::kAll, options.backend, &st);
-      ++result.local_solves;
-      if (options.objective == Objective::kJoints && evaluate_linkage(spec, st).feasible()) {
-        LinkageState j = st;
+    for (Refined& r : starts) {
+      r.status = solve_local(spec, Objective::kDistance, ConstraintSet::kAll, options.backend, &r.state).status;
+      ++result->local_solves;
+      if (options.objective == Objective::kJoints && evaluate_linkage(spec, r.state).feasible()) {
+        LinkageState j = r.state;
         const solvers::SolveResult rj = solve_local(spec, Objective::kJoints, ConstraintSet::kAll, options.backend, &j);
-        ++result.local_solves;
+        ++result->local_solves;
         if (evaluate_linkage(spec, j).feasible()) {
-          st = j;
-          r = rj;
+          r.state = j;
+          r.status = rj.status;
         }
       }
-      LinkageEvaluation ev = evaluate_linkage(spec, st);
-      const double value = objective_value(st);
-      if (ev.feasible()) ++result.feasible_designs;
-      const bool better = ev.feasible()
-                              ? (!result.found || value < best_value)
-                              : (!result.found && (ev.violations.size() < best_violations ||
-                                                   (ev.violations.size() == best_violations && value < best_value)));
-      if (!have_any || better) {
-        have_any = true;
-        result.found = result.found || ev.feasible();
-        best_value = value;
-        best_violations = ev.violations.size();
-        result.design = st;
-        result.evaluation = std::move(ev);
-        result.solver_status = r.status;
-        result.from_cognate = cognate;
-      }
+      if (best) best->consider(r);
+      out.push_back(r);
     }
-    std::ostringstream m;
-    m << "stage 2: " << (k + 1) << "/" << chosen.size() << " refined, " << result.feasible_designs
-      << " feasible, best J = " << (result.found ? result.evaluation.sum_distance : std::nan(""));
-    say(m.str());
+    if (options.progress) {
+      std::ostringstream m;
+      m << label << "stage 2: " << (k + 1) << "/" << chosen.size() << " refined, " << result->feasible_designs
+        << " feasible, best J = " << (result->found ? result->evaluation.sum_distance : std::nan(""));
+      options.progress(m.str());
+    }
   }
+  return out;
+}
+
+// A design of the unlimited problem, walked down to the lag limit: the
+// limit is tightened in steps of at most kLagStep from the design's own lag
+// range, each step solved (Ipopt) from the last. The limited search alone
+// misses basins this reaches, and the reverse.
+constexpr double kLagStep = deg_to_rad(3.0);
+bool continue_to_lag_limit(const SynthesisSpec& spec, Refined* r) {
+  const double limit = *spec.max_lag_range;
+  const double start = evaluate_linkage(spec, r->state).lag_range;
+  if (!(start > limit)) return true;
+  const int steps = static_cast<int>(std::ceil((start - limit) / kLagStep));
+  SynthesisSpec s = spec;
+  for (int k = 1; k <= steps; ++k) {
+    s.max_lag_range = start + (limit - start) * k / steps;
+    LinkageState next = r->state;
+    const solvers::SolveResult sr = solve_local(s, Objective::kDistance, ConstraintSet::kAll, Backend::kIpopt, &next);
+    if (!evaluate_linkage(s, next).feasible()) return false;
+    r->state = next;
+    r->status = sr.status;
+  }
+  return true;
+}
+
+}  // namespace
+
+SearchResult synthesize_path(const SynthesisSpec& spec, const SearchOptions& options) {
+  SearchResult result;
+  Best best(spec, options.objective, &result);
+  refine(spec, options, explore(spec, options, "", &result), "", &result, &best);
+  if (spec.max_lag_range && spec.closed && options.objective == Objective::kDistance) {
+    SynthesisSpec free = spec;
+    free.max_lag_range.reset();
+    SearchResult side;
+    const std::vector<Refined> unlimited =
+        refine(free, options, explore(free, options, "unlimited ", &side), "unlimited ", &side, nullptr);
+    for (Refined r : unlimited) {
+      if (!evaluate_linkage(free, r.state).feasible()) continue;
+      ++result.local_solves;
+      if (continue_to_lag_limit(spec, &r)) best.consider(r);
+    }
+    result.local_solves += side.local_solves;
+    if (options.progress) {
+      std::ostringstream m;
+      m << "continued " << unlimited.size() << " unlimited designs to the lag limit: best J = "
+        << (result.found ? result.evaluation.sum_distance : std::nan(""));
+      options.progress(m.str());
+    }
+  }
+  result.starts = options.starts;
   return result;
 }
 

@@ -1,6 +1,7 @@
 // Acceptance figures of issue #2 at the default options (see README).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -122,6 +123,38 @@ TEST(LinkageCommand, FloorStandingMachineMeetsEveryCondition) {
   double lowest = 0;
   for (const auto& q : spec.targets) lowest = std::min(lowest, q.y);
   EXPECT_NEAR(spec.region.y_max, lowest - 0.05, 1e-12);
+}
+
+}  // namespace
+}  // namespace synth
+
+namespace synth {
+namespace {
+
+TEST(LinkageCommand, LagLimitedSearchKeepsTheFitAndTheLimit) {
+  // The timing lag range is the follower amplitude a cam must make. The
+  // free optimum lags by 98.4 deg; walked down to 85 deg (and searched at
+  // 85 deg directly) the fit stays within the default bar.
+  LinkageCommandOptions o;
+  o.max_lag_range_deg = 85.0;
+  const problems::SynthesisSpec spec = linkage_spec(o, nullptr);
+  const problems::SearchResult r = design(o);
+  expect_acceptable(r, 0.06);
+  EXPECT_LE(rad_to_deg(r.evaluation.lag_range), 85.0 + 1e-6);
+  // lag_range is the range of the timing lag psi_i = x_i - dir (theta_i - theta_0).
+  const std::vector<double> psi = problems::timing_lag(spec, r.design);
+  ASSERT_EQ(psi.size(), spec.targets.size());
+  EXPECT_EQ(psi[0], 0.0);
+  const auto [lo, hi] = std::minmax_element(psi.begin(), psi.end());
+  EXPECT_NEAR(*hi - *lo, r.evaluation.lag_range, 1e-12);
+  for (size_t i = 1; i < psi.size(); ++i) {
+    const double x = kTwoPi * static_cast<double>(i) / static_cast<double>(psi.size());
+    EXPECT_NEAR(psi[i], x - r.design.direction * (r.design.theta[i] - r.design.theta[0]), 1e-12);
+  }
+  // The free optimum does not meet the limit: the constraint is what moved it.
+  const problems::SearchResult free = design(LinkageCommandOptions{});
+  EXPECT_GT(rad_to_deg(free.evaluation.lag_range), 95.0);
+  EXPECT_LT(free.evaluation.sum_distance, r.evaluation.sum_distance);
 }
 
 }  // namespace
