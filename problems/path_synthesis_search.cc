@@ -363,19 +363,44 @@ std::vector<Refined> refine(const SynthesisSpec& spec, const SearchOptions& opti
   return out;
 }
 
-// A design of the unlimited problem, walked down to the lag limit: the
-// limit is tightened in steps of at most kLagStep from the design's own lag
-// range, each step solved (Ipopt) from the last. The limited search alone
-// misses basins this reaches, and the reverse.
+// The continuation from a relaxed problem to the requested one: a design
+// of the relaxed problem (pivot region widened, no lag limit) is walked to
+// the requested limits, each step solved (Ipopt) from the last. The lag
+// limit is tightened from the design's own lag range in steps of at most
+// kLagStep, the region's bounds moved in kRegionSteps. The direct search
+// under tight limits misses basins this reaches, and the reverse.
 constexpr double kLagStep = deg_to_rad(3.0);
-bool continue_to_lag_limit(const SynthesisSpec& spec, Refined* r) {
-  const double limit = *spec.max_lag_range;
-  const double start = evaluate_linkage(spec, r->state).lag_range;
-  if (!(start > limit)) return true;
-  const int steps = static_cast<int>(std::ceil((start - limit) / kLagStep));
+constexpr int kRegionSteps = 5;
+constexpr double kRegionRelaxation = 0.65;  // of the path's diagonal, outward on every finite side
+
+PivotRegion relaxed_region(const SynthesisSpec& spec) {
+  PivotRegion r = spec.region;
+  const double d = kRegionRelaxation * spec.length_scale;
+  r.x_min -= d;
+  r.x_max += d;
+  r.y_min -= d;
+  r.y_max += d;
+  return r;
+}
+
+bool restricted(const PivotRegion& r) {
+  return std::isfinite(r.x_min) || std::isfinite(r.x_max) || std::isfinite(r.y_min) || std::isfinite(r.y_max);
+}
+
+bool walk_to_spec(const SynthesisSpec& spec, const PivotRegion& from, Refined* r) {
+  const double lag0 = evaluate_linkage(spec, r->state).lag_range;
+  const bool lag_walk = spec.max_lag_range && lag0 > *spec.max_lag_range;
+  int steps = restricted(spec.region) ? kRegionSteps : 1;
+  if (lag_walk) steps = std::max(steps, static_cast<int>(std::ceil((lag0 - *spec.max_lag_range) / kLagStep)));
+  auto lerp = [](double a, double b, double t) { return std::isfinite(a) ? a + (b - a) * t : b; };
   SynthesisSpec s = spec;
   for (int k = 1; k <= steps; ++k) {
-    s.max_lag_range = start + (limit - start) * k / steps;
+    const double t = static_cast<double>(k) / steps;
+    s.region.x_min = lerp(from.x_min, spec.region.x_min, t);
+    s.region.x_max = lerp(from.x_max, spec.region.x_max, t);
+    s.region.y_min = lerp(from.y_min, spec.region.y_min, t);
+    s.region.y_max = lerp(from.y_max, spec.region.y_max, t);
+    if (lag_walk) s.max_lag_range = lag0 + (*spec.max_lag_range - lag0) * t;
     LinkageState next = r->state;
     const solvers::SolveResult sr = solve_local(s, Objective::kDistance, ConstraintSet::kAll, Backend::kIpopt, &next);
     if (!evaluate_linkage(s, next).feasible()) return false;
@@ -391,21 +416,26 @@ SearchResult synthesize_path(const SynthesisSpec& spec, const SearchOptions& opt
   SearchResult result;
   Best best(spec, options.objective, &result);
   refine(spec, options, explore(spec, options, "", &result), "", &result, &best);
-  if (spec.max_lag_range && spec.closed && options.objective == Objective::kDistance) {
-    SynthesisSpec free = spec;
-    free.max_lag_range.reset();
+  // Tight limits (a pivot region, a lag limit): also search the relaxed
+  // problem and walk its designs to the requested one.
+  const bool lag_limited = spec.max_lag_range && spec.closed;
+  if ((lag_limited || restricted(spec.region)) && options.objective == Objective::kDistance) {
+    SynthesisSpec relaxed = spec;
+    relaxed.max_lag_range.reset();
+    if (restricted(spec.region)) relaxed.region = relaxed_region(spec);
     SearchResult side;
-    const std::vector<Refined> unlimited =
-        refine(free, options, explore(free, options, "unlimited ", &side), "unlimited ", &side, nullptr);
-    for (Refined r : unlimited) {
-      if (!evaluate_linkage(free, r.state).feasible()) continue;
-      ++result.local_solves;
-      if (continue_to_lag_limit(spec, &r)) best.consider(r);
+    const std::vector<Refined> found =
+        refine(relaxed, options, explore(relaxed, options, "relaxed ", &side), "relaxed ", &side, nullptr);
+    int walked = 0;
+    for (Refined r : found) {
+      if (!evaluate_linkage(relaxed, r.state).feasible()) continue;
+      ++walked;
+      if (walk_to_spec(spec, relaxed.region, &r)) best.consider(r);
     }
     result.local_solves += side.local_solves;
     if (options.progress) {
       std::ostringstream m;
-      m << "continued " << unlimited.size() << " unlimited designs to the lag limit: best J = "
+      m << "walked " << walked << " designs of the relaxed problem to the requested limits: best J = "
         << (result.found ? result.evaluation.sum_distance : std::nan(""));
       options.progress(m.str());
     }

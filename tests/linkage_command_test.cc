@@ -111,12 +111,12 @@ namespace {
 
 TEST(LinkageCommand, FloorStandingMachineMeetsEveryCondition) {
   // Both fixed pivots below the lowest ankle point by 0.05 m, as for an elliptical trainer.
+  // Default options: the direct search alone ends at 0.2716 m here; walking
+  // the designs of a region 0.4 m higher down to the floor reaches 0.2515.
   LinkageCommandOptions o;
   o.pivot_region = "floor";
-  o.refine = 12;
-  o.backend = problems::Backend::kIpopt;
   const problems::SearchResult r = design(o);
-  expect_acceptable(r, 0.5);  // much looser than the free region's: see the README's trade-off
+  expect_acceptable(r, 0.26);  // 6x the free region's: see the README's trade-off
   const problems::SynthesisSpec spec = linkage_spec(o, nullptr);
   EXPECT_LE(r.design.linkage.pivot_y(), spec.region.y_max + 1e-9);
   EXPECT_LE(r.design.linkage.rocker_pivot_y(), spec.region.y_max + 1e-9);
