@@ -88,8 +88,14 @@ double number(const json& j, const std::string& key, const std::string& where) {
 
 }  // namespace
 
+bool is_design_document(const json& doc) {
+  return doc.is_object() && doc.contains("checks") && doc.contains("linkage") && doc.contains("timing") &&
+         doc.at("linkage").is_object() && doc.at("timing").is_object() && doc.at("timing").contains("source_linkage");
+}
+
 TimingContext timing_context_from_json(const json& doc, const std::string& origin, const std::string& gait_override,
                                        std::string* gait_source) {
+  if (is_design_document(doc)) return timing_context_from_json(doc.at("linkage"), origin + ": linkage", gait_override, gait_source);
   const std::string where = origin;
   TimingContext ctx;
   ctx.linkage = linkage_from_json(field(doc, "linkage", where), where + ": linkage");
@@ -202,6 +208,7 @@ CamProfile cam_profile(const TimingDocument& t, CamProfile::Source source) {
 }
 
 TimingDocument timing_document_from_json(const json& doc, const std::string& origin) {
+  if (is_design_document(doc)) return timing_document_from_json(doc.at("timing"), origin + ": timing");
   TimingDocument d;
   d.context = timing_context_from_json(field(doc, "source_linkage", origin), origin + ": source_linkage", "", nullptr);
   const json& t = field(doc, "timing", origin);

@@ -14,6 +14,11 @@ nlohmann::json function_to_json(const geometry::FittedFunction& f);
 // Inverse of function_to_json; throws synth::InputError naming the field.
 geometry::FittedFunction function_from_json(const nlohmann::json& j, const std::string& where);
 
+// A `synth design` document holds each stage's document under its own key
+// (linkage, timing, cam): the readers of one stage's output take it from
+// there too.
+bool is_design_document(const nlohmann::json& doc);
+
 // Everything the timing stage needs from a `synth linkage` document (or the
 // `source_linkage` copy of it in a timing document): linkage (a crank-rocker),
 // leg, targets (checked against the gait table) and normative means. Throws

@@ -45,7 +45,9 @@ problems::TimingContext timing_context_from_linkage(const std::string& text, con
   return problems::timing_context_from_json(parse_json_text(text, "--linkage", origin), origin, gait_override, gait_source);
 }
 
-TimingStage timing_stage(const TimingCommandOptions& o, const json& source, const std::string& origin, std::ostream& err) {
+TimingStage timing_stage(const TimingCommandOptions& o, const json& given, const std::string& origin, std::ostream& err) {
+  // A design.json is read for the linkage stage's document inside it.
+  const json& source = problems::is_design_document(given) ? given.at("linkage") : given;
   problems::TimingBasis basis;
   if (o.basis == "polynomial") {
     basis = problems::TimingBasis::kPolynomial;

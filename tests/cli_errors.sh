@@ -170,6 +170,14 @@ if [ $rc -ne 3 ] || ! grep -q "stage cam: the permissible region is empty" "$dir
   echo "FAIL (design infeasible): exit $rc"; cat "$dir/stderr"; fail=$((fail+1))
 else pass=$((pass+1)); fi
 expect_error "--set: cam.alpha: unknown option" design --set cam.alpha=45
+# A design.json serves as the linkage file of synth timing and the timing file of synth cam.
+if "$synth" design -q --set linkage.starts=20 -o "$dir/whole" > /dev/null &&
+   "$synth" timing -q --linkage "$dir/whole/design.json" -o "$dir/t2.json" > /dev/null &&
+   "$synth" cam -q --no-cross-check --timing "$dir/whole/design.json" -o "$dir/c2.json" > /dev/null; then
+  pass=$((pass+1))
+else
+  echo "FAIL (stage commands on design.json)"; fail=$((fail+1))
+fi
 # All or nothing: when one file of a design cannot be written, none is left.
 mkdir -p "$dir/blocked/report.html"
 "$synth" design -q --set linkage.starts=20 -o "$dir/blocked" > /dev/null 2> "$dir/stderr"
