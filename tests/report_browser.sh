@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# report.html in headless Chromium: it loads with no errors (uncaught or
-# console.error, both shown in the page's #errors), every figure renders
-# content, and a screenshot is written (argument 2) for a person to look at.
+# The report pages in headless Chromium: the design's report.html and a
+# sweep's --report page each load with no errors (uncaught or
+# console.error, both shown in the page's #errors), render every figure,
+# show their passes in the rendered table, and give a screenshot
+# (argument 2, and the same name with -sweep) for a person to look at.
 set -u
 synth=$1
 shot=$2
@@ -9,39 +11,28 @@ dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 browser=$(command -v chromium || command -v chromium-browser || true)
 if [ -z "$browser" ]; then echo "FAIL: chromium not found (bootstrap test installs Debian's chromium)"; exit 1; fi
-"$synth" design -q --set linkage.starts=30 --set linkage.refine=2 -o "$dir/design" > /dev/null || { echo "FAIL: synth design"; exit 1; }
-page="file://$dir/design/report.html"
 flags=(--headless --no-sandbox --disable-gpu --virtual-time-budget=4000)
-timeout 120 "$browser" "${flags[@]}" --dump-dom "$page" > "$dir/dom.html" 2> "$dir/browser.log"
 fail=0
-figures=$(grep -o 'class="figure" id="[^"]*"' "$dir/dom.html" | wc -l)
-rendered=$(grep -o 'class="figure" id="[^"]*" data-rendered="1"' "$dir/dom.html" | wc -l)
-if [ "$figures" -lt 10 ] || [ "$rendered" -ne "$figures" ]; then echo "FAIL: $rendered of $figures figures rendered"; fail=1; fi
-grep -q 'data-ready="1"' "$dir/dom.html" || { echo "FAIL: the page script did not finish"; fail=1; }
-errors=$(sed -n 's/.*<div id="errors">\([^<]*\)<\/div>.*/\1/p' "$dir/dom.html")
-if [ -n "$errors" ]; then echo "FAIL: page errors: $errors"; fail=1; fi
-# Counted inside the rendered tables (the page's script holds the markup too).
-checks=$(grep -o '<table id="checks">.*' "$dir/dom.html" | sed 's/<\/table>.*//' | grep -o '<span class="pass">pass</span>' | wc -l)
-[ "$checks" -ge 10 ] || { echo "FAIL: the check table shows $checks passed checks"; fail=1; }
-timeout 120 "$browser" "${flags[@]}" --window-size=1300,4600 --screenshot="$shot" "$page" 2>> "$dir/browser.log"
-[ -s "$shot" ] || { echo "FAIL: no screenshot"; fail=1; }
-[ $fail -eq 0 ] && echo "design report: $rendered figures rendered, no page errors; screenshot $shot"
-
-# The sweep report (synth sweep heights --report), the same way.
-sweep_shot=${shot%.png}-sweep.png
+check_page() {  # check_page NAME HTML TABLE_ID PASSES SCREENSHOT HEIGHT
+  local name=$1 page="file://$2" table=$3 want=$4 png=$5 height=$6 dom="$dir/$1-dom.html"
+  timeout 120 "$browser" "${flags[@]}" --dump-dom "$page" > "$dom" 2>> "$dir/browser.log"
+  local figures rendered errors passes
+  figures=$(grep -o 'class="figure" id="[^"]*"' "$dom" | wc -l)
+  rendered=$(grep -o 'class="figure" id="[^"]*" data-rendered="1"' "$dom" | wc -l)
+  if [ "$figures" -lt 10 ] || [ "$rendered" -ne "$figures" ]; then echo "FAIL: $name: $rendered of $figures figures rendered"; fail=1; fi
+  grep -q 'data-ready="1"' "$dom" || { echo "FAIL: $name: the page script did not finish"; fail=1; }
+  errors=$(sed -n 's/.*<div id="errors">\([^<]*\)<\/div>.*/\1/p' "$dom")
+  if [ -n "$errors" ]; then echo "FAIL: $name: page errors: $errors"; fail=1; fi
+  # Counted inside the rendered table (the page's script holds the markup too).
+  passes=$(grep -o "<table id=\"$table\">.*" "$dom" | sed 's/<\/table>.*//' | grep -o '<span class="pass">pass</span>' | wc -l)
+  [ "$passes" -ge "$want" ] || { echo "FAIL: $name: the $table table shows $passes passes, not $want"; fail=1; }
+  timeout 120 "$browser" "${flags[@]}" --window-size=1300,"$height" --screenshot="$png" "$page" 2>> "$dir/browser.log"
+  [ -s "$png" ] || { echo "FAIL: $name: no screenshot"; fail=1; }
+  echo "$name: $rendered of $figures figures rendered, $passes passes shown; screenshot $png"
+}
+"$synth" design -q --set linkage.starts=30 --set linkage.refine=2 -o "$dir/design" > /dev/null || { echo "FAIL: synth design"; exit 1; }
+check_page "design report" "$dir/design/report.html" checks 12 "$shot" 4600
 "$synth" sweep heights -q --from 1.37 --to 2.13 --step 0.38 --set linkage.starts=30 --set linkage.refine=2 --jobs 2 \
   --report "$dir/sweep.html" > /dev/null || { echo "FAIL: synth sweep heights --report"; exit 1; }
-page="file://$dir/sweep.html"
-timeout 120 "$browser" "${flags[@]}" --dump-dom "$page" > "$dir/sweep-dom.html" 2>> "$dir/browser.log"
-figures=$(grep -o 'class="figure" id="[^"]*"' "$dir/sweep-dom.html" | wc -l)
-rendered=$(grep -o 'class="figure" id="[^"]*" data-rendered="1"' "$dir/sweep-dom.html" | wc -l)
-if [ "$figures" -lt 10 ] || [ "$rendered" -ne "$figures" ]; then echo "FAIL: sweep report: $rendered of $figures figures rendered"; fail=1; fi
-grep -q 'data-ready="1"' "$dir/sweep-dom.html" || { echo "FAIL: the sweep page script did not finish"; fail=1; }
-errors=$(sed -n 's/.*<div id="errors">\([^<]*\)<\/div>.*/\1/p' "$dir/sweep-dom.html")
-if [ -n "$errors" ]; then echo "FAIL: sweep page errors: $errors"; fail=1; fi
-passing=$(grep -o '<table id="rows">.*' "$dir/sweep-dom.html" | sed 's/<\/table>.*//' | grep -o '<span class="pass">pass</span>' | wc -l)
-[ "$passing" -eq 3 ] || { echo "FAIL: the sweep table shows $passing passing rows, not 3"; fail=1; }
-timeout 120 "$browser" "${flags[@]}" --window-size=1300,2300 --screenshot="$sweep_shot" "$page" 2>> "$dir/browser.log"
-[ -s "$sweep_shot" ] || { echo "FAIL: no sweep screenshot"; fail=1; }
-[ $fail -eq 0 ] && echo "sweep report: $rendered figures rendered, no page errors; screenshot $sweep_shot"
+check_page "sweep report" "$dir/sweep.html" rows 3 "${shot%.png}-sweep.png" 2300
 exit $fail
