@@ -20,7 +20,13 @@ double LegConditions::knee_upper(size_t i) const {
   return std::min(knee_mean[i] + band_sd * knee_sd[i], deg_to_rad(179.0));
 }
 
-const char* to_string(Objective o) { return o == Objective::kJoints ? "joints" : "distance"; }
+const char* to_string(Objective o) {
+  switch (o) {
+    case Objective::kJoints: return "joints";
+    case Objective::kSum: return "sum";
+    default: return "distance";
+  }
+}
 
 namespace {
 

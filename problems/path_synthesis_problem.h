@@ -59,7 +59,11 @@ struct SynthesisSpec {
 };
 
 
-enum class Objective { kDistance, kJoints };
+// kDistance: Eq. 2.16, the mean squared distance; kSum: the sum of
+// distances J itself (the figure the fit is judged by), reached from the
+// kDistance optimum by iteratively reweighted Eq. 2.16 (w_i / d_i);
+// kJoints: hip and knee z-scores.
+enum class Objective { kDistance, kJoints, kSum };
 const char* to_string(Objective o);
 
 // A linkage with the crank angle of every target; `direction` is the sense

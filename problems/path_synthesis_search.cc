@@ -288,6 +288,37 @@ struct Refined {
   bool cognate = false;
 };
 
+double weighted_sum_distance(const SynthesisSpec& spec, const LinkageEvaluation& ev) {
+  double s = 0;
+  for (size_t i = 0; i < ev.distance.size(); ++i) s += spec.weights[i] * ev.distance[i];
+  return s;
+}
+
+// The sum of distances from a feasible design: Eq. 2.16 with weights
+// w_i / d_i (d_i from the last round, floored at a twentieth of the mean
+// so no weight runs away) is the sum at its fixed point. Rounds that lose
+// feasibility or do not lower the sum are dropped.
+constexpr int kSumRounds = 8;
+void polish_sum(const SynthesisSpec& spec, Backend backend, Refined* r) {
+  LinkageEvaluation ev = evaluate_linkage(spec, r->state);
+  if (!ev.feasible()) return;
+  double sum = weighted_sum_distance(spec, ev);
+  for (int k = 0; k < kSumRounds; ++k) {
+    SynthesisSpec s = spec;
+    const double floor = 0.05 * ev.sum_distance / static_cast<double>(ev.distance.size());
+    for (size_t i = 0; i < s.weights.size(); ++i) s.weights[i] = spec.weights[i] / std::max(ev.distance[i], floor);
+    LinkageState next = r->state;
+    const solvers::SolveResult sr = solve_local(s, Objective::kDistance, ConstraintSet::kAll, backend, &next);
+    LinkageEvaluation e = evaluate_linkage(spec, next);
+    const double next_sum = e.feasible() ? weighted_sum_distance(spec, e) : kInf;
+    if (!(next_sum < sum * (1 - 1e-5))) break;
+    sum = next_sum;
+    ev = std::move(e);
+    r->state = next;
+    r->status = sr.status;
+  }
+}
+
 // Keeps the best design seen: feasible before infeasible, then fewer
 // violations, then the objective.
 class Best {
@@ -297,6 +328,7 @@ class Best {
   void consider(const Refined& r) {
     LinkageEvaluation ev = evaluate_linkage(spec_, r.state);
     const double value = objective_ == Objective::kJoints ? mean_square_joint_z(spec_, r.state)
+                         : objective_ == Objective::kSum  ? weighted_sum_distance(spec_, ev)
                                                           : weighted_mean_square_distance(spec_, r.state);
     if (ev.feasible()) ++result_->feasible_designs;
     const bool better = ev.feasible() ? (!result_->found || value < value_)
@@ -341,6 +373,7 @@ std::vector<Refined> refine(const SynthesisSpec& spec, const SearchOptions& opti
     for (Refined& r : starts) {
       r.status = solve_local(spec, Objective::kDistance, ConstraintSet::kAll, options.backend, &r.state).status;
       ++result->local_solves;
+      if (options.objective == Objective::kSum) polish_sum(spec, options.backend, &r);
       if (options.objective == Objective::kJoints && evaluate_linkage(spec, r.state).feasible()) {
         LinkageState j = r.state;
         const solvers::SolveResult rj = solve_local(spec, Objective::kJoints, ConstraintSet::kAll, options.backend, &j);
@@ -419,18 +452,22 @@ SearchResult synthesize_path(const SynthesisSpec& spec, const SearchOptions& opt
   // Tight limits (a pivot region, a lag limit): also search the relaxed
   // problem and walk its designs to the requested one.
   const bool lag_limited = spec.max_lag_range && spec.closed;
-  if ((lag_limited || restricted(spec.region)) && options.objective == Objective::kDistance) {
+  if ((lag_limited || restricted(spec.region)) && options.objective != Objective::kJoints) {
     SynthesisSpec relaxed = spec;
     relaxed.max_lag_range.reset();
     if (restricted(spec.region)) relaxed.region = relaxed_region(spec);
     SearchResult side;
+    SearchOptions plain = options;  // the sum is polished after the walk, not before
+    plain.objective = Objective::kDistance;
     const std::vector<Refined> found =
-        refine(relaxed, options, explore(relaxed, options, "relaxed ", &side), "relaxed ", &side, nullptr);
+        refine(relaxed, plain, explore(relaxed, plain, "relaxed ", &side), "relaxed ", &side, nullptr);
     int walked = 0;
     for (Refined r : found) {
       if (!evaluate_linkage(relaxed, r.state).feasible()) continue;
       ++walked;
-      if (walk_to_spec(spec, relaxed.region, &r)) best.consider(r);
+      if (!walk_to_spec(spec, relaxed.region, &r)) continue;
+      if (options.objective == Objective::kSum) polish_sum(spec, options.backend, &r);
+      best.consider(r);
     }
     result.local_solves += side.local_solves;
     if (options.progress) {

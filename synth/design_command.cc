@@ -96,8 +96,10 @@ void read(const json& j, const std::string& key, const std::string& where, probl
     *out = problems::Objective::kDistance;
   } else if (j == "joints") {
     *out = problems::Objective::kJoints;
+  } else if (j == "sum") {
+    *out = problems::Objective::kSum;
   } else {
-    throw InputError(where + "." + key, j.dump(), "must be \"distance\" or \"joints\"");
+    throw InputError(where + "." + key, j.dump(), "must be \"distance\", \"sum\" or \"joints\"");
   }
 }
 void read(const json& j, const std::string& key, const std::string& where, problems::Backend* out) {

@@ -48,8 +48,9 @@ void add_linkage_command(CLI::App& app, synth::LinkageCommandOptions& o, std::st
   c->add_option("--max-lag-range", o.max_lag_range_deg,
                 "Largest range of the crank's lag behind uniform timing, deg (the cam's follower amplitude; 0: free)")
       ->capture_default_str();
-  c->add_option("--objective", objective, "distance (Eq. 2.16) | joints (hip/knee z-scores)")
-      ->check(CLI::IsMember({"distance", "joints"}))
+  c->add_option("--objective", objective,
+                "distance (Eq. 2.16, mean squared distance) | sum (the sum of distances J) | joints (hip/knee z-scores)")
+      ->check(CLI::IsMember({"distance", "sum", "joints"}))
       ->capture_default_str();
   c->add_option("--backend", backend, "Local solver for the constrained refinement: ceres | ipopt")
       ->check(CLI::IsMember({"ceres", "ipopt"}))
@@ -304,7 +305,9 @@ int main(int argc, char** argv) {
   }
   try {
     if (app.got_subcommand("linkage")) {
-      linkage.objective = objective == "joints" ? synth::problems::Objective::kJoints : synth::problems::Objective::kDistance;
+      linkage.objective = objective == "joints" ? synth::problems::Objective::kJoints
+                          : objective == "sum"  ? synth::problems::Objective::kSum
+                                                : synth::problems::Objective::kDistance;
       linkage.backend = backend == "ipopt" ? synth::problems::Backend::kIpopt : synth::problems::Backend::kCeres;
       return synth::run_linkage(linkage, std::cout, std::cerr);
     }

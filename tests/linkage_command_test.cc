@@ -49,6 +49,16 @@ TEST(LinkageCommand, JointsObjectiveIsNoWorseInZScore) {
   EXPECT_LE(j.evaluation.joint_z_mean_square, d.evaluation.joint_z_mean_square + 1e-9);
 }
 
+TEST(LinkageCommand, SumObjectiveLowersTheSumAndMeetsEveryCondition) {
+  LinkageCommandOptions o;
+  const problems::SearchResult d = design(o);
+  o.objective = problems::Objective::kSum;
+  const problems::SearchResult s = design(o);
+  expect_acceptable(s, 0.06);
+  EXPECT_LT(s.evaluation.sum_distance, d.evaluation.sum_distance);
+  EXPECT_GE(s.evaluation.mean_square_distance, d.evaluation.mean_square_distance * (1 - 1e-9));
+}
+
 TEST(LinkageCommand, BadOptionsAreInputErrorsNamingTheField) {
   auto expect_error = [](LinkageCommandOptions o, const std::string& field) {
     try {
@@ -117,6 +127,12 @@ TEST(LinkageCommand, FloorStandingMachineMeetsEveryCondition) {
   o.pivot_region = "floor";
   const problems::SearchResult r = design(o);
   expect_acceptable(r, 0.26);  // 6x the free region's: see the README's trade-off
+  // Minimizing J itself (the sum of distances) beats the prototype's 0.244 m there.
+  o.objective = problems::Objective::kSum;
+  const problems::SearchResult sum = design(o);
+  expect_acceptable(sum, 0.244);
+  EXPECT_LT(sum.evaluation.sum_distance, r.evaluation.sum_distance);
+  EXPECT_GT(sum.evaluation.mean_square_distance, r.evaluation.mean_square_distance);  // each optimizes its own
   const problems::SynthesisSpec spec = linkage_spec(o, nullptr);
   EXPECT_LE(r.design.linkage.pivot_y(), spec.region.y_max + 1e-9);
   EXPECT_LE(r.design.linkage.rocker_pivot_y(), spec.region.y_max + 1e-9);
