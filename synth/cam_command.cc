@@ -18,6 +18,8 @@
 #include "problems/timing_json.h"
 #include "synth/atomic_file.h"
 #include "synth/cam_drawing.h"
+#include "synth/json_csv.h"
+#include "synth/pressure_report.h"
 #include "synth/number_list.h"
 
 namespace synth {
@@ -259,6 +261,14 @@ int run_sweep_pressure(const SweepPressureOptions& o, std::ostream& out, std::os
   doc["rows"] = rows;
   const std::string text = doc.dump(1) + "\n";
   if (!o.output_file.empty()) write_file_atomically(o.output_file, text);
+  if (!o.csv_file.empty()) {
+    write_file_atomically(o.csv_file, json_rows_to_csv({"direction", "alpha_max_deg", "feasible", "pivot_distance_m",
+                                                        "prime_radius_m", "base_radius_m", "min_convex_curvature_radius_m",
+                                                        "undercut", "positive_base_radius", "max_pressure_angle_deg",
+                                                        "length_unit", "reason"},
+                                                       doc["rows"]));
+  }
+  if (!o.report_file.empty()) write_file_atomically(o.report_file, pressure_report_html(doc));
   if (o.json_stdout) {
     out << text;
     return 0;

@@ -60,7 +60,7 @@ struct SweepPressureOptions {
   bool allow_undercut = false;
   bool unit_length = false;  // report lengths in units of L
   int samples = 3600;
-  std::string output_file;
+  std::string output_file, csv_file, report_file;
   bool json_stdout = false;
   bool quiet = false;
 };

@@ -163,6 +163,8 @@ void add_sweep_command(CLI::App& app, synth::SweepPressureOptions& o, synth::Swe
   c->add_flag("--unit-length", o.unit_length, "Lengths in units of L instead of metres");
   c->add_option("--samples", o.samples, "Cam angles sampled")->capture_default_str();
   c->add_option("-o,--output", o.output_file, "Write the rows as JSON to this file");
+  c->add_option("--csv", o.csv_file, "Write the rows as CSV to this file");
+  c->add_option("--report", o.report_file, "Write a self-contained HTML page plotting the cam against alpha_max");
   c->add_flag("--json", o.json_stdout, "Print the JSON document on stdout instead of the table");
   c->add_flag("-q,--quiet", o.quiet, "No progress on stderr");
 }

@@ -13,6 +13,7 @@
 #include "common/read_json.h"
 #include "common/units.h"
 #include "synth/atomic_file.h"
+#include "synth/json_csv.h"
 #include "synth/number_list.h"
 #include "synth/sweep_report.h"
 
@@ -38,21 +39,9 @@ std::vector<double> range_values(const std::string& text, const std::string& opt
 }
 
 std::string csv(const json& rows) {
-  std::ostringstream s;
-  for (size_t i = 0; i < kColumns.size(); ++i) s << (i ? "," : "") << kColumns[i];
-  s << ",failure\n" << std::setprecision(10);
-  for (const json& r : rows) {
-    for (size_t i = 0; i < kColumns.size(); ++i) {
-      s << (i ? "," : "");
-      const json& v = r.value(kColumns[i], json());
-      if (v.is_boolean()) s << (v.get<bool>() ? "true" : "false");
-      else if (v.is_number()) s << v.get<double>();
-    }
-    std::string f = r.value("failure", std::string());
-    std::replace(f.begin(), f.end(), ',', ';');
-    s << "," << f << "\n";
-  }
-  return s.str();
+  std::vector<std::string> columns = kColumns;
+  columns.push_back("failure");
+  return json_rows_to_csv(columns, rows);
 }
 
 void sort_rows(json* rows) {

@@ -13,26 +13,30 @@ browser=$(command -v chromium || command -v chromium-browser || true)
 if [ -z "$browser" ]; then echo "FAIL: chromium not found (bootstrap test installs Debian's chromium)"; exit 1; fi
 flags=(--headless --no-sandbox --disable-gpu --virtual-time-budget=4000)
 fail=0
-check_page() {  # check_page NAME HTML TABLE_ID PASSES SCREENSHOT HEIGHT
-  local name=$1 page="file://$2" table=$3 want=$4 png=$5 height=$6 dom="$dir/$1-dom.html"
+check_page() {  # check_page NAME HTML TABLE_ID PASSES SCREENSHOT HEIGHT MIN_FIGURES
+  local name=$1 page="file://$2" table=$3 want=$4 png=$5 height=$6 least=$7 dom="$dir/$1-dom.html"
   timeout 120 "$browser" "${flags[@]}" --dump-dom "$page" > "$dom" 2>> "$dir/browser.log"
   local figures rendered errors passes
   figures=$(grep -o 'class="figure" id="[^"]*"' "$dom" | wc -l)
   rendered=$(grep -o 'class="figure" id="[^"]*" data-rendered="1"' "$dom" | wc -l)
-  if [ "$figures" -lt 10 ] || [ "$rendered" -ne "$figures" ]; then echo "FAIL: $name: $rendered of $figures figures rendered"; fail=1; fi
+  if [ "$figures" -lt "$least" ] || [ "$rendered" -ne "$figures" ]; then echo "FAIL: $name: $rendered of $figures figures rendered"; fail=1; fi
   grep -q 'data-ready="1"' "$dom" || { echo "FAIL: $name: the page script did not finish"; fail=1; }
   errors=$(sed -n 's/.*<div id="errors">\([^<]*\)<\/div>.*/\1/p' "$dom")
   if [ -n "$errors" ]; then echo "FAIL: $name: page errors: $errors"; fail=1; fi
   # Counted inside the rendered table (the page's script holds the markup too).
-  passes=$(grep -o "<table id=\"$table\">.*" "$dom" | sed 's/<\/table>.*//' | grep -o '<span class="pass">pass</span>' | wc -l)
+  passes=$(grep -o "<table id=\"$table\">.*" "$dom" | sed 's/<\/table>.*//' | grep -o '<span class="pass">[a-z]*</span>' | wc -l)
   [ "$passes" -ge "$want" ] || { echo "FAIL: $name: the $table table shows $passes passes, not $want"; fail=1; }
   timeout 120 "$browser" "${flags[@]}" --window-size=1300,"$height" --screenshot="$png" "$page" 2>> "$dir/browser.log"
   [ -s "$png" ] || { echo "FAIL: $name: no screenshot"; fail=1; }
   echo "$name: $rendered of $figures figures rendered, $passes passes shown; screenshot $png"
 }
 "$synth" design -q --set linkage.starts=30 --set linkage.refine=2 -o "$dir/design" > /dev/null || { echo "FAIL: synth design"; exit 1; }
-check_page "design report" "$dir/design/report.html" checks 12 "$shot" 4600
+check_page "design report" "$dir/design/report.html" checks 12 "$shot" 4600 10
 "$synth" sweep heights -q --from 1.37 --to 2.13 --step 0.38 --set linkage.starts=30 --set linkage.refine=2 --jobs 2 \
   --report "$dir/sweep.html" > /dev/null || { echo "FAIL: synth sweep heights --report"; exit 1; }
-check_page "sweep report" "$dir/sweep.html" rows 3 "${shot%.png}-sweep.png" 2300
+check_page "sweep report" "$dir/sweep.html" rows 3 "${shot%.png}-sweep.png" 2300 10
+# The pressure sweep's page, on the design's own timing (its design.json serves as the timing file).
+"$synth" sweep pressure -q --timing "$dir/design/design.json" --alpha 48:60:4 --report "$dir/pressure.html" > /dev/null ||
+  { echo "FAIL: synth sweep pressure --report"; exit 1; }
+check_page "pressure report" "$dir/pressure.html" rows 6 "${shot%.png}-pressure.png" 1500 3
 exit $fail
