@@ -57,20 +57,16 @@ const char* kScript = R"JS(
 }  // namespace
 
 std::string pressure_report_html(const nlohmann::json& sweep) {
-  std::string h = report_page_head("synth pressure sweep report");
-  h += "<h1>synth: smallest cam against the pressure-angle limit</h1>\n<div id=\"errors\"></div>\n";
-  h += "<p>synth " + sweep.value("synth_version", std::string()) +
-       ". Every number here is in the sweep's JSON and CSV tables (dissertation Table 3.6 for this profile).</p>\n";
+  std::string h = report_page_start(
+      "synth pressure sweep report", "synth: smallest cam against the pressure-angle limit",
+      "synth " + sweep.value("synth_version", std::string()) +
+          ". Every number here is in the sweep's JSON and CSV tables (dissertation Table 3.6 for this profile).");
   h += "<h2>Summary</h2><table id=\"summary\"></table>\n<h2>Cam against alpha_max</h2><div class=\"grid\">";
-  for (const char* f : {"fig-size\"><h3>Cam size", "fig-pressure\"><h3>Maximum pressure angle",
-                        "fig-curvature\"><h3>Smallest convex pitch radius of curvature (undercut when it reaches the roller)"}) {
-    h += std::string("<div class=\"figure\" id=\"") + f + "</h3></div>";
-  }
+  h += report_figure("fig-size", "Cam size");
+  h += report_figure("fig-pressure", "Maximum pressure angle");
+  h += report_figure("fig-curvature", "Smallest convex pitch radius of curvature (undercut when it reaches the roller)");
   h += "</div>\n<h2>Rows</h2><table id=\"rows\"></table>\n";
-  h += "<script>window.SYNTH_SWEEP = " + script_safe(sweep.dump()) + ";</script>\n<script>";
-  h += kScript;
-  h += "</script>\n</body></html>\n";
-  return h;
+  return h + report_page_end("SYNTH_SWEEP", sweep, kScript);
 }
 
 }  // namespace synth

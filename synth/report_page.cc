@@ -103,4 +103,17 @@ std::string report_page_head(const std::string& title) {
   return h;
 }
 
+std::string report_page_start(const std::string& title, const std::string& heading, const std::string& intro) {
+  return report_page_head(title) + "<h1>" + heading + "</h1>\n<div id=\"errors\"></div>\n<p>" + intro + "</p>\n";
+}
+
+std::string report_figure(const std::string& id, const std::string& title) {
+  return "<div class=\"figure\" id=\"" + id + "\"><h3>" + title + "</h3></div>";
+}
+
+std::string report_page_end(const std::string& name, const nlohmann::json& data, const char* script) {
+  return "<script>window." + name + " = " + script_safe(data.dump()) + ";</script>\n<script>" + script +
+         "</script>\n</body></html>\n";
+}
+
 }  // namespace synth

@@ -74,31 +74,25 @@ const char* kScript = R"JS(
 }  // namespace
 
 std::string sweep_report_html(const nlohmann::json& sweep) {
-  std::string h = report_page_head("synth sweep report");
-  h += "<h1>synth: design sweep</h1>\n<div id=\"errors\"></div>\n";
-  h += "<p>synth " + sweep.value("synth_version", std::string()) +
-       ". Every number here is in the sweep's JSON and CSV tables; the configuration there reproduces each design.</p>\n";
+  std::string h = report_page_start("synth sweep report", "synth: design sweep",
+                                    "synth " + sweep.value("synth_version", std::string()) +
+                                        ". Every number here is in the sweep's JSON and CSV tables; the configuration "
+                                        "there reproduces each design.");
   h += "<h2>Summary</h2><table id=\"summary\"></table>\n";
-  auto fig = [&](const char* id, const char* title) {
-    h += std::string("<div class=\"figure\" id=\"") + id + "\"><h3>" + title + "</h3></div>";
-  };
   h += "<h2>Linkage</h2><div class=\"grid\">";
-  fig("fig-fit", "Path fit J against the swept variable");
-  fig("fig-fit-scaled", "J / H: constant if the fit only scales with the patient");
-  fig("fig-shape", "Shape ratios b/a, c/a, d/a, e/a (section 2.7)");
-  fig("fig-gamma", "Coupler-point angle gamma");
-  fig("fig-crank", "Crank length");
-  fig("fig-transmission", "Transmission angle range");
+  h += report_figure("fig-fit", "Path fit J against the swept variable");
+  h += report_figure("fig-fit-scaled", "J / H: constant if the fit only scales with the patient");
+  h += report_figure("fig-shape", "Shape ratios b/a, c/a, d/a, e/a (section 2.7)");
+  h += report_figure("fig-gamma", "Coupler-point angle gamma");
+  h += report_figure("fig-crank", "Crank length");
+  h += report_figure("fig-transmission", "Transmission angle range");
   h += "</div><h2>Timing and cam</h2><div class=\"grid\">";
-  fig("fig-lag", "Timing lag range and follower amplitude");
-  fig("fig-joints", "Hip and knee F of the fitted timing");
-  fig("fig-alpha", "Pressure-angle limit and the cam's maximum");
-  fig("fig-cam", "Cam size");
+  h += report_figure("fig-lag", "Timing lag range and follower amplitude");
+  h += report_figure("fig-joints", "Hip and knee F of the fitted timing");
+  h += report_figure("fig-alpha", "Pressure-angle limit and the cam's maximum");
+  h += report_figure("fig-cam", "Cam size");
   h += "</div>\n<h2>Designs</h2><table id=\"rows\"></table>\n";
-  h += "<script>window.SYNTH_SWEEP = " + script_safe(sweep.dump()) + ";</script>\n<script>";
-  h += kScript;
-  h += "</script>\n</body></html>\n";
-  return h;
+  return h + report_page_end("SYNTH_SWEEP", sweep, kScript);
 }
 
 }  // namespace synth
