@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "common/input_error.h"
+#include "common/number_text.h"
 #include "common/units.h"
 #include "solvers/constrained_lsq.h"
 
@@ -106,12 +107,6 @@ solvers::SolveResult solve_with_ipopt(const SampleSet& pressure, const SampleSet
   return r;
 }
 
-std::string str(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 }  // namespace
 
 const char* to_string(CamObjective o) { return o == CamObjective::kPivotDistance ? "pivot-distance" : "prime-radius"; }
@@ -135,18 +130,18 @@ Point2 to_physical(Point2 d, int crank_direction) { return crank_direction > 0 ?
 
 CamDesign design_cam(const CamSpec& spec) {
   if (!(spec.alpha_max > 0.0 && spec.alpha_max < kPi / 2)) {
-    throw InputError("--alpha-max", str(rad_to_deg(spec.alpha_max)), "must be between 0 and 90 deg (exclusive)");
+    throw InputError("--alpha-max", number_text(rad_to_deg(spec.alpha_max)), "must be between 0 and 90 deg (exclusive)");
   }
   if (!(spec.follower_length > 0.0) || !std::isfinite(spec.follower_length)) {
-    throw InputError("--follower-length", str(spec.follower_length), "must be a positive length in m");
+    throw InputError("--follower-length", number_text(spec.follower_length), "must be a positive length in m");
   }
   if (!(spec.roller_ratio >= 0.0 && spec.roller_ratio < 1.0)) {
-    throw InputError("--roller-ratio", str(spec.roller_ratio), "must be in [0, 1): the roller radius over L");
+    throw InputError("--roller-ratio", number_text(spec.roller_ratio), "must be in [0, 1): the roller radius over L");
   }
   if (spec.cam_direction != 1 && spec.cam_direction != -1) {
-    throw InputError("--direction", str(spec.cam_direction), "must be cw or ccw");
+    throw InputError("--direction", number_text(spec.cam_direction), "must be cw or ccw");
   }
-  if (spec.samples < 36 || spec.check_factor < 1) throw InputError("samples", str(spec.samples), "too few");
+  if (spec.samples < 36 || spec.check_factor < 1) throw InputError("samples", number_text(spec.samples), "too few");
   const double L = spec.follower_length;
   const double rr = spec.roller_ratio;  // roller radius in units of L
   const int sigma = -spec.crank_direction * spec.cam_direction;
@@ -188,9 +183,9 @@ CamDesign design_cam(const CamSpec& spec) {
         (geometry::permissible_region(kUnit, sigma, mid, base.state, box, target).feasible ? a_hi : a_lo) = mid;
       }
       d.smallest_feasible_alpha = a_hi;
-      d.infeasible_reason = "the permissible region is empty for alpha_max " + str(rad_to_deg(alpha)) +
-                            " deg; the smallest feasible is " + str(rad_to_deg(a_hi)) +
-                            " deg (half the follower amplitude: " + str(rad_to_deg(d.half_amplitude)) + " deg)";
+      d.infeasible_reason = "the permissible region is empty for alpha_max " + number_text(rad_to_deg(alpha)) +
+                            " deg; the smallest feasible is " + number_text(rad_to_deg(a_hi)) +
+                            " deg (half the follower amplitude: " + number_text(rad_to_deg(d.half_amplitude)) + " deg)";
       return d;
     }
     d.region_optimum = d.region.closest.point;

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "common/input_error.h"
+#include "common/number_text.h"
 #include "common/read_file.h"
 #include "common/read_json.h"
 #include "problems/embedded_data.h"
@@ -25,12 +26,6 @@ constexpr Range kKneeRange{"knee", -30.0, 160.0};
 constexpr Range kAnkleRange{"ankle", -70.0, 70.0};
 constexpr double kMaxSd = 60.0;
 
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 void check_series(const JointSeries& s, const Range& r, const std::string& where) {
   if (s.mean_deg.size() != s.sd_deg.size()) {
     throw InputError(where + ".sd", std::to_string(s.sd_deg.size()) + " values",
@@ -39,13 +34,13 @@ void check_series(const JointSeries& s, const Range& r, const std::string& where
   for (size_t i = 0; i < s.mean_deg.size(); ++i) {
     const double m = s.mean_deg[i], sd = s.sd_deg[i];
     const std::string at = "[" + std::to_string(i) + "]";
-    if (!std::isfinite(m)) throw InputError(where + ".mean" + at, num(m), "must be a finite number");
-    if (!std::isfinite(sd)) throw InputError(where + ".sd" + at, num(sd), "must be a finite number");
-    if (sd < 0.0) throw InputError(where + ".sd" + at, num(sd), "standard deviation must be >= 0");
-    if (sd > kMaxSd) throw InputError(where + ".sd" + at, num(sd), "implausibly large (> " + num(kMaxSd) + " deg)");
+    if (!std::isfinite(m)) throw InputError(where + ".mean" + at, number_text(m), "must be a finite number");
+    if (!std::isfinite(sd)) throw InputError(where + ".sd" + at, number_text(sd), "must be a finite number");
+    if (sd < 0.0) throw InputError(where + ".sd" + at, number_text(sd), "standard deviation must be >= 0");
+    if (sd > kMaxSd) throw InputError(where + ".sd" + at, number_text(sd), "implausibly large (> " + number_text(kMaxSd) + " deg)");
     if (m < r.lo || m > r.hi) {
-      throw InputError(where + ".mean" + at, num(m),
-                       std::string(r.name) + " angle outside the plausible range [" + num(r.lo) + ", " + num(r.hi) + "] deg (degrees expected)");
+      throw InputError(where + ".mean" + at, number_text(m),
+                       std::string(r.name) + " angle outside the plausible range [" + number_text(r.lo) + ", " + number_text(r.hi) + "] deg (degrees expected)");
     }
   }
 }

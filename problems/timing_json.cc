@@ -95,7 +95,6 @@ bool is_design_document(const json& doc) {
 
 TimingContext timing_context_from_json(const json& doc, const std::string& origin, const std::string& gait_override,
                                        std::string* gait_source) {
-  if (is_design_document(doc)) return timing_context_from_json(doc.at("linkage"), origin + ": linkage", gait_override, gait_source);
   const std::string where = origin;
   TimingContext ctx;
   ctx.linkage = linkage_from_json(field(doc, "linkage", where), where + ": linkage");

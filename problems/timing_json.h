@@ -15,8 +15,8 @@ nlohmann::json function_to_json(const geometry::FittedFunction& f);
 geometry::FittedFunction function_from_json(const nlohmann::json& j, const std::string& where);
 
 // A `synth design` document holds each stage's document under its own key
-// (linkage, timing, cam): the readers of one stage's output take it from
-// there too.
+// (linkage, timing, cam): the entry points that read one stage's output
+// (the timing stage, timing_document_from_json) take it from there too.
 bool is_design_document(const nlohmann::json& doc);
 
 // Everything the timing stage needs from a `synth linkage` document (or the

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/input_error.h"
+#include "common/number_text.h"
 #include "common/read_file.h"
 #include "common/read_json.h"
 #include "common/units.h"
@@ -27,16 +28,10 @@ const std::vector<std::string> kEncoderColumns = {"theta1_deg", "omega1", "alpha
 const std::vector<std::string> kSegmentColumns = {"omega3", "alpha3", "theta03_deg", "omega4", "alpha4", "theta04_deg"};
 const std::vector<std::string> kReadingColumns = {"a_c1x", "a_c1y", "a_c2x", "a_c2y", "a_t1x", "a_t1y", "a_t2x", "a_t2y"};
 
-std::string str(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 double positive(const json& j, const char* key, const std::string& where) {
   if (!j.contains(key) || !j.at(key).is_number()) throw InputError(where + "." + key, "", "missing or not a number");
   const double v = j.at(key).get<double>();
-  if (!(v > 0) || !std::isfinite(v)) throw InputError(where + "." + key, str(v), "must be > 0");
+  if (!(v > 0) || !std::isfinite(v)) throw InputError(where + "." + key, number_text(v), "must be > 0");
   return v;
 }
 
@@ -52,8 +47,8 @@ Vec2<double> point(const json& j, const char* key, const std::string& where) {
 // joint at the frame origin, the distal one at (-length, 0)), |y| <= length / 2.
 void check_on_segment(const Vec2<double>& r, double length, const std::string& name) {
   if (!(r.x <= 0 && r.x >= -length && std::abs(r.y) <= length / 2)) {
-    throw InputError(name, "[" + str(r.x) + ", " + str(r.y) + "]",
-                     "lies outside its segment (x in [-" + str(length) + ", 0], |y| <= " + str(length / 2) + ")");
+    throw InputError(name, "[" + number_text(r.x) + ", " + number_text(r.y) + "]",
+                     "lies outside its segment (x in [-" + number_text(length) + ", 0], |y| <= " + number_text(length / 2) + ")");
   }
 }
 
@@ -88,9 +83,9 @@ problems::PedallingSetup pedalling_setup(const MotionOptions& m, problems::Motio
   const std::pair<const char*, double> lengths[] = {{"--crank-length", m.crank_length}, {"--pedal-length", m.pedal_length},
                                                     {"--calf-length", m.calf_length}, {"--thigh-length", m.thigh_length}};
   for (const auto& [name, v] : lengths) {
-    if (!(v > 0) || !std::isfinite(v)) throw InputError(name, str(v), "must be a length > 0 in m");
+    if (!(v > 0) || !std::isfinite(v)) throw InputError(name, number_text(v), "must be a length > 0 in m");
   }
-  if (!std::isfinite(m.crank_speed) || m.crank_speed == 0) throw InputError("--crank-speed", str(m.crank_speed), "must be non-zero");
+  if (!std::isfinite(m.crank_speed) || m.crank_speed == 0) throw InputError("--crank-speed", number_text(m.crank_speed), "must be non-zero");
   s.params.crank = m.crank_length;
   s.params.pedal = m.pedal_length;
   s.params.calf = m.calf_length;
@@ -205,7 +200,7 @@ int run_sensors(const SensorsCommandOptions& o, std::ostream& out, std::ostream&
   }
   const std::vector<double> precision = parse_list(o.precision, "--precision");
   for (double v : precision) {
-    if (!(v > 0)) throw InputError("--precision", str(v), "must be a percentage > 0");
+    if (!(v > 0)) throw InputError("--precision", number_text(v), "must be a percentage > 0");
   }
   const std::vector<double> sep = parse_number_list(o.separation, ':', 3, "--separation", "A:B:STEP in metres");
   if (!(sep[2] > 0) || sep[0] > sep[1] || (sep[1] - sep[0]) / sep[2] > 1000) {
@@ -229,7 +224,7 @@ int run_sensors(const SensorsCommandOptions& o, std::ostream& out, std::ostream&
   for (int k = 0; k < count; ++k) {
     const double s = sep[0] + k * sep[2];
     problems::PedallingSetup setup = pedalling_setup(o.motion, mode, s);
-    check_params(setup.params, "--separation " + str(s) + " m");
+    check_params(setup.params, "--separation " + number_text(s) + " m");
     for (double pr : precision) {
       eo.precision = pr / 100.0;
       if (!o.quiet) err << "  separation " << s << " m, precision " << pr << " %\n";

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/input_error.h"
+#include "common/number_text.h"
 #include "common/read_file.h"
 #include "common/read_json.h"
 #include "common/units.h"
@@ -30,12 +31,6 @@ using nlohmann::json;
 // Search range of --alpha-max auto.
 const double kAlphaStep = deg_to_rad(0.1);
 const double kAlphaCeiling = deg_to_rad(80.0);
-
-std::string str(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 json load_timing_json(const std::string& path) {
   if (path.empty()) throw InputError("--timing", "", "required: a JSON file written by synth timing");
@@ -85,10 +80,10 @@ CamStage cam_stage(const CamCommandOptions& o, const json& timing_doc, const std
     throw InputError("--shaft-radius", std::to_string(o.shaft_radius_m), "must be a length >= 0 in m");
   }
   if (o.alpha_max_deg && !(*o.alpha_max_deg > 0 && *o.alpha_max_deg < 90)) {
-    throw InputError("--alpha-max", str(*o.alpha_max_deg), "must be between 0 and 90 deg (exclusive), or auto");
+    throw InputError("--alpha-max", number_text(*o.alpha_max_deg), "must be between 0 and 90 deg (exclusive), or auto");
   }
   if (!(o.max_pivot_distance_m > 0) || !std::isfinite(o.max_pivot_distance_m)) {
-    throw InputError("--max-pivot-distance", str(o.max_pivot_distance_m), "must be a length > 0 in m");
+    throw InputError("--max-pivot-distance", number_text(o.max_pivot_distance_m), "must be a length > 0 in m");
   }
   const problems::TimingDocument t = problems::timing_document_from_json(timing_doc, origin);
   spec.follower = problems::cam_profile(t, profile_source(o.profile));
@@ -157,7 +152,7 @@ int run_cam(const CamCommandOptions& o, std::ostream& out, std::ostream& err) {
   const double L = spec.follower_length;
   out << std::fixed << std::setprecision(4);
   out << "cam (" << o.direction << " relative to the carrier, alpha_max " << rad_to_deg(spec.alpha_max) << " deg"
-      << (o.alpha_max_deg ? "" : " (auto: the smallest with the pivot within " + str(o.max_pivot_distance_m) + " m)")
+      << (o.alpha_max_deg ? "" : " (auto: the smallest with the pivot within " + number_text(o.max_pivot_distance_m) + " m)")
       << ", L " << L << " m)\n";
   out << "  pivot distance " << d.pivot_distance << " m (" << d.pivot_distance / L << " L), prime radius "
       << d.prime_radius << " m (" << d.prime_radius / L << " L), base radius " << d.base_radius << " m ("

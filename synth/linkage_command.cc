@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "common/input_error.h"
+#include "common/number_text.h"
 #include "common/units.h"
 #include "problems/ankle_trajectory.h"
 #include "problems/gait_data.h"
@@ -23,14 +24,8 @@ constexpr double kFloorClearance = 0.05;  // m below the lowest ankle point
 constexpr size_t kMinPoints = 5;
 constexpr double kMinKneeMarginDeg = 0.05;
 
-std::string str(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 void require_finite(const char* field, double v) {
-  if (!std::isfinite(v)) throw InputError(field, str(v), "must be a finite number");
+  if (!std::isfinite(v)) throw InputError(field, number_text(v), "must be a finite number");
 }
 
 problems::PivotRegion parse_region(const std::string& text, double lowest_y) {
@@ -68,14 +63,14 @@ problems::SynthesisSpec linkage_spec(const LinkageCommandOptions& o, std::string
   if (o.refine < 1) throw InputError("--refine", std::to_string(o.refine), "must be at least 1");
   require_finite("--min-transmission", o.min_transmission_deg);
   if (o.min_transmission_deg <= 0.0 || o.min_transmission_deg >= 90.0) {
-    throw InputError("--min-transmission", str(o.min_transmission_deg), "must be in (0, 90) degrees");
+    throw InputError("--min-transmission", number_text(o.min_transmission_deg), "must be in (0, 90) degrees");
   }
   require_finite("--band-sd", o.band_sd);
-  if (o.band_sd <= 0.0) throw InputError("--band-sd", str(o.band_sd), "must be > 0");
+  if (o.band_sd <= 0.0) throw InputError("--band-sd", number_text(o.band_sd), "must be > 0");
   require_finite("--knee-margin", o.knee_margin_deg);
   if (o.knee_margin_deg < kMinKneeMarginDeg || o.knee_margin_deg > 10.0) {
-    throw InputError("--knee-margin", str(o.knee_margin_deg),
-                     "must be in [" + str(kMinKneeMarginDeg) +
+    throw InputError("--knee-margin", number_text(o.knee_margin_deg),
+                     "must be in [" + number_text(kMinKneeMarginDeg) +
                          ", 10] degrees (at full extension the leg's inverse kinematics is singular)");
   }
 
@@ -104,18 +99,18 @@ problems::SynthesisSpec linkage_spec(const LinkageCommandOptions& o, std::string
     if (o.open_path) throw InputError("--open", "", "applies to --points only");
     geometry::LegLengths leg;
     if (o.thigh_m || o.shank_m) {
-      if (o.height_m) throw InputError("--height", str(*o.height_m), "give either --height or --thigh and --shank");
+      if (o.height_m) throw InputError("--height", number_text(*o.height_m), "give either --height or --thigh and --shank");
       if (!o.thigh_m || !o.shank_m) throw InputError(o.thigh_m ? "--shank" : "--thigh", "", "--thigh and --shank go together");
       for (auto [name, v] : {std::pair{"--thigh", *o.thigh_m}, std::pair{"--shank", *o.shank_m}}) {
         require_finite(name, v);
-        if (v < 0.1 || v > 1.0) throw InputError(name, str(v), "must be between 0.1 and 1.0 m");
+        if (v < 0.1 || v > 1.0) throw InputError(name, number_text(v), "must be between 0.1 and 1.0 m");
       }
       leg = {*o.thigh_m, *o.shank_m};
       what << "thigh " << leg.thigh << " m, shank " << leg.shank << " m";
     } else {
       const double h = o.height_m.value_or(1.75);
       require_finite("--height", h);
-      if (h < 0.5 || h > 2.5) throw InputError("--height", str(h), "must be between 0.5 and 2.5 m");
+      if (h < 0.5 || h > 2.5) throw InputError("--height", number_text(h), "must be between 0.5 and 2.5 m");
       leg = problems::leg_from_height(h);
       what << "height " << h << " m (thigh 0.245 H = " << leg.thigh << " m, shank 0.246 H = " << leg.shank << " m)";
     }
@@ -136,9 +131,9 @@ problems::SynthesisSpec linkage_spec(const LinkageCommandOptions& o, std::string
     for (size_t i = 0; i < path.samples.size(); ++i) {
       if (cond.knee_lower(i) > cond.knee_upper(i)) {
         throw InfeasibleError("gait sample " + std::to_string(i + 1) + ": knee band [" +
-                              str(rad_to_deg(cond.knee_mean[i] - o.band_sd * cond.knee_sd[i])) + ", " +
-                              str(rad_to_deg(cond.knee_upper(i))) + "] deg lies below the knee margin " +
-                              str(o.knee_margin_deg) + " deg: no reachable ankle position satisfies it");
+                              number_text(rad_to_deg(cond.knee_mean[i] - o.band_sd * cond.knee_sd[i])) + ", " +
+                              number_text(rad_to_deg(cond.knee_upper(i))) + "] deg lies below the knee margin " +
+                              number_text(o.knee_margin_deg) + " deg: no reachable ankle position satisfies it");
       }
     }
     spec.leg = cond;
@@ -171,16 +166,16 @@ problems::SynthesisSpec linkage_spec(const LinkageCommandOptions& o, std::string
   if (o.max_size_m) {
     require_finite("--max-size", *o.max_size_m);
     if (!(*o.max_size_m > 2.0 * spec.min_link) || *o.max_size_m > 100.0) {
-      throw InputError("--max-size", str(*o.max_size_m),
-                       "must be above " + str(2.0 * spec.min_link) + " m (twice the shortest link) and at most 100 m");
+      throw InputError("--max-size", number_text(*o.max_size_m),
+                       "must be above " + number_text(2.0 * spec.min_link) + " m (twice the shortest link) and at most 100 m");
     }
     spec.max_link = spec.max_pivot_radius = *o.max_size_m;
   }
   spec.region = parse_region(o.pivot_region, ymin);
   require_finite("--max-lag-range", o.max_lag_range_deg);
   if (o.max_lag_range_deg > 0) {
-    if (!spec.closed) throw InputError("--max-lag-range", str(o.max_lag_range_deg), "needs a closed path");
-    if (o.max_lag_range_deg >= 360) throw InputError("--max-lag-range", str(o.max_lag_range_deg), "must be below 360 deg");
+    if (!spec.closed) throw InputError("--max-lag-range", number_text(o.max_lag_range_deg), "needs a closed path");
+    if (o.max_lag_range_deg >= 360) throw InputError("--max-lag-range", number_text(o.max_lag_range_deg), "must be below 360 deg");
     spec.max_lag_range = deg_to_rad(o.max_lag_range_deg);
   }
   if (description) *description = what.str();

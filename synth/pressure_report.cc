@@ -66,7 +66,7 @@ std::string pressure_report_html(const nlohmann::json& sweep) {
   h += report_figure("fig-pressure", "Maximum pressure angle");
   h += report_figure("fig-curvature", "Smallest convex pitch radius of curvature (undercut when it reaches the roller)");
   h += "</div>\n<h2>Rows</h2><table id=\"rows\"></table>\n";
-  return h + report_page_end("SYNTH_SWEEP", sweep, kScript);
+  return h + report_page_end({{"SYNTH_SWEEP", &sweep}}, kScript);
 }
 
 }  // namespace synth

@@ -128,36 +128,29 @@ const char* kScript = R"JS(
 }  // namespace
 
 std::string report_html(const nlohmann::json& design, const nlohmann::json& figures) {
-  std::string h;
-  h += report_page_head("synth design report");
-  h += "<h1>synth: gait trainer design</h1>\n<div id=\"errors\"></div>\n";
-  h += "<p>synth " + design.value("synth_version", std::string()) +
-       ". Every number here is in design.json next to this page; the configuration there reproduces it.</p>\n";
+  std::string h = report_page_start("synth design report", "synth: gait trainer design",
+                                    "synth " + design.value("synth_version", std::string()) +
+                                        ". Every number here is in design.json next to this page; the configuration "
+                                        "there reproduces it.");
   h += "<h2>Summary and checks</h2><div class=\"grid\"><table id=\"summary\"></table><table id=\"checks\"></table></div>\n";
-  auto fig = [&](const char* id, const char* title, const char* note) {
-    h += std::string("<div class=\"figure\" id=\"") + id + "\"><h3>" + title + "</h3></div>";
-    (void)note;
-  };
+  auto fig = [&](const char* id, const char* title) { h += report_figure(id, title); };
   h += "<h2>Linkage and legs</h2><div class=\"grid\">";
-  fig("fig-path", "Ankle path, coupler curve and timing (Fig. 2.21 / 3.1)", "");
-  fig("fig-animation", "Both legs through one cycle, driven by the simulated cam (Fig. 3.50)", "");
-  fig("fig-hip", "Hip against the normative mean and 1 SD (Fig. 2.22 / 3.51)", "");
-  fig("fig-knee", "Knee against the normative mean and 1 SD (Fig. 2.22 / 3.51)", "");
+  fig("fig-path", "Ankle path, coupler curve and timing (Fig. 2.21 / 3.1)");
+  fig("fig-animation", "Both legs through one cycle, driven by the simulated cam (Fig. 3.50)");
+  fig("fig-hip", "Hip against the normative mean and 1 SD (Fig. 2.22 / 3.51)");
+  fig("fig-knee", "Knee against the normative mean and 1 SD (Fig. 2.22 / 3.51)");
   h += "</div><p id=\"frame-label\"></p>\n";
   h += "<h2>Timing</h2><div class=\"grid\">";
-  fig("fig-timing", "Timing function (Fig. 3.4 - 3.7)", "");
-  fig("fig-follower", "Follower displacement profile, raw and fitted (Fig. 3.19 / 3.30)", "");
+  fig("fig-timing", "Timing function (Fig. 3.4 - 3.7)");
+  fig("fig-follower", "Follower displacement profile, raw and fitted (Fig. 3.19 / 3.30)");
   h += "</div><h3>Degree table (Tables 3.1 - 3.3)</h3><table id=\"degree-table\"></table>\n";
   h += "<h2>Cam</h2><div class=\"grid\">";
-  fig("fig-region", "Permissible region, envelopes and the chosen centre (Fig. 3.34 / 3.36)", "");
-  fig("fig-cam", "Cam profile, pitch curve and base circle (Fig. 3.35 / 3.37)", "");
-  fig("fig-pressure", "Pressure angle", "");
-  fig("fig-curvature", "Pitch-curve radius of curvature", "");
-  h += "</div>\n<script>window.SYNTH_DESIGN = " + script_safe(design.dump()) + ";\nwindow.SYNTH_FIGURES = " +
-       script_safe(figures.dump()) + ";</script>\n<script>";
-  h += kScript;
-  h += "</script>\n</body></html>\n";
-  return h;
+  fig("fig-region", "Permissible region, envelopes and the chosen centre (Fig. 3.34 / 3.36)");
+  fig("fig-cam", "Cam profile, pitch curve and base circle (Fig. 3.35 / 3.37)");
+  fig("fig-pressure", "Pressure angle");
+  fig("fig-curvature", "Pitch-curve radius of curvature");
+  h += "</div>\n";
+  return h + report_page_end({{"SYNTH_DESIGN", &design}, {"SYNTH_FIGURES", &figures}}, kScript);
 }
 
 }  // namespace synth

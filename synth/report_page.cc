@@ -6,6 +6,9 @@ extern const unsigned char kChartJs[];
 extern const std::size_t kChartJsSize;
 }  // namespace report
 
+namespace {
+
+// JSON inside a <script> element: "</" would end the element.
 std::string script_safe(const std::string& s) {
   std::string out;
   out.reserve(s.size());
@@ -19,8 +22,6 @@ std::string script_safe(const std::string& s) {
   }
   return out;
 }
-
-namespace {
 
 const char* kStyle = R"CSS(
 body { font-family: system-ui, sans-serif; margin: 24px; color: #222; max-width: 1280px; }
@@ -81,8 +82,6 @@ window.SynthReport = (function () {
 
 std::string report_page_helpers() { return std::string("<script>") + kHelpers + "</script>\n"; }
 
-}  // namespace
-
 std::string report_page_head(const std::string& title) {
   std::string h;
   h += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" + title + "</title><style>";
@@ -103,6 +102,8 @@ std::string report_page_head(const std::string& title) {
   return h;
 }
 
+}  // namespace
+
 std::string report_page_start(const std::string& title, const std::string& heading, const std::string& intro) {
   return report_page_head(title) + "<h1>" + heading + "</h1>\n<div id=\"errors\"></div>\n<p>" + intro + "</p>\n";
 }
@@ -111,9 +112,10 @@ std::string report_figure(const std::string& id, const std::string& title) {
   return "<div class=\"figure\" id=\"" + id + "\"><h3>" + title + "</h3></div>";
 }
 
-std::string report_page_end(const std::string& name, const nlohmann::json& data, const char* script) {
-  return "<script>window." + name + " = " + script_safe(data.dump()) + ";</script>\n<script>" + script +
-         "</script>\n</body></html>\n";
+std::string report_page_end(std::initializer_list<std::pair<const char*, const nlohmann::json*>> data, const char* script) {
+  std::string h = "<script>";
+  for (const auto& [name, json] : data) h += std::string("window.") + name + " = " + script_safe(json->dump()) + ";\n";
+  return h + "</script>\n<script>" + script + "</script>\n</body></html>\n";
 }
 
 }  // namespace synth

@@ -92,7 +92,7 @@ std::string sweep_report_html(const nlohmann::json& sweep) {
   h += report_figure("fig-alpha", "Pressure-angle limit and the cam's maximum");
   h += report_figure("fig-cam", "Cam size");
   h += "</div>\n<h2>Designs</h2><table id=\"rows\"></table>\n";
-  return h + report_page_end("SYNTH_SWEEP", sweep, kScript);
+  return h + report_page_end({{"SYNTH_SWEEP", &sweep}}, kScript);
 }
 
 }  // namespace synth
