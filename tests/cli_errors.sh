@@ -107,12 +107,17 @@ if [ $rc -ne 3 ]; then echo "FAIL (infeasible cam): exit $rc, expected 3"; fail=
 elif ! grep -q "smallest feasible is 49" "$dir/stderr"; then echo "FAIL (infeasible cam): stderr:"; cat "$dir/stderr"; fail=$((fail+1));
 elif [ -e "$dir/out.json" ] || [ -e "$dir/cam.dxf" ]; then echo "FAIL (infeasible cam): output written"; fail=$((fail+1));
 else pass=$((pass+1)); fi
-# A cam larger than the size bound: exit 3, the bound and the alpha_max that meets it named.
+# A cam larger than the size bound: exit 3, the bound and the alpha_max that meets it named;
+# that alpha_max then gives a cam within the bound, and 0.1 deg less does not.
 "$synth" cam -q --timing "$timing" --alpha-max 50 -o "$dir/out.json" >"$dir/stdout" 2>"$dir/stderr"
 rc=$?
-if [ $rc -ne 3 ] || ! grep -q "exceeds the bound 0.5 m (--max-pivot-distance); the smallest alpha_max within it is 59.1 deg" "$dir/stderr" ||
-   [ -e "$dir/out.json" ]; then
+named=$(sed -n 's/.*exceeds the bound 0.5 m (--max-pivot-distance); the smallest alpha_max within it is \([0-9.]*\) deg.*/\1/p' "$dir/stderr")
+below=$(awk -v a="${named:-0}" 'BEGIN { printf "%.1f", a - 0.1 }')
+if [ $rc -ne 3 ] || [ -z "$named" ] || [ -e "$dir/out.json" ]; then
   echo "FAIL (cam over the size bound): exit $rc"; cat "$dir/stderr"; fail=$((fail+1))
+elif ! "$synth" cam -q --no-cross-check --timing "$timing" --alpha-max "$named" > /dev/null 2>&1 ||
+     "$synth" cam -q --no-cross-check --timing "$timing" --alpha-max "$below" > /dev/null 2>&1; then
+  echo "FAIL (cam over the size bound): $named deg is not the smallest alpha_max within 0.5 m"; fail=$((fail+1))
 else pass=$((pass+1)); fi
 
 # synth accel and synth sensors
