@@ -103,6 +103,7 @@ add_library(synth_problems STATIC
   problems/timing_json.cc
   problems/cam_design.cc
   problems/cam_alpha_choice.cc
+  problems/cam_proxy.cc
   problems/cam_json.cc
   problems/cam_simulation.cc
   problems/pedalling_motion.cc

@@ -1,6 +1,7 @@
 #include "geometry/cam.h"
 
 #include <cmath>
+#include <limits>
 
 namespace synth::geometry {
 namespace {
@@ -14,7 +15,6 @@ Point2 rotate(double t, Point2 a) {
   return {c * a.x - s * a.y, s * a.x + c * a.y};
 }
 double dot(Point2 a, Point2 b) { return a.x * b.x + a.y * b.y; }
-double cross(Point2 a, Point2 b) { return a.x * b.y - a.y * b.x; }
 Point2 unit(double psi) { return {std::cos(psi), std::sin(psi)}; }
 
 // V = B' - sigma J (B - C) and V' = B'' - sigma J B' - sigma J V: the pitch
@@ -50,10 +50,10 @@ Point2 pitch_tangent(const CamSetup& cam, double theta, const FollowerState& s) 
 }
 
 double pitch_curvature(const CamSetup& cam, const FollowerState& s) {
-  Point2 v, dv;
-  pitch_derivatives(cam, s, &v, &dv);
-  const double speed = std::hypot(v.x, v.y);
-  return -cam.sigma * cross(v, dv) / (speed * speed * speed);
+  const double c[2] = {cam.center.x, cam.center.y};
+  double kappa = std::numeric_limits<double>::infinity();
+  pitch_curvature_of(cam.follower_length, cam.sigma, s.psi, s.dpsi, s.ddpsi, c, &kappa);
+  return kappa;
 }
 
 Point2 profile_point(const CamSetup& cam, double theta, const FollowerState& s) {

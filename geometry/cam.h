@@ -6,6 +6,7 @@
 // the cam turns about its centre C by theta in direction sigma (+1 CCW, -1
 // CW) relative to the follower's frame; k = sigma dpsi/dtheta. SI units,
 // radians; derivatives per radian of cam angle.
+#include <cmath>
 #include <vector>
 
 #include "geometry/ordered_match.h"
@@ -57,5 +58,44 @@ struct PressureHalfPlanes {
   double r = 0.0;
 };
 PressureHalfPlanes pressure_half_planes(double follower_length, int sigma, double alpha_max, const FollowerState& s);
+
+// The same two conditions as values, templated on the scalar so that the
+// follower state and the cam centre can be optimization variables (the
+// linkage problem that knows its cam): out[0] = u1.C - r <= 0 and
+// out[1] = u2.C - r >= 0 hold exactly when |alpha| <= alpha_max.
+template <typename T>
+void pressure_conditions(double follower_length, int sigma, double alpha_max, const T& psi, const T& dpsi,
+                         const T* center, T* out) {
+  using std::cos;
+  using std::sin;
+  const T k = double(sigma) * dpsi;
+  const T r = (1.0 - k) * follower_length * std::cos(alpha_max);
+  out[0] = cos(psi + alpha_max) * center[0] + sin(psi + alpha_max) * center[1] - r;
+  out[1] = cos(psi - alpha_max) * center[0] + sin(psi - alpha_max) * center[1] - r;
+}
+
+// Signed curvature of the pitch curve (positive where convex), the one
+// definition behind pitch_curvature: with V = B' - sigma J (B - C) and
+// V' = B'' - sigma J B' - sigma J V (the pitch tangent and its derivative
+// before the rotation Rot(-sigma theta)), kappa = -sigma (V x V') / |V|^3.
+// Returns false where the pitch curve stops (|V| = 0).
+template <typename T>
+bool pitch_curvature_of(double follower_length, int sigma, const T& psi, const T& dpsi, const T& ddpsi,
+                        const T* center, T* kappa) {
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const double L = follower_length, sg = sigma;
+  const T ex = cos(psi), ey = sin(psi), nx = -ey, ny = ex;
+  const T b1x = L * dpsi * nx, b1y = L * dpsi * ny;
+  const T b2x = L * (ddpsi * nx - dpsi * dpsi * ex), b2y = L * (ddpsi * ny - dpsi * dpsi * ey);
+  const T wx = L * ex - center[0], wy = L * ey - center[1];  // B - C
+  const T vx = b1x + sg * wy, vy = b1y - sg * wx;              // B' - sigma J (B - C)
+  const T dvx = b2x + sg * b1y + sg * vy, dvy = b2y - sg * b1x - sg * vx;
+  const T speed2 = vx * vx + vy * vy;
+  if (!(speed2 > T(1e-18))) return false;
+  *kappa = -sg * (vx * dvy - vy * dvx) / (speed2 * sqrt(speed2));
+  return true;
+}
 
 }  // namespace synth::geometry

@@ -43,25 +43,13 @@ struct PressureRows {
   }
 };
 
-// Signed pitch curvature as a function of the cam centre (see geometry/cam.cc).
+// Signed pitch curvature as a function of the cam centre (geometry/cam.h).
 struct CurvatureRow {
   FollowerState s;
   int sigma;
   template <typename T>
   bool operator()(const T* c, T* out) const {
-    using std::cos;
-    using std::sin;
-    const double ex = cos(s.psi), ey = sin(s.psi), nx = -ey, ny = ex;
-    const double b1x = s.dpsi * nx, b1y = s.dpsi * ny;
-    const double b2x = s.ddpsi * nx - s.dpsi * s.dpsi * ex, b2y = s.ddpsi * ny - s.dpsi * s.dpsi * ey;
-    const double sg = sigma;
-    const T wx = ex - c[0], wy = ey - c[1];  // B - C
-    const T vx = b1x + sg * wy, vy = b1y - sg * wx;  // B' - sigma J (B - C)
-    const T dvx = b2x + sg * b1y + sg * vy, dvy = b2y - sg * b1x - sg * vx;
-    const T speed2 = vx * vx + vy * vy;
-    if (!(speed2 > T(1e-18))) return false;
-    out[0] = -sg * (vx * dvy - vy * dvx) / (speed2 * ceres::sqrt(speed2));
-    return true;
+    return geometry::pitch_curvature_of(kUnit, sigma, T(s.psi), T(s.dpsi), T(s.ddpsi), c, out);
   }
 };
 

@@ -80,6 +80,29 @@ std::vector<Violation> check_placement(const SynthesisSpec& spec, const geometry
   return out;
 }
 
+namespace {
+
+// The proxy's conditions, re-evaluated from the crank angles themselves.
+void check_cam_proxy(const CamProxy& proxy, const LinkageState& s, LinkageEvaluation* ev) {
+  if (s.cam.cam_direction == 0) {
+    ev->violations.push_back({"cam_proxy", "linkage", 0.0, 1.0});
+    return;
+  }
+  const CamProxyFigures f = cam_proxy_figures(proxy, s.theta, s.direction, s.cam);
+  ev->cam_proxy = f;
+  constexpr double kCurvatureTol = 1e-6;  // relative
+  require_at_most(&ev->violations, "cam_pressure_angle", "cam proxy", f.max_pressure_angle, proxy.alpha_max, kAngleTol);
+  require_at_most(&ev->violations, "cam_pitch_curvature", "cam proxy", f.max_curvature, max_pitch_curvature(proxy),
+                  kCurvatureTol * max_pitch_curvature(proxy));
+  require_at_most(&ev->violations, "cam_pivot_distance", "cam proxy", f.pivot_distance, proxy.max_pivot_distance, kLengthTol);
+  require_at_most(&ev->violations, "cam_prime_radius", "cam proxy", f.prime_radius, proxy.max_prime_radius, kLengthTol);
+  // The fit through the crank angles holds to the solver's tolerance.
+  constexpr double kInterpolationTol = 1e-6;  // rad
+  require_at_most(&ev->violations, "timing_interpolation", "cam proxy", f.interpolation_error, 0.0, kInterpolationTol);
+}
+
+}  // namespace
+
 LinkageEvaluation evaluate_linkage(const SynthesisSpec& spec, const LinkageState& s) {
   LinkageEvaluation ev;
   const geometry::FourBar& fb = s.linkage;
@@ -130,6 +153,7 @@ LinkageEvaluation evaluate_linkage(const SynthesisSpec& spec, const LinkageState
     const std::vector<double> psi = timing_lag(spec, s);
     ev.lag_range = *std::max_element(psi.begin(), psi.end()) - *std::min_element(psi.begin(), psi.end());
     if (spec.max_lag_range) require_at_most(&ev.violations, "timing_lag_range", "all targets", ev.lag_range, *spec.max_lag_range, kAngleTol);
+    if (spec.cam) check_cam_proxy(*spec.cam, s, &ev);
   }
 
   if (spec.leg) {

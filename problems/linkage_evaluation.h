@@ -2,6 +2,7 @@
 // Exact checks and figures of merit of a synthesized linkage (issue item 5/7):
 // every condition is re-evaluated on the design itself, independently of
 // the solver that produced it.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,9 @@ struct LinkageEvaluation {
   double transmission_min = 0, transmission_max = 0;
   bool in_order = false;
   double lag_range = 0;  // rad: range of the timing lag (the follower amplitude a cam must make)
+  // The cam proxy's figures (with SynthesisSpec::cam): what the linkage
+  // problem believes of its cam; the exact cam stage judges.
+  std::optional<CamProxyFigures> cam_proxy;
   std::vector<Violation> violations;
   bool feasible() const { return violations.empty(); }
 };

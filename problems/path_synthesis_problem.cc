@@ -245,6 +245,10 @@ solvers::ConstrainedLeastSquares build_path_problem(const SynthesisSpec& spec, O
                            {*spec.max_lag_range - kAngleMargin});
   }
 
+  if (constraints == ConstraintSet::kAll && spec.cam && spec.closed) {
+    add_cam_conditions(*spec.cam, tb, state->theta, state->direction, &state->cam, &problem);
+  }
+
   if (constraints == ConstraintSet::kAll && spec.leg) {
     const LegConditions& L = *spec.leg;
     const double full2 = std::pow(L.leg.thigh + L.leg.shank, 2);

@@ -12,6 +12,7 @@
 #include "geometry/fourbar.h"
 #include "geometry/leg.h"
 #include "geometry/ordered_match.h"
+#include "problems/cam_proxy.h"
 #include "solvers/constrained_lsq.h"
 
 namespace synth::problems {
@@ -56,6 +57,9 @@ struct SynthesisSpec {
   // turning carrier, which a timing cam must make up. Its range is the
   // follower amplitude, and a cam exists only for alpha_max above half of it.
   std::optional<double> max_lag_range;    // rad
+  // The cam the linkage's timing will need (closed paths only): its
+  // conditions at the proxy's points become constraints of the problem.
+  std::optional<CamProxy> cam;
 };
 
 
@@ -74,6 +78,8 @@ struct LinkageState {
   int direction = 1;
   // Auxiliary variables of the lag-range constraint: lo <= psi_i <= hi.
   double lag_bounds[2] = {0.0, 0.0};
+  // The cam proxy's variables (with SynthesisSpec::cam).
+  CamProxyState cam;
 };
 
 // psi_i of the state (rad), see SynthesisSpec::max_lag_range.

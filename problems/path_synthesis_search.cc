@@ -359,6 +359,8 @@ class Best {
 std::vector<Refined> refine(const SynthesisSpec& spec, const SearchOptions& options, const std::vector<Candidate>& chosen,
                             const std::string& label, SearchResult* result, Best* best) {
   std::vector<Refined> out;
+  int feasible = 0;
+  double best_j = kInf;  // of this stage's own designs
   for (size_t k = 0; k < chosen.size(); ++k) {
     std::vector<Refined> starts{{chosen[k].state, "", false}};
     const geometry::CognatePair cog = geometry::roberts_cognates(chosen[k].state.linkage, chosen[k].state.theta[0]);
@@ -384,12 +386,19 @@ std::vector<Refined> refine(const SynthesisSpec& spec, const SearchOptions& opti
         }
       }
       if (best) best->consider(r);
+      if (options.progress) {
+        const LinkageEvaluation ev = evaluate_linkage(spec, r.state);
+        if (ev.feasible()) {
+          ++feasible;
+          best_j = std::min(best_j, ev.sum_distance);
+        }
+      }
       out.push_back(r);
     }
     if (options.progress) {
       std::ostringstream m;
-      m << label << "stage 2: " << (k + 1) << "/" << chosen.size() << " refined, " << result->feasible_designs
-        << " feasible, best J = " << (result->found ? result->evaluation.sum_distance : std::nan(""));
+      m << label << "stage 2: " << (k + 1) << "/" << chosen.size() << " refined, " << feasible
+        << " feasible, best J = " << (feasible > 0 ? best_j : std::nan(""));
       options.progress(m.str());
     }
   }
@@ -443,11 +452,159 @@ bool walk_to_spec(const SynthesisSpec& spec, const PivotRegion& from, Refined* r
   return true;
 }
 
+// The continuation from a linkage designed without its cam to one that
+// has it: the proxy starts at the smallest alpha_max whose permissible
+// region exists for this linkage's timing (plus a margin), with size and
+// curvature bounds the start meets, and every step (Ipopt, all
+// constraints) moves alpha_max and the bounds towards the requested ones,
+// halving the step when one fails.
+constexpr double kCamStartMargin = deg_to_rad(1.0);
+constexpr double kCamAlphaStep = deg_to_rad(2.0);
+constexpr double kCamStartSlack = 1.3;  // start bounds above what the start needs
+constexpr int kCamHalvings = 3;
+constexpr int kCamRescreens = 4;
+constexpr int kCamMinSteps = 6;  // the bounds shrink by a large factor: small steps converge in fewer iterations in all
+
+bool walk_cam(const SynthesisSpec& spec, int cam_direction, Refined* r, SearchResult::CamReach* reach) {
+  const CamProxy& target = *spec.cam;
+  double alpha0 = 0;
+  if (!start_cam_proxy(target, r->state.theta, r->state.direction, cam_direction, kCamStartMargin, &r->state.cam, &alpha0)) {
+    return false;
+  }
+  CamProxy start = target;
+  start.alpha_max = alpha0;
+  const CamProxyFigures f = cam_proxy_figures(start, r->state.theta, r->state.direction, r->state.cam);
+  auto relaxed = [](double bound, double need) { return std::isfinite(bound) ? std::max(bound, kCamStartSlack * need) : bound; };
+  start.max_pivot_distance = relaxed(target.max_pivot_distance, f.pivot_distance);
+  start.max_prime_radius = relaxed(target.max_prime_radius, f.prime_radius);
+  const double kappa0 = std::max(max_pitch_curvature(target), kCamStartSlack * f.max_curvature);
+  start.undercut_margin_ratio = 1.0 / (target.roller_ratio * target.follower_length * kappa0) - 1.0;
+  auto between = [](double a, double b, double t) {
+    return std::isfinite(a) && a > 0 && b > 0 ? a * std::pow(b / a, t) : b;
+  };
+  SynthesisSpec s = spec;
+  const int steps = std::max(kCamMinSteps, static_cast<int>(std::ceil((alpha0 - target.alpha_max) / kCamAlphaStep)));
+  double t = 0, step = 1.0 / steps;
+  int halvings = 0, rescreens = 0;
+  while (t < 1.0 - 1e-12) {
+    const double next_t = std::min(1.0, t + step);
+    CamProxy& c = *s.cam;
+    c.alpha_max = alpha0 + (target.alpha_max - alpha0) * next_t;
+    c.max_pivot_distance = between(start.max_pivot_distance, target.max_pivot_distance, next_t);
+    c.max_prime_radius = between(start.max_prime_radius, target.max_prime_radius, next_t);
+    c.undercut_margin_ratio = between(1.0 + start.undercut_margin_ratio, 1.0 + target.undercut_margin_ratio, next_t) - 1.0;
+    LinkageState next = r->state;
+    const solvers::SolveResult sr = solve_local(s, Objective::kDistance, ConstraintSet::kAll, Backend::kIpopt, &next);
+    auto arrive = [&](const std::string& status) {
+      r->state = next;
+      r->status = status;
+      t = next_t;
+      const bool nearer = !reach->any || c.alpha_max < reach->alpha_max ||
+                          (c.alpha_max == reach->alpha_max && c.max_pivot_distance < reach->max_pivot_distance);
+      if (nearer) *reach = {true, c.alpha_max, c.max_pivot_distance, c.max_prime_radius};
+    };
+    if (evaluate_linkage(s, next).feasible()) {
+      arrive(sr.status);
+      continue;
+    }
+    // The points that carry conditions were chosen at the step's start:
+    // solve again from the result, whose near-active points are chosen anew.
+    if (evaluate_linkage(s, next).violations.size() > 0 && ++rescreens <= kCamRescreens) {
+      const solvers::SolveResult again = solve_local(s, Objective::kDistance, ConstraintSet::kAll, Backend::kIpopt, &next);
+      if (evaluate_linkage(s, next).feasible()) {
+        arrive(again.status);
+        continue;
+      }
+    }
+    if (++halvings > kCamHalvings) return false;
+    step *= 0.5;
+  }
+  return evaluate_linkage(spec, r->state).feasible();
+}
+
+// Distinct feasible designs of a search, best J first.
+std::vector<Refined> distinct_feasible(const SynthesisSpec& spec, const std::vector<Refined>& found) {
+  std::vector<std::pair<double, Refined>> kept;
+  for (const Refined& r : found) {
+    const LinkageEvaluation ev = evaluate_linkage(spec, r.state);
+    if (!ev.feasible()) continue;
+    const bool seen = std::any_of(kept.begin(), kept.end(), [&](const auto& k) {
+      return std::abs(k.first - ev.sum_distance) <= 1e-6 * ev.sum_distance;
+    });
+    if (!seen) kept.emplace_back(ev.sum_distance, r);
+  }
+  std::stable_sort(kept.begin(), kept.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Refined> out;
+  for (auto& k : kept) out.push_back(std::move(k.second));
+  return out;
+}
+
+// Walks start from half the refined designs (at least one), the best
+// distinct ones, each in both cam directions unless one is given; the
+// best walk is polished for the sum objective.
+constexpr size_t kCamPolished = 1;
+
+// With a cam proxy: the search without it, then its best designs walked
+// to the cam-aware problem; every design that arrives is ranked.
+void synthesize_with_cam(const SynthesisSpec& spec, const SearchOptions& options, SearchResult* result, Best* best) {
+  SynthesisSpec plain = spec;
+  plain.cam.reset();
+  plain.max_lag_range.reset();
+  SearchOptions o = options;
+  o.objective = Objective::kDistance;
+  SearchResult side;
+  std::vector<Refined> starts =
+      distinct_feasible(plain, refine(plain, o, explore(plain, o, "without the cam: ", &side), "without the cam: ", &side, nullptr));
+  result->local_solves += side.local_solves;
+  const size_t walk_starts = static_cast<size_t>(std::max(1, options.refine / 2));
+  if (starts.size() > walk_starts) starts.resize(walk_starts);
+  std::vector<int> directions{spec.cam->cam_direction};
+  if (spec.cam->cam_direction == 0) directions = {-1, 1};
+  std::vector<std::pair<double, Refined>> arrived;
+  int walked = 0;
+  for (const Refined& design : starts) {
+    for (int dir : directions) {
+      Refined r = design;
+      ++walked;
+      if (!walk_cam(spec, dir, &r, &result->cam_reach)) continue;
+      arrived.emplace_back(evaluate_linkage(spec, r.state).sum_distance, std::move(r));
+      if (options.progress) {
+        std::ostringstream m;
+        m << "walk " << walked << ": J = " << arrived.back().first << " m with the cam "
+          << (dir > 0 ? "ccw" : "cw");
+        options.progress(m.str());
+      }
+    }
+  }
+  std::stable_sort(arrived.begin(), arrived.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (size_t k = 0; k < arrived.size(); ++k) {
+    Refined& r = arrived[k].second;
+    if (options.objective == Objective::kSum && k < kCamPolished) polish_sum(spec, Backend::kIpopt, &r);
+    best->consider(r);
+    arrived[k].first = options.objective == Objective::kSum ? evaluate_linkage(spec, r.state).sum_distance
+                                                            : weighted_mean_square_distance(spec, r.state);
+  }
+  std::stable_sort(arrived.begin(), arrived.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& a : arrived) result->ranked.push_back(a.second.state);
+  if (options.progress) {
+    std::ostringstream m;
+    m << "cam-aware: " << arrived.size() << " of " << walked << " walks reached alpha_max "
+      << rad_to_deg(spec.cam->alpha_max) << " deg within the cam bounds; best J = "
+      << (result->found ? result->evaluation.sum_distance : std::nan("")) << " m";
+    options.progress(m.str());
+  }
+}
+
 }  // namespace
 
 SearchResult synthesize_path(const SynthesisSpec& spec, const SearchOptions& options) {
   SearchResult result;
   Best best(spec, options.objective, &result);
+  if (spec.cam && spec.closed) {
+    synthesize_with_cam(spec, options, &result, &best);
+    result.starts = options.starts;
+    return result;
+  }
   refine(spec, options, explore(spec, options, "", &result), "", &result, &best);
   // Tight limits (a pivot region, a lag limit): also search the relaxed
   // problem and walk its designs to the requested one.

@@ -34,6 +34,16 @@ struct SearchResult {
   std::string solver_status;   // of the local solve that produced `design`
   bool from_cognate = false;   // stage 2 started from a stage-1 design's crank cognate
   int starts = 0, local_solves = 0, feasible_designs = 0;
+  // With a cam proxy: every design that met every condition, the proxy's
+  // included, best first (`design` is the first); the exact cam stage
+  // judges them in this order.
+  std::vector<LinkageState> ranked;
+  // With a cam proxy and no design: the nearest any walk came (its last
+  // step that met every condition), for the message that names it.
+  struct CamReach {
+    bool any = false;
+    double alpha_max = 0, max_pivot_distance = 0, max_prime_radius = 0;  // rad, m, m
+  } cam_reach;
 };
 
 SearchResult synthesize_path(const SynthesisSpec& spec, const SearchOptions& options);

@@ -37,7 +37,7 @@ void ConstrainedLeastSquares::add_residual(ceres::CostFunction* f, std::vector<i
 }
 
 void ConstrainedLeastSquares::add_constraint(ceres::CostFunction* g, std::vector<int> blocks,
-                                             std::vector<double> lower, std::vector<double> upper) {
+                                             std::vector<double> lower, std::vector<double> upper, bool linear) {
   Term t;
   t.function.reset(g);
   if (static_cast<int>(lower.size()) != g->num_residuals() || lower.size() != upper.size()) {
@@ -46,6 +46,7 @@ void ConstrainedLeastSquares::add_constraint(ceres::CostFunction* g, std::vector
   t.blocks = std::move(blocks);
   t.lower = std::move(lower);
   t.upper = std::move(upper);
+  t.linear = linear;
   num_constraint_rows_ += g->num_residuals();
   constraints_.push_back(std::move(t));
 }

@@ -31,6 +31,7 @@ struct Term {
   std::shared_ptr<ceres::CostFunction> function;
   std::vector<int> blocks;            // indices into ConstrainedLeastSquares::blocks()
   std::vector<double> lower, upper;   // constraints only: bounds of each output
+  bool linear = false;                // constraints only: affine in its variables (no Hessian part)
 };
 
 class ConstrainedLeastSquares {
@@ -40,8 +41,10 @@ class ConstrainedLeastSquares {
   int add_block(double* data, int size);
   void set_bounds(int block, int index, double lower, double upper);
   void add_residual(ceres::CostFunction* f, std::vector<int> blocks);
+  // `linear`: g is affine in its variables, so it adds nothing to the
+  // Hessian of the Lagrangian (a constraint over many variables stays cheap).
   void add_constraint(ceres::CostFunction* g, std::vector<int> blocks, std::vector<double> lower,
-                      std::vector<double> upper);
+                      std::vector<double> upper, bool linear = false);
 
   const std::vector<ParameterBlock>& blocks() const { return blocks_; }
   const std::vector<Term>& residuals() const { return residuals_; }

@@ -29,6 +29,7 @@ class TnlpAdapter : public Ipopt::TNLP {
     for (const Term& t : p_.constraints()) nnz_jac_ += term_size(t) * t.function->num_residuals();
     for (const std::vector<Term>* terms : {&p_.residuals(), &p_.constraints()}) {
       for (const Term& t : *terms) {
+        if (t.linear) continue;
         const int k = term_size(t);
         nnz_h_ += k * (k + 1) / 2;
       }
@@ -142,6 +143,7 @@ class TnlpAdapter : public Ipopt::TNLP {
     if (values == nullptr) {
       for (const std::vector<Term>* terms : {&p_.residuals(), &p_.constraints()}) {
         for (const Term& t : *terms) {
+          if (t.linear) continue;
           const std::vector<int> vars = term_variables(t);
           for (size_t i = 0; i < vars.size(); ++i) {
             for (size_t j = 0; j <= i; ++j, ++nz) {
@@ -175,6 +177,7 @@ class TnlpAdapter : public Ipopt::TNLP {
       const size_t m = static_cast<size_t>(t.function->num_residuals()), k = static_cast<size_t>(term_size(t));
       std::vector<double> w(lambda + row, lambda + row + m);
       row += static_cast<int>(m);
+      if (t.linear) continue;
       std::vector<double> h;
       if (!weighted_hessian(t, w, &h)) return false;
       for (size_t a = 0; a < k; ++a) {

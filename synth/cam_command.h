@@ -18,6 +18,7 @@ struct CamCommandOptions {
   // whose cam fits max_pivot_distance_m.
   std::optional<double> alpha_max_deg;
   double max_pivot_distance_m = 0.5;  // cam centre to follower pivot, m
+  std::optional<double> max_base_radius_m;  // cam surface at zero displacement, m; unset: no bound
   std::string direction = "cw";  // cam rotation relative to the carrier
   double follower_length_m = 0.2;
   double roller_ratio = 0.2;

@@ -16,6 +16,7 @@
 #include "common/input_error.h"
 #include "common/read_file.h"
 #include "common/read_json.h"
+#include "common/number_text.h"
 #include "common/units.h"
 #include "problems/linkage_evaluation.h"
 #include "synth/atomic_file.h"
@@ -122,7 +123,8 @@ const std::vector<std::pair<std::string, std::vector<Field>>>& sections() {
         SYNTH_FIELD(linkage, "knee_margin_deg", knee_margin_deg), SYNTH_FIELD(linkage, "pivot_region", pivot_region),
         SYNTH_FIELD(linkage, "max_lag_range_deg", max_lag_range_deg),
         SYNTH_FIELD(linkage, "max_size_m", max_size_m), SYNTH_FIELD(linkage, "objective", objective),
-        SYNTH_FIELD(linkage, "backend", backend)}},
+        SYNTH_FIELD(linkage, "backend", backend), SYNTH_FIELD(linkage, "cam_aware", cam_aware),
+        SYNTH_FIELD(linkage, "cam_harmonics", cam_harmonics)}},
       {"timing",
        {SYNTH_FIELD(timing, "crank_angles", crank_angles), SYNTH_FIELD(timing, "degree", degree),
         SYNTH_FIELD(timing, "degree_range", degree_range), SYNTH_FIELD(timing, "follower_degree", follower_degree),
@@ -131,7 +133,8 @@ const std::vector<std::pair<std::string, std::vector<Field>>>& sections() {
         SYNTH_FIELD(timing, "pin_start_weight", pin_start_weight)}},
       {"cam",
        {SYNTH_FIELD(cam, "alpha_max_deg", alpha_max_deg),
-        SYNTH_FIELD(cam, "max_pivot_distance_m", max_pivot_distance_m), SYNTH_FIELD(cam, "direction", direction),
+        SYNTH_FIELD(cam, "max_pivot_distance_m", max_pivot_distance_m),
+        SYNTH_FIELD(cam, "max_base_radius_m", max_base_radius_m), SYNTH_FIELD(cam, "direction", direction),
         SYNTH_FIELD(cam, "follower_length_m", follower_length_m), SYNTH_FIELD(cam, "roller_ratio", roller_ratio),
         SYNTH_FIELD(cam, "objective", objective), SYNTH_FIELD(cam, "profile", profile),
         SYNTH_FIELD(cam, "allow_undercut", allow_undercut), SYNTH_FIELD(cam, "shaft_radius_m", shaft_radius_m),
@@ -142,6 +145,21 @@ const std::vector<std::pair<std::string, std::vector<Field>>>& sections() {
 #undef SYNTH_FIELD
 
 }  // namespace
+
+DesignConfig::DesignConfig() {
+  // The machine as a whole: the linkage is designed for a cam at the
+  // dissertation's limit and no larger than its built one (alpha_max 50
+  // deg, pivot distance 0.291 m, base radius 0.086 m, follower 0.2 m,
+  // roller 0.2 L), the timing fitted as the proxy assumes, the smallest J.
+  linkage.cam_aware = true;
+  linkage.objective = problems::Objective::kSum;
+  timing.crank_angles = "design";
+  timing.basis = "fourier";
+  cam.alpha_max_deg = 50.0;
+  cam.max_pivot_distance_m = 0.291;
+  cam.max_base_radius_m = 0.086;
+  cam.direction = "either";
+}
 
 json config_to_json(const DesignConfig& c) {
   json j = json::object();
@@ -185,61 +203,191 @@ void apply_config_setting(const std::string& setting, DesignConfig* c) {
   apply_config_json(json{{section, {{key, value}}}}, "--set", c);
 }
 
-DesignRun run_pipeline(const DesignConfig& config, std::ostream& err) {
-  DesignRun run;
-  std::vector<DesignCheck>& checks = run.checks;
-  auto require = [&](const std::string& stage, const std::string& check, double value, double bound, bool pass) {
-    checks.push_back({stage, check, value, bound, pass});
+namespace {
+
+// The cam the linkage is designed for, from the cam section; the timing
+// stage must fit what the proxy assumes (the linkage's own crank angles,
+// the Fourier fit of cam_harmonics harmonics).
+problems::CamProxy cam_proxy_of(const DesignConfig& c) {
+  const std::string why = " when linkage.cam_aware is true";
+  if (!c.cam.alpha_max_deg) {
+    throw InputError("cam.alpha_max_deg", "null", "must be given" + why + " (the linkage is designed for one limit)");
+  }
+  if (!(*c.cam.alpha_max_deg > 0 && *c.cam.alpha_max_deg < 90)) {
+    throw InputError("cam.alpha_max_deg", number_text(*c.cam.alpha_max_deg), "must be in (0, 90) deg");
+  }
+  if (c.timing.crank_angles != "design") {
+    throw InputError("timing.crank_angles", c.timing.crank_angles,
+                     "must be \"design\"" + why + ": the cam is designed for the linkage's own crank angles");
+  }
+  if (c.timing.basis != "fourier") {
+    throw InputError("timing.basis", c.timing.basis, "must be \"fourier\"" + why + ": the proxy is the timing's Fourier fit");
+  }
+  if (c.timing.degree && c.linkage.cam_harmonics && *c.timing.degree != *c.linkage.cam_harmonics) {
+    throw InputError("timing.degree", number_text(*c.timing.degree),
+                     "must be null or linkage.cam_harmonics (" + number_text(*c.linkage.cam_harmonics) + ")" + why);
+  }
+  problems::CamProxy p;
+  p.alpha_max = deg_to_rad(*c.cam.alpha_max_deg);
+  if (c.cam.direction == "cw") {
+    p.cam_direction = -1;
+  } else if (c.cam.direction == "ccw") {
+    p.cam_direction = 1;
+  } else if (c.cam.direction == "either") {
+    p.cam_direction = 0;
+  } else {
+    throw InputError("cam.direction", c.cam.direction, "must be cw, ccw or either");
+  }
+  p.follower_length = c.cam.follower_length_m;
+  p.roller_ratio = c.cam.roller_ratio;
+  p.max_pivot_distance = c.cam.max_pivot_distance_m;
+  if (c.cam.max_base_radius_m) p.max_prime_radius = *c.cam.max_base_radius_m + c.cam.roller_ratio * c.cam.follower_length_m;
+  return p;
+}
+
+}  // namespace
+
+namespace {
+
+// A failed check: recorded, then the stage's InfeasibleError.
+struct CheckList {
+  std::vector<DesignCheck>* checks;
+  void require(const std::string& stage, const std::string& check, double value, double bound, bool pass) {
+    checks->push_back({stage, check, value, bound, pass});
     if (!pass) {
       std::ostringstream s;
       s << "stage " << stage << ": check " << check << " failed: " << value << " (bound " << bound << ")";
       throw InfeasibleError(s.str());
     }
-  };
+  }
+};
 
-  // Each stage's own infeasibility is reported with the stage's name.
-  auto stage = [](const char* name, auto&& body) {
-    try {
-      return body();
-    } catch (const InfeasibleError& e) {
-      throw InfeasibleError(std::string("stage ") + name + ": " + e.what());
-    }
-  };
-  // 1. Linkage.
-  run.linkage = stage("linkage", [&] { return linkage_stage(config.linkage, err); });
-  const LinkageStage& linkage = run.linkage;
+// Each stage's own infeasibility is reported with the stage's name.
+template <typename Body>
+auto in_stage(const char* name, Body&& body) {
+  try {
+    return body();
+  } catch (const InfeasibleError& e) {
+    throw InfeasibleError(std::string("stage ") + name + ": " + e.what());
+  }
+}
+
+void check_linkage_stage(const LinkageStage& linkage, CheckList* c) {
   const problems::LinkageEvaluation& ev = linkage.result.evaluation;
-  if (!linkage.result.found) {
+  c->require("linkage", "ik_failures", ev.ik_failures, 0, ev.ik_failures == 0);
+  c->require("linkage", "outside_band", ev.outside_band, 0, ev.outside_band == 0);
+}
+
+// The cam stage; with direction "either", both directions and the cam
+// with the shorter pivot distance (the first if only one exists).
+CamStage smaller_cam(const CamCommandOptions& o, const json& timing_doc, std::ostream& err) {
+  if (o.direction != "either") return cam_stage(o, timing_doc, "timing stage", err);
+  std::optional<CamStage> best;
+  std::string why;
+  for (const char* d : {"cw", "ccw"}) {
+    CamCommandOptions one = o;
+    one.direction = d;
+    try {
+      CamStage c = cam_stage(one, timing_doc, "timing stage", err);
+      if (!best || c.design.pivot_distance < best->design.pivot_distance) best = std::move(c);
+    } catch (const InfeasibleError& e) {
+      why += std::string(why.empty() ? "" : "; ") + d + ": " + e.what();
+    }
+  }
+  if (!best) throw InfeasibleError(why);
+  return *best;
+}
+
+// Timing, follower profile and gears; then the cam and the simulation, each checked.
+void run_timing_and_cam(const DesignConfig& config, TimingCommandOptions timing_options, CamCommandOptions cam_options,
+                        std::ostream& err, DesignRun* run, CheckList* c) {
+  const LinkageStage& linkage = run->linkage;
+  if (linkage.spec.cam) {
+    timing_options.degree = linkage.spec.cam->interpolation->harmonics;
+    cam_options.direction = linkage.result.design.cam.cam_direction > 0 ? "ccw" : "cw";
+  }
+  run->timing = in_stage("timing", [&] { return timing_stage(timing_options, linkage.doc, "linkage stage", err); });
+  const TimingStage& timing = run->timing;
+  c->require("timing", "seam_residual", timing.timing.fit.seam_residual, 1e-9, timing.timing.fit.seam_residual <= 1e-9);
+  c->require("timing", "ik_failures", timing.timing.joints.ik_failures, 0, timing.timing.joints.ik_failures == 0);
+  run->cam = in_stage("cam", [&] { return smaller_cam(cam_options, timing.doc, err); });
+  const problems::CamDesign& d = run->cam.design;
+  const problems::CamSimulation& sim = run->cam.simulation;
+  const double alpha = run->cam.spec.alpha_max;
+  c->require("cam", "max_pressure_angle_deg", rad_to_deg(d.max_pressure_angle), rad_to_deg(alpha) + 0.01,
+             d.max_pressure_angle <= alpha + deg_to_rad(0.01));
+  c->require("cam", "undercut", d.undercut ? 1 : 0, 0, config.cam.allow_undercut || !d.undercut);
+  c->require("cam", "base_radius_m", d.base_radius, 0, d.positive_base);
+  c->require("cam", "pivot_distance_m", d.pivot_distance, config.cam.max_pivot_distance_m,
+             d.pivot_distance <= config.cam.max_pivot_distance_m);
+  if (config.cam.max_base_radius_m) {
+    c->require("cam", "base_radius_max_m", d.base_radius, *config.cam.max_base_radius_m,
+               d.base_radius <= *config.cam.max_base_radius_m);
+  }
+  c->require("simulation", "max_crank_error_deg", sim.max_crank_error_deg, 0.05, sim.max_crank_error_deg <= 0.05);
+  if (config.cam.profile == "timing") {
+    c->require("simulation", "max_timing_error_deg", sim.max_timing_error_deg, 0.05, sim.max_timing_error_deg <= 0.05);
+  }
+  const int outside = sim.right.outside_band + sim.left.outside_band;
+  c->require("simulation", "outside_band", outside, 2 * sim.linkage_outside_band, outside <= 2 * sim.linkage_outside_band);
+  c->require("simulation", "phase_shift_percent", sim.phase_shift_percent, 50.0,
+             std::abs(sim.phase_shift_percent - 50.0) <= 1.0);
+}
+
+// Why no cam-aware linkage was found, with the nearest the search came.
+std::string cam_unreached(const problems::CamProxy& want, const problems::SearchResult::CamReach& reach) {
+  std::ostringstream m;
+  m << "stage linkage: no linkage of the search meets its cam's conditions (alpha_max " << number_text(rad_to_deg(want.alpha_max))
+    << " deg, pivot distance <= " << number_text(want.max_pivot_distance) << " m";
+  if (std::isfinite(want.max_prime_radius)) m << ", prime radius <= " << number_text(want.max_prime_radius) << " m";
+  m << ")";
+  if (reach.any) {
+    m << "; the nearest it came: alpha_max " << number_text(rad_to_deg(reach.alpha_max)) << " deg with pivot distance <= "
+      << number_text(reach.max_pivot_distance) << " m";
+    if (std::isfinite(reach.max_prime_radius)) m << " and prime radius <= " << number_text(reach.max_prime_radius) << " m";
+    m << " (raise cam.alpha_max_deg, cam.max_pivot_distance_m or cam.max_base_radius_m towards it)";
+  } else {
+    m << "; no walk from the search's designs met any cam condition (no permissible region below 89 deg)";
+  }
+  return m.str();
+}
+
+// The cam-aware search ranks its designs; the exact stages judge them in
+// that order, and the first that passes every check is the design.
+constexpr size_t kMaxJudgedDesigns = 4;
+
+}  // namespace
+
+DesignRun run_pipeline(const DesignConfig& config, std::ostream& err) {
+  DesignRun run;
+  CheckList checks{&run.checks};
+  // 1. Linkage (designed for its cam when linkage.cam_aware).
+  LinkageCommandOptions linkage_options = config.linkage;
+  if (config.linkage.cam_aware) {
+    linkage_options.cam = cam_proxy_of(config);
+    if (!linkage_options.cam_harmonics) linkage_options.cam_harmonics = config.timing.degree;
+  }
+  run.linkage = in_stage("linkage", [&] { return linkage_stage(linkage_options, err); });
+  const problems::SearchResult& result = run.linkage.result;
+  if (!result.found) {
+    if (run.linkage.spec.cam) throw InfeasibleError(cam_unreached(*run.linkage.spec.cam, result.cam_reach));
+    const problems::LinkageEvaluation& ev = result.evaluation;
     const std::string first = ev.violations.empty() ? "no design found" : problems::describe(ev.violations.front());
     throw InfeasibleError("stage linkage: no design meets every condition; closest misses " + first);
   }
-  require("linkage", "ik_failures", ev.ik_failures, 0, ev.ik_failures == 0);
-  require("linkage", "outside_band", ev.outside_band, 0, ev.outside_band == 0);
-  // 2. Timing, follower profile, gears.
-  run.timing = stage("timing", [&] { return timing_stage(config.timing, linkage.doc, "linkage stage", err); });
-  const TimingStage& timing = run.timing;
-  require("timing", "seam_residual", timing.timing.fit.seam_residual, 1e-9, timing.timing.fit.seam_residual <= 1e-9);
-  require("timing", "ik_failures", timing.timing.joints.ik_failures, 0, timing.timing.joints.ik_failures == 0);
-  // 3. Cam and 4. simulation.
-  run.cam = stage("cam", [&] { return cam_stage(config.cam, timing.doc, "timing stage", err); });
-  const CamStage& cam = run.cam;
-  const problems::CamDesign& d = cam.design;
-  const problems::CamSimulation& sim = cam.simulation;
-  const double alpha = cam.spec.alpha_max;
-  require("cam", "max_pressure_angle_deg", rad_to_deg(d.max_pressure_angle), rad_to_deg(alpha) + 0.01,
-          d.max_pressure_angle <= alpha + deg_to_rad(0.01));
-  require("cam", "undercut", d.undercut ? 1 : 0, 0, config.cam.allow_undercut || !d.undercut);
-  require("cam", "base_radius_m", d.base_radius, 0, d.positive_base);
-  require("cam", "pivot_distance_m", d.pivot_distance, config.cam.max_pivot_distance_m,
-          d.pivot_distance <= config.cam.max_pivot_distance_m);
-  require("simulation", "max_crank_error_deg", sim.max_crank_error_deg, 0.05, sim.max_crank_error_deg <= 0.05);
-  if (config.cam.profile == "timing") {
-    require("simulation", "max_timing_error_deg", sim.max_timing_error_deg, 0.05, sim.max_timing_error_deg <= 0.05);
+  const size_t judged = std::max<size_t>(1, std::min(kMaxJudgedDesigns, result.ranked.size()));
+  for (size_t k = 0;; ++k) {
+    try {
+      run.checks.clear();
+      check_linkage_stage(run.linkage, &checks);
+      run_timing_and_cam(config, config.timing, config.cam, err, &run, &checks);
+      return run;
+    } catch (const InfeasibleError& e) {
+      if (k + 1 >= judged) throw;
+      if (!config.linkage.quiet) err << "  design " << k + 1 << " of the linkage search: " << e.what() << "; judging the next\n";
+      select_ranked_design(&run.linkage, k + 1);
+    }
   }
-  const int outside = sim.right.outside_band + sim.left.outside_band;
-  require("simulation", "outside_band", outside, 2 * sim.linkage_outside_band, outside <= 2 * sim.linkage_outside_band);
-  require("simulation", "phase_shift_percent", sim.phase_shift_percent, 50.0, std::abs(sim.phase_shift_percent - 50.0) <= 1.0);
-  return run;
 }
 
 void load_design_config(const std::string& config_file, const std::vector<std::string>& settings, DesignConfig* c) {
@@ -331,7 +479,7 @@ int run_design(const DesignCommandOptions& o, std::ostream& out, std::ostream& e
   out << std::setprecision(2) << "  timing: degree " << timing.timing.degree << ", hip F " << timing.timing.joints.hip_F_deg2
       << ", knee F " << timing.timing.joints.knee_F_deg2 << " deg^2; follower amplitude "
       << timing.follower.fit.amplitude_deg << " deg\n";
-  out << std::setprecision(4) << "  cam (" << config.cam.direction << ", alpha_max " << std::setprecision(1)
+  out << std::setprecision(4) << "  cam (" << (cam.spec.cam_direction > 0 ? "ccw" : "cw") << ", alpha_max " << std::setprecision(1)
       << rad_to_deg(cam.spec.alpha_max) << (config.cam.alpha_max_deg ? " deg" : " deg, auto") << std::setprecision(4)
       << "): pivot distance " << d.pivot_distance << " m, prime radius " << d.prime_radius << " m, base radius "
       << d.base_radius << " m\n";

@@ -19,6 +19,7 @@ namespace synth {
 
 // Every option of every stage (file paths and output flags excluded).
 struct DesignConfig {
+  DesignConfig();  // the design defaults (see design_command.cc), over each stage's own
   LinkageCommandOptions linkage;
   TimingCommandOptions timing;
   CamCommandOptions cam;

@@ -178,6 +178,15 @@ problems::SynthesisSpec linkage_spec(const LinkageCommandOptions& o, std::string
     if (o.max_lag_range_deg >= 360) throw InputError("--max-lag-range", number_text(o.max_lag_range_deg), "must be below 360 deg");
     spec.max_lag_range = deg_to_rad(o.max_lag_range_deg);
   }
+  if (o.cam) {
+    if (!spec.closed || !spec.leg) throw InputError("linkage.cam_aware", "true", "needs a gait path (a closed cycle)");
+    spec.cam = *o.cam;
+    const int n = static_cast<int>(spec.targets.size());
+    const int harmonics = o.cam_harmonics.value_or(problems::max_proxy_harmonics(n));
+    spec.cam->interpolation =
+        problems::follower_interpolation(n, harmonics, problems::kDefaultProxyPoints);
+    what << "; designed for its cam (alpha_max " << rad_to_deg(spec.cam->alpha_max) << " deg)";
+  }
   if (description) *description = what.str();
   return spec;
 }
@@ -223,8 +232,26 @@ LinkageStage linkage_stage(const LinkageCommandOptions& o, std::ostream& err) {
                   {"points_file", o.points_file},
                   {"gait_file", o.gait_file}};
   if (spec.leg) doc["input"]["leg"] = {{"thigh_m", spec.leg->leg.thigh}, {"shank_m", spec.leg->leg.shank}};
+  if (spec.cam) {
+    const problems::CamProxy& c = *spec.cam;
+    doc["input"]["cam_aware"] = {{"alpha_max_deg", rad_to_deg(c.alpha_max)},
+                                 {"cam_direction", c.cam_direction == 0 ? "either" : c.cam_direction > 0 ? "ccw" : "cw"},
+                                 {"follower_length_m", c.follower_length},
+                                 {"roller_ratio", c.roller_ratio},
+                                 {"max_pivot_distance_m", c.max_pivot_distance},
+                                 {"max_prime_radius_m", std::isfinite(c.max_prime_radius) ? nlohmann::json(c.max_prime_radius) : nlohmann::json()},
+                                 {"harmonics", c.interpolation->harmonics},
+                                 {"points", c.interpolation->points}};
+  }
   doc.update(problems::design_to_json(spec, result));
   return stage;
+}
+
+void select_ranked_design(LinkageStage* stage, size_t k) {
+  problems::SearchResult& r = stage->result;
+  r.design = r.ranked.at(k);
+  r.evaluation = problems::evaluate_linkage(stage->spec, r.design);
+  stage->doc.update(problems::design_to_json(stage->spec, r));
 }
 
 int run_linkage(const LinkageCommandOptions& o, std::ostream& out, std::ostream& err) {

@@ -33,6 +33,13 @@ struct LinkageCommandOptions {
   std::optional<double> max_size_m;
   problems::Objective objective = problems::Objective::kDistance;
   problems::Backend backend = problems::Backend::kCeres;
+  // Design the linkage for its cam (synth design, from the cam section):
+  // the proxy's conditions become constraints of the linkage problem.
+  bool cam_aware = false;
+  // Fourier degree of the timing fit the proxy assumes; unset: the most the
+  // gait samples carry ((n - 1) / 2, 24 for the shipped table).
+  std::optional<int> cam_harmonics;
+  std::optional<problems::CamProxy> cam;  // set by the design pipeline when cam_aware
   std::string output_file;
   bool json_stdout = false;
   bool quiet = false;
@@ -53,6 +60,8 @@ struct LinkageStage {
   std::string description;
 };
 LinkageStage linkage_stage(const LinkageCommandOptions& o, std::ostream& err);
+// Makes result.ranked[k] the stage's design (and its document).
+void select_ranked_design(LinkageStage* stage, size_t k);
 
 // Returns the process exit status: 0 design found, 3 no design meets every
 // condition (the closest is still reported). Throws InputError on bad input.

@@ -24,11 +24,13 @@ synth_test(limb_accel_test)
 synth_test(pedalling_test)
 synth_test(recording_test)
 synth_test(design_command_test)
+synth_test(cam_proxy_test)
 target_compile_definitions(cam_test PRIVATE SYNTH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:synth>)
 add_test(NAME report_browser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_browser.sh $<TARGET_FILE:synth>
          ${CMAKE_BINARY_DIR}/report-screenshot.png)
 add_test(NAME cli_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sweep.sh $<TARGET_FILE:synth>)
+add_test(NAME cli_codesign COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_codesign.sh $<TARGET_FILE:synth>)
 add_test(NAME cli_interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_interrupt.sh $<TARGET_FILE:synth>)
 add_test(NAME cli_determinism COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_determinism.sh $<TARGET_FILE:synth>)

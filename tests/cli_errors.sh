@@ -167,14 +167,21 @@ else
   echo "FAIL (--fill-gaps): not one row per sample of the original"; fail=$((fail+1))
 fi
 
-# synth design: an infeasible stage exits 3 and writes nothing
+# synth design: an infeasible stage exits 3 and writes nothing (the stages
+# one after the other: the best-path linkage lags 98 deg, so no cam at 45)
 rm -rf "$dir/design"
-"$synth" design -q --set linkage.starts=20 --set cam.alpha_max_deg=45 -o "$dir/design" >"$dir/stdout" 2>"$dir/stderr"
+"$synth" design -q --set linkage.starts=20 --set linkage.cam_aware=false --set cam.alpha_max_deg=45 -o "$dir/design" >"$dir/stdout" 2>"$dir/stderr"
 rc=$?
-if [ $rc -ne 3 ] || ! grep -q "stage cam: the permissible region is empty" "$dir/stderr" || [ -e "$dir/design" ]; then
+if [ $rc -ne 3 ] || ! grep -q "stage cam: cw: the permissible region is empty" "$dir/stderr" || [ -e "$dir/design" ]; then
   echo "FAIL (design infeasible): exit $rc"; cat "$dir/stderr"; fail=$((fail+1))
 else pass=$((pass+1)); fi
 expect_error "--set: cam.alpha: unknown option" design --set cam.alpha=45
+# The cam-aware linkage needs what its proxy assumes of the later stages.
+expect_error "cam.alpha_max_deg = null: must be given when linkage.cam_aware is true" design --set cam.alpha_max_deg=null
+expect_error "timing.basis = polynomial: must be \"fourier\" when linkage.cam_aware is true" design --set timing.basis=polynomial
+expect_error "timing.crank_angles = matched" design --set timing.crank_angles=matched
+expect_error "timing.degree = 12: must be null or linkage.cam_harmonics (20)" design --set timing.degree=12 --set linkage.cam_harmonics=20
+expect_error "cam.direction = sideways: must be cw, ccw or either" design --set cam.direction=sideways
 # A design.json serves as the linkage file of synth timing and the timing file of synth cam.
 if "$synth" design -q --set linkage.starts=20 -o "$dir/whole" > /dev/null &&
    "$synth" timing -q --linkage "$dir/whole/design.json" -o "$dir/t2.json" > /dev/null &&

@@ -9,7 +9,9 @@ set -u
 synth=$1
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
-args=(design -q --set linkage.starts=30 --set linkage.refine=2)
+# The stages one after the other: what is interrupted is the writing, and a
+# short run keeps 18 kills (and their sanitized run) quick.
+args=(design -q --config "$(dirname "$0")/../data/design-sequential.json" --set linkage.starts=30 --set linkage.refine=2)
 fail=0; runs=0; whole=0; none=0
 # The length of a run: the faster of two (the first also warms the caches).
 total_ms=0

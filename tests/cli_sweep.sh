@@ -4,7 +4,10 @@ set -u
 synth=$1
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
-common=(--from 1.37 --to 2.13 --step 0.38 --set linkage.starts=30 --set linkage.refine=2 -q)
+# The stages one after the other (a short run: four sweeps of three designs;
+# the cam-aware design is tested by cli_codesign and design_command_test).
+common=(--from 1.37 --to 2.13 --step 0.38 --config "$(dirname "$0")/../data/design-sequential.json"
+        --set linkage.starts=30 --set linkage.refine=2 -q)
 "$synth" sweep heights "${common[@]}" --jobs 1 -o "$dir/one.json" > /dev/null || { echo "FAIL: sweep, 1 job"; exit 1; }
 "$synth" sweep heights "${common[@]}" --jobs 2 -o "$dir/two.json" --csv "$dir/two.csv" > /dev/null || { echo "FAIL: sweep, 2 jobs"; exit 1; }
 "$synth" sweep heights "${common[@]}" --shard 1/2 -o "$dir/s1.json" > /dev/null || { echo "FAIL: shard 1/2"; exit 1; }

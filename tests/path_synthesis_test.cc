@@ -49,7 +49,9 @@ SynthesisSpec spec_from_linkage(const geometry::FourBar& fb, int n, std::vector<
 TEST(PathSynthesis, KnownLinkageSatisfiesEveryCheckAtItsOwnAngles) {
   std::vector<double> theta;
   const SynthesisSpec spec = spec_from_linkage(known_linkage(), 24, &theta);
-  LinkageState s{known_linkage(), theta, 1};
+  LinkageState s;
+  s.linkage = known_linkage();
+  s.theta = theta;
   const LinkageEvaluation ev = evaluate_linkage(spec, s);
   EXPECT_TRUE(ev.feasible()) << (ev.violations.empty() ? "" : describe(ev.violations[0]));
   EXPECT_LT(ev.sum_distance, 1e-12);

@@ -31,7 +31,7 @@ check_page() {  # check_page NAME HTML TABLE_ID PASSES SCREENSHOT HEIGHT MIN_FIG
   echo "$name: $rendered of $figures figures rendered, $passes passes shown; screenshot $png"
 }
 "$synth" design -q --set linkage.starts=30 --set linkage.refine=2 -o "$dir/design" > /dev/null || { echo "FAIL: synth design"; exit 1; }
-check_page "design report" "$dir/design/report.html" checks 12 "$shot" 4600 10
+check_page "design report" "$dir/design/report.html" checks 13 "$shot" 4600 10
 "$synth" sweep heights -q --from 1.37 --to 2.13 --step 0.38 --set linkage.starts=30 --set linkage.refine=2 --jobs 2 \
   --report "$dir/sweep.html" > /dev/null || { echo "FAIL: synth sweep heights --report"; exit 1; }
 check_page "sweep report" "$dir/sweep.html" rows 3 "${shot%.png}-sweep.png" 2300 10
