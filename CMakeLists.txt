@@ -104,6 +104,7 @@ add_library(synth_problems STATIC
   problems/cam_design.cc
   problems/cam_alpha_choice.cc
   problems/cam_proxy.cc
+  problems/machine_extent.cc
   problems/cam_json.cc
   problems/cam_simulation.cc
   problems/pedalling_motion.cc

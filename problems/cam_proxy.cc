@@ -145,10 +145,29 @@ struct PrimeRadius {
   }
 };
 
+// |C| - |C - B(psi_j)| (units of L): with R_r and the shaft radius, the
+// clearance between the shaft on the carrier axis and the cam where its
+// pitch curve is at B(psi_j) (the profile is R_r inside the pitch curve
+// where its radius is largest).
+struct ShaftClearance {
+  template <typename T>
+  bool operator()(const T* aux, const T* c, T* out) const {
+    using std::cos;
+    using std::sin;
+    using std::sqrt;
+    const T dx = cos(aux[0]) - c[0], dy = sin(aux[0]) - c[1];
+    const T cc = c[0] * c[0] + c[1] * c[1], bb = dx * dx + dy * dy;
+    if (!(cc > T(1e-18)) || !(bb > T(1e-18))) return false;
+    out[0] = sqrt(cc) - sqrt(bb);
+    return true;
+  }
+};
+
 // Margins inside the requested limits, so that what the proxy accepts at
 // its points holds between them and on the exact stage's finer sampling.
 constexpr double kAlphaMargin = deg_to_rad(0.1);
 constexpr double kSizeMargin = 0.99;
+constexpr double kShaftMargin = 0.01;  // units of L
 // Points whose lag is within this of the smallest carry the prime-radius
 // condition (the smallest may move while the problem is solved).
 constexpr double kNearMinimum = deg_to_rad(4.0);
@@ -157,6 +176,9 @@ constexpr double kNearMinimum = deg_to_rad(4.0);
 // pitch curvature is above this fraction of the bound.
 constexpr double kPressureScreen = deg_to_rad(10.0);
 constexpr double kCurvatureScreen = 0.25;
+// ... its shaft-clearance condition when its pitch radius is within this
+// (units of L) of the largest.
+constexpr double kShaftScreen = 0.3;
 
 }  // namespace
 
@@ -247,15 +269,22 @@ void add_cam_conditions(const CamProxy& proxy, const std::vector<int>& theta_blo
   // carry them (the rest hold with room to spare, and every point is
   // re-checked on the result): a small problem is a fast one.
   const geometry::CamSetup cam{1.0, proxy.roller_ratio, sigma, {state->center[0], state->center[1]}};
-  std::vector<int> pressure, curvature, prime;
+  std::vector<int> pressure, curvature, prime, shaft;
+  const bool shaft_bound = std::isfinite(proxy.min_shaft_clearance);
+  double widest = 0;
+  for (const geometry::FollowerState& s : start) {
+    widest = std::max(widest, std::hypot(std::cos(s.psi) - state->center[0], std::sin(s.psi) - state->center[1]));
+  }
   for (int j = 0; j < f.points; ++j) {
     const geometry::FollowerState& s = start[static_cast<size_t>(j)];
     if (std::abs(geometry::pressure_angle(cam, s)) >= alpha - kPressureScreen) pressure.push_back(j);
     if (geometry::pitch_curvature(cam, s) >= kCurvatureScreen * kappa) curvature.push_back(j);
     if (std::isfinite(proxy.max_prime_radius) && s.psi <= lowest + kNearMinimum) prime.push_back(j);
+    const double radius = std::hypot(std::cos(s.psi) - state->center[0], std::sin(s.psi) - state->center[1]);
+    if (shaft_bound && radius >= widest - kShaftScreen) shaft.push_back(j);
   }
   std::vector<int> used;
-  for (const std::vector<int>* v : {&pressure, &curvature, &prime}) used.insert(used.end(), v->begin(), v->end());
+  for (const std::vector<int>* v : {&pressure, &curvature, &prime, &shaft}) used.insert(used.end(), v->begin(), v->end());
   std::sort(used.begin(), used.end());
   used.erase(std::unique(used.begin(), used.end()), used.end());
   state->follower.assign(3 * used.size(), 0.0);
@@ -281,6 +310,11 @@ void add_cam_conditions(const CamProxy& proxy, const std::vector<int>& theta_blo
       problem->add_constraint(new AutoDiffCostFunction<CurvatureCondition, 1, 3, 2>(new CurvatureCondition{sigma}),
                               {ab, cb}, {-inf}, {kappa});
     }
+    if (has(shaft, j)) {
+      const double need = (proxy.min_shaft_clearance + proxy.shaft_radius - proxy.roller_ratio * L) / L;
+      problem->add_constraint(new AutoDiffCostFunction<ShaftClearance, 1, 3, 2>(new ShaftClearance{}), {ab, cb},
+                              {need + kShaftMargin}, {inf});
+    }
     if (has(prime, j)) {
       const double r = kSizeMargin * proxy.max_prime_radius / L;
       problem->add_constraint(new AutoDiffCostFunction<PrimeRadius, 1, 3, 2>(new PrimeRadius{}), {ab, cb}, {-inf},
@@ -305,9 +339,10 @@ CamProxyFigures cam_proxy_figures(const CamProxy& proxy, const std::vector<doubl
   geometry::CamSetup cam{1.0, proxy.roller_ratio, design_sigma(crank_direction, state.cam_direction),
                          {state.center[0], state.center[1]}};
   CamProxyFigures out;
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo, widest = 0;
   out.max_curvature = -std::numeric_limits<double>::infinity();
   for (const geometry::FollowerState& s : states) {
+    widest = std::max(widest, std::hypot(std::cos(s.psi) - state.center[0], std::sin(s.psi) - state.center[1]));
     out.max_pressure_angle = std::max(out.max_pressure_angle, std::abs(geometry::pressure_angle(cam, s)));
     out.max_curvature = std::max(out.max_curvature, geometry::pitch_curvature(cam, s) / L);
     if (s.psi < lo) lo = s.psi;
@@ -315,6 +350,7 @@ CamProxyFigures cam_proxy_figures(const CamProxy& proxy, const std::vector<doubl
   }
   out.amplitude = hi - lo;
   out.pivot_distance = std::hypot(state.center[0], state.center[1]) * L;
+  out.shaft_clearance = out.pivot_distance - widest * L + proxy.roller_ratio * L - proxy.shaft_radius;
   out.prime_radius = std::hypot(state.center[0] - std::cos(lo), state.center[1] - std::sin(lo)) * L;
   const std::vector<double> psi = lag_samples(theta, crank_direction);
   for (int q = 0; q < f.off_span_rows; ++q) {

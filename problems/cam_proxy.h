@@ -61,6 +61,12 @@ struct CamProxy {
   double undercut_margin_ratio = 0.1;  // convex pitch radius >= R_r (1 + this), as the cam stage
   double max_pivot_distance = std::numeric_limits<double>::infinity();  // m
   double max_prime_radius = std::numeric_limits<double>::infinity();    // m: the base radius bound plus R_r
+  // The main input shaft on the carrier axis (the crank pivot): the cam,
+  // turning about its centre, keeps at least this clearance from a shaft of
+  // shaft_radius (|C| - largest profile radius - shaft radius); NaN: no bound
+  // (the cam then sweeps over the shaft in a plane of its own).
+  double min_shaft_clearance = std::numeric_limits<double>::quiet_NaN();  // m
+  double shaft_radius = 0.015;  // m
   std::shared_ptr<const FollowerInterpolation> interpolation;
 };
 
@@ -97,6 +103,7 @@ struct CamProxyFigures {
   double pivot_distance = 0;      // m
   double prime_radius = 0;        // m, to the roller at the smallest lag
   double interpolation_error = 0; // rad, largest |fit - sample|
+  double shaft_clearance = 0;     // m: |C| - largest pitch radius + R_r - shaft radius
   double amplitude = 0;           // rad, range of the fitted lag
 };
 CamProxyFigures cam_proxy_figures(const CamProxy& proxy, const std::vector<double>& theta, int crank_direction,

@@ -96,6 +96,9 @@ void check_cam_proxy(const CamProxy& proxy, const LinkageState& s, LinkageEvalua
                   kCurvatureTol * max_pitch_curvature(proxy));
   require_at_most(&ev->violations, "cam_pivot_distance", "cam proxy", f.pivot_distance, proxy.max_pivot_distance, kLengthTol);
   require_at_most(&ev->violations, "cam_prime_radius", "cam proxy", f.prime_radius, proxy.max_prime_radius, kLengthTol);
+  if (std::isfinite(proxy.min_shaft_clearance)) {
+    require_at_least(&ev->violations, "cam_shaft_clearance", "cam proxy", f.shaft_clearance, proxy.min_shaft_clearance, kLengthTol);
+  }
   // The fit through the crank angles holds to the solver's tolerance.
   constexpr double kInterpolationTol = 1e-6;  // rad
   require_at_most(&ev->violations, "timing_interpolation", "cam proxy", f.interpolation_error, 0.0, kInterpolationTol);

@@ -461,6 +461,7 @@ bool walk_to_spec(const SynthesisSpec& spec, const PivotRegion& from, Refined* r
 constexpr double kCamStartMargin = deg_to_rad(1.0);
 constexpr double kCamAlphaStep = deg_to_rad(2.0);
 constexpr double kCamStartSlack = 1.3;  // start bounds above what the start needs
+constexpr double kCamStartClearance = 0.05;  // m, the start's shaft clearance bound below what it has
 constexpr int kCamHalvings = 3;
 constexpr int kCamRescreens = 4;
 constexpr int kCamMinSteps = 6;  // the bounds shrink by a large factor: small steps converge in fewer iterations in all
@@ -479,6 +480,9 @@ bool walk_cam(const SynthesisSpec& spec, int cam_direction, Refined* r, SearchRe
   start.max_prime_radius = relaxed(target.max_prime_radius, f.prime_radius);
   const double kappa0 = std::max(max_pitch_curvature(target), kCamStartSlack * f.max_curvature);
   start.undercut_margin_ratio = 1.0 / (target.roller_ratio * target.follower_length * kappa0) - 1.0;
+  if (std::isfinite(target.min_shaft_clearance)) {
+    start.min_shaft_clearance = std::min(target.min_shaft_clearance, f.shaft_clearance - kCamStartClearance);
+  }
   auto between = [](double a, double b, double t) {
     return std::isfinite(a) && a > 0 && b > 0 ? a * std::pow(b / a, t) : b;
   };
@@ -493,6 +497,9 @@ bool walk_cam(const SynthesisSpec& spec, int cam_direction, Refined* r, SearchRe
     c.max_pivot_distance = between(start.max_pivot_distance, target.max_pivot_distance, next_t);
     c.max_prime_radius = between(start.max_prime_radius, target.max_prime_radius, next_t);
     c.undercut_margin_ratio = between(1.0 + start.undercut_margin_ratio, 1.0 + target.undercut_margin_ratio, next_t) - 1.0;
+    if (std::isfinite(target.min_shaft_clearance)) {
+      c.min_shaft_clearance = start.min_shaft_clearance + (target.min_shaft_clearance - start.min_shaft_clearance) * next_t;
+    }
     LinkageState next = r->state;
     const solvers::SolveResult sr = solve_local(s, Objective::kDistance, ConstraintSet::kAll, Backend::kIpopt, &next);
     auto arrive = [&](const std::string& status) {

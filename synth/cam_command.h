@@ -26,6 +26,9 @@ struct CamCommandOptions {
   std::string profile = "timing";  // timing: P = x - Y(x) + shift; refit: the follower fit
   bool allow_undercut = false;
   double shaft_radius_m = 0.015;
+  // Least clearance between the turning cam and the main input shaft (m);
+  // unset: none asked (the cam may sweep over the shaft in a plane of its own).
+  std::optional<double> min_shaft_clearance_m;
   int samples = 3600;
   bool cross_check = true;  // also solve the pressure-only problem with Ipopt and compare with CGAL
   std::string dxf_file, csv_file, output_file;

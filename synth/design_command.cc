@@ -19,6 +19,7 @@
 #include "common/number_text.h"
 #include "common/units.h"
 #include "problems/linkage_evaluation.h"
+#include "problems/machine_extent.h"
 #include "synth/atomic_file.h"
 #include "synth/cam_drawing.h"
 #include "synth/interrupt_cleanup.h"
@@ -138,6 +139,7 @@ const std::vector<std::pair<std::string, std::vector<Field>>>& sections() {
         SYNTH_FIELD(cam, "follower_length_m", follower_length_m), SYNTH_FIELD(cam, "roller_ratio", roller_ratio),
         SYNTH_FIELD(cam, "objective", objective), SYNTH_FIELD(cam, "profile", profile),
         SYNTH_FIELD(cam, "allow_undercut", allow_undercut), SYNTH_FIELD(cam, "shaft_radius_m", shaft_radius_m),
+        SYNTH_FIELD(cam, "min_shaft_clearance_m", min_shaft_clearance_m),
         SYNTH_FIELD(cam, "samples", samples), SYNTH_FIELD(cam, "cross_check", cross_check)}}};
   return s;
 }
@@ -242,6 +244,8 @@ problems::CamProxy cam_proxy_of(const DesignConfig& c) {
   p.roller_ratio = c.cam.roller_ratio;
   p.max_pivot_distance = c.cam.max_pivot_distance_m;
   if (c.cam.max_base_radius_m) p.max_prime_radius = *c.cam.max_base_radius_m + c.cam.roller_ratio * c.cam.follower_length_m;
+  if (c.cam.min_shaft_clearance_m) p.min_shaft_clearance = *c.cam.min_shaft_clearance_m;
+  p.shaft_radius = c.cam.shaft_radius_m;
   return p;
 }
 
@@ -324,6 +328,10 @@ void run_timing_and_cam(const DesignConfig& config, TimingCommandOptions timing_
     c->require("cam", "base_radius_max_m", d.base_radius, *config.cam.max_base_radius_m,
                d.base_radius <= *config.cam.max_base_radius_m);
   }
+  if (config.cam.min_shaft_clearance_m) {
+    c->require("simulation", "shaft_clearance_m", sim.shaft_clearance_m, *config.cam.min_shaft_clearance_m,
+               sim.shaft_clearance_m >= *config.cam.min_shaft_clearance_m);
+  }
   c->require("simulation", "max_crank_error_deg", sim.max_crank_error_deg, 0.05, sim.max_crank_error_deg <= 0.05);
   if (config.cam.profile == "timing") {
     c->require("simulation", "max_timing_error_deg", sim.max_timing_error_deg, 0.05, sim.max_timing_error_deg <= 0.05);
@@ -350,6 +358,21 @@ std::string cam_unreached(const problems::CamProxy& want, const problems::Search
     m << "; no walk from the search's designs met any cam condition (no permissible region below 89 deg)";
   }
   return m.str();
+}
+
+// The room one leg's mechanism takes, with the cam's size next to it.
+json machine_json(const geometry::FourBar& fb, const problems::CamDesign& d, const problems::CamSimulation& sim) {
+  constexpr int kSamples = 3600;
+  problems::MachineExtent e;
+  if (!problems::machine_extent(fb, d.pivot_distance, d.max_profile_radius, kSamples, &e)) {
+    throw InfeasibleError("machine: the linkage does not close over the turn");
+  }
+  return {{"footprint_m", {{"x_min", e.x_min}, {"x_max", e.x_max}, {"y_min", e.y_min}, {"y_max", e.y_max}}},
+          {"width_m", e.width()},
+          {"height_m", e.height()},
+          {"cam_max_radius_m", e.cam_max_radius},
+          {"cam_swept_radius_m", e.cam_swept_radius},
+          {"shaft_clearance_m", sim.shaft_clearance_m}};
 }
 
 // The cam-aware search ranks its designs; the exact stages judge them in
@@ -428,6 +451,7 @@ int run_design(const DesignCommandOptions& o, std::ostream& out, std::ostream& e
     cj.push_back({{"stage", c.stage}, {"check", c.check}, {"value", c.value}, {"bound", c.bound}, {"pass", c.pass}});
   }
   doc["checks"] = cj;
+  doc["machine"] = machine_json(linkage.result.design.linkage, d, sim);
   doc["passed"] = true;
   // All or nothing: every file is written into a private staging folder
   // inside DIR and moved into place only when all of them are complete, so
@@ -486,6 +510,10 @@ int run_design(const DesignCommandOptions& o, std::ostream& out, std::ostream& e
   out << "  simulation: crank error " << std::scientific << std::setprecision(2) << sim.max_crank_error_deg << std::fixed
       << " deg, phase " << sim.phase_shift_percent << " %, outside +-1 SD " << outside << ", shaft clearance "
       << std::setprecision(4) << sim.shaft_clearance_m << " m\n";
+  const json& m = doc["machine"];
+  out << std::setprecision(3) << "  machine (one leg): footprint " << m["width_m"].get<double>() << " x "
+      << m["height_m"].get<double>() << " m, cam largest radius " << m["cam_max_radius_m"].get<double>()
+      << " m, swept about the crank pivot within " << m["cam_swept_radius_m"].get<double>() << " m\n";
   return 0;
 }
 

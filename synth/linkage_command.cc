@@ -240,6 +240,7 @@ LinkageStage linkage_stage(const LinkageCommandOptions& o, std::ostream& err) {
                                  {"roller_ratio", c.roller_ratio},
                                  {"max_pivot_distance_m", c.max_pivot_distance},
                                  {"max_prime_radius_m", std::isfinite(c.max_prime_radius) ? nlohmann::json(c.max_prime_radius) : nlohmann::json()},
+                                 {"min_shaft_clearance_m", std::isfinite(c.min_shaft_clearance) ? nlohmann::json(c.min_shaft_clearance) : nlohmann::json()},
                                  {"harmonics", c.interpolation->harmonics},
                                  {"points", c.interpolation->points}};
   }

@@ -28,6 +28,9 @@ t = d["linkage"]["transmission_angle_deg"]
 want(30 - 1e-6 <= t["min"] and t["max"] <= 150 + 1e-6, f"transmission {t} within [30, 150] deg")
 want(d["config"]["linkage"]["max_lag_range_deg"] <= 0, "no lag limit: the cam's conditions act in the linkage problem")
 want(d["timing"]["timing"]["degree"] == d["linkage"]["input"]["cam_aware"]["harmonics"], "the timing is the fit the proxy assumed")
+m = d["machine"]
+want(m["cam_max_radius_m"] == cam["max_profile_radius_m"], "design.json gives the cam's largest radius")
+want(m["width_m"] > 2 * m["cam_swept_radius_m"] - 1e-9, "the footprint holds the disc the cam sweeps")
 print(f"J {fit['sum_distance_m']:.4f} m, cam {cam['direction']}: pivot {cam['pivot_distance_m']:.4f} m, "
       f"base {cam['base_radius_m']:.4f} m, max pressure angle {cam['max_pressure_angle_deg']:.3f} deg")
 if failures:
