@@ -62,6 +62,10 @@ void validate(const GaitTable& t, const std::string& origin, const std::string& 
     throw InputError(origin + ": " + hip_name + ".mean", std::to_string(t.hip.mean_deg.size()) + " samples",
                      "a gait cycle needs at least " + std::to_string(kMinSamples) + " samples");
   }
+  if (t.hip.mean_deg.size() > kMaxGaitSamples) {
+    throw InputError(origin + ": " + hip_name + ".mean", std::to_string(t.hip.mean_deg.size()) + " samples",
+                     "at most " + std::to_string(kMaxGaitSamples) + " samples (1000 distinct targets)");
+  }
 }
 
 std::vector<double> json_numbers(const nlohmann::json& j, const std::string& path) {

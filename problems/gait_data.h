@@ -23,7 +23,11 @@ struct GaitTable {
   size_t samples() const { return hip.mean_deg.size(); }
 };
 
-// Parsers validate everything (equal lengths, >= 8 samples, finite numbers,
+// Largest table: 1001 samples, so at most 1000 distinct targets (the
+// synthesis's limit; its time grows with the square of the target count).
+constexpr size_t kMaxGaitSamples = 1001;
+
+// Parsers validate everything (equal lengths, 8 to kMaxGaitSamples samples, finite numbers,
 // SD >= 0, plausible angle ranges) and throw synth::InputError naming the
 // field or file line. They do not close the cycle.
 GaitTable parse_gait_json(const std::string& text, const std::string& origin);

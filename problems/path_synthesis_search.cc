@@ -104,8 +104,10 @@ void similarity_fit(const std::vector<Point2>& from, const std::vector<Point2>& 
 // refined by ordered matching and similarity fits; returns the best.
 bool place_on_targets(const SynthesisSpec& spec, const FourBar& shape, FourBar* placed) {
   using Cx = std::complex<double>;
-  constexpr int kCoarse = 120, kRotations = 8, kRefits = 2;
-  const Sampled curve = sample(shape, kCoarse);
+  constexpr int kRotations = 8, kRefits = 2;
+  // Ordered matching gives every target its own sample: at least two per target.
+  const int coarse = std::max(120, 2 * static_cast<int>(spec.targets.size()));
+  const Sampled curve = sample(shape, coarse);
   Cx cc = 0, tc = 0;
   double cs = 0, ts = 0;
   int nv = 0;
@@ -255,7 +257,7 @@ std::vector<Candidate> explore(const SynthesisSpec& spec, const SearchOptions& o
     clamp_to_bounds(spec, &placed);
     Candidate c;
     c.state.linkage = placed;
-    if (!match_targets(spec, 240, &c.state)) continue;
+    if (!match_targets(spec, std::max(240, 4 * static_cast<int>(spec.targets.size())), &c.state)) continue;
     ++result->local_solves;
     if (explore_fit(spec, kProbeIterations, &c)) pool.push_back(std::move(c));
     if ((s + 1) % 50 == 0 && options.progress) {

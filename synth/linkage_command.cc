@@ -22,6 +22,9 @@ namespace {
 
 constexpr double kFloorClearance = 0.05;  // m below the lowest ankle point
 constexpr size_t kMinPoints = 5;
+// The search's time grows with the square of the target count (about 100 s
+// at this limit with the default 100 starts).
+constexpr size_t kMaxPoints = 1000;
 constexpr double kMinKneeMarginDeg = 0.05;
 
 void require_finite(const char* field, double v) {
@@ -91,6 +94,10 @@ problems::SynthesisSpec linkage_spec(const LinkageCommandOptions& o, std::string
     if (pts.size() < kMinPoints) {
       throw InputError(o.points_file, std::to_string(pts.size()) + " points",
                        "at least " + std::to_string(kMinPoints) + " distinct target points are needed");
+    }
+    if (pts.size() > kMaxPoints) {
+      throw InputError(o.points_file, std::to_string(pts.size()) + " points",
+                       "at most " + std::to_string(kMaxPoints) + " target points");
     }
     spec.targets = pts;
     spec.closed = !o.open_path;
@@ -203,6 +210,10 @@ LinkageStage linkage_stage(const LinkageCommandOptions& o, std::ostream& err) {
     so.progress = [&err](const std::string& s) { err << "  " << s << "\n"; };
   }
   stage.result = problems::synthesize_path(spec, so);
+  if (stage.result.design.theta.size() != spec.targets.size()) {
+    throw InfeasibleError("no start of the search could be placed on the " + std::to_string(spec.targets.size()) +
+                          " targets (" + std::to_string(o.starts) + " starts)");
+  }
   const problems::SearchResult& result = stage.result;
   nlohmann::json& doc = stage.doc;
   doc["synth_version"] = SYNTH_VERSION;
