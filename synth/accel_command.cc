@@ -125,6 +125,7 @@ geometry::AccelParams accel_params(const std::string& preset, const std::string&
 }
 
 int run_accel(const AccelCommandOptions& o, std::ostream& out, std::ostream& err) {
+  check_outputs({{"-o", o.output_file, ""}}, {o.input_file, o.params_file});
   const geometry::AccelParams p = accel_params(o.preset, o.params_file);
   if (o.input_file.empty()) throw InputError("--input", "", "required: a CSV file with a header row");
   if (o.omega_sign != "positive" && o.omega_sign != "continuity") {
@@ -185,7 +186,7 @@ int run_accel(const AccelCommandOptions& o, std::ostream& out, std::ostream& err
   }
   const std::string text = format_csv_table(header, rows);
   if (!o.output_file.empty()) {
-    write_file_atomically(o.output_file, text);
+    write_outputs({{"-o", o.output_file, text}}, {o.input_file, o.params_file});
     if (!o.quiet) err << "synth accel: " << rows.size() << " rows written to " << o.output_file << "\n";
   } else {
     out << text;
@@ -194,6 +195,7 @@ int run_accel(const AccelCommandOptions& o, std::ostream& out, std::ostream& err
 }
 
 int run_sensors(const SensorsCommandOptions& o, std::ostream& out, std::ostream& err) {
+  check_outputs({{"-o", o.output_file, ""}}, {});
   const problems::MotionMode mode = problems::motion_mode(o.preset, "--preset");
   if (o.segment != "calf" && o.segment != "thigh" && o.segment != "both") {
     throw InputError("--segment", o.segment, "must be calf, thigh or both");
@@ -289,7 +291,7 @@ int run_sensors(const SensorsCommandOptions& o, std::ostream& out, std::ostream&
   doc["error"] = rows;
   if (o.optimize) doc["placement"] = placements;
   const std::string text = doc.dump(1) + "\n";
-  if (!o.output_file.empty()) write_file_atomically(o.output_file, text);
+  write_outputs({{"-o", o.output_file, text}}, {});
   if (o.json_stdout) {
     out << text;
     return 0;

@@ -1,8 +1,32 @@
 #pragma once
+// Output files. Every file a command writes goes through write_outputs:
+// all of them or none. Each destination is checked before any is written
+// (the option that names it is in every error): not empty, its folder
+// exists, not a directory, not one of the command's inputs, not another
+// output. A regular (or new) file is written to FILE.tmp and renamed into
+// place once every file is complete; a symbolic link is followed (its
+// target is replaced, not the link); a character device or a FIFO is
+// written into, never replaced; anything else is refused.
 #include <string>
+#include <vector>
 
 namespace synth {
-// Writes `text` to `path` through a temporary file in the same folder and a
-// rename, so a reader never sees a partial file. Throws InputError on failure.
-void write_file_atomically(const std::string& path, const std::string& text);
+
+struct OutputFile {
+  std::string option;  // e.g. "-o", "--csv"
+  std::string path;    // empty: not requested
+  std::string text;
+};
+
+// The checks write_outputs makes first, for a command to run before its
+// work (text ignored). `inputs` are the files the command reads.
+void check_outputs(const std::vector<OutputFile>& outputs, const std::vector<std::string>& inputs);
+
+// Writes every requested file, or (on any failure) none: temporaries are
+// removed, and the InputError names the option and path.
+void write_outputs(const std::vector<OutputFile>& outputs, const std::vector<std::string>& inputs);
+
+// One file (the staging folder of synth design uses it).
+void write_file_atomically(const std::string& path, const std::string& text, const std::string& option = "-o");
+
 }  // namespace synth

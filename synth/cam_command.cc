@@ -137,14 +137,17 @@ CamStage cam_stage(const CamCommandOptions& o, const json& timing_doc, const std
 }
 
 int run_cam(const CamCommandOptions& o, std::ostream& out, std::ostream& err) {
+  const std::vector<std::string> inputs{o.timing_file};
+  check_outputs({{"-o", o.output_file, ""}, {"--dxf", o.dxf_file, ""}, {"--csv", o.csv_file, ""}}, inputs);
   const CamStage stage = cam_stage(o, load_timing_json(o.timing_file), o.timing_file, err);
   const problems::CamSpec& spec = stage.spec;
   const problems::CamDesign& d = stage.design;
   const problems::CamSimulation& sim = stage.simulation;
   const std::string text = stage.doc.dump(1) + "\n";
-  if (!o.output_file.empty()) write_file_atomically(o.output_file, text);
-  if (!o.dxf_file.empty()) write_cam_dxf(o.dxf_file, d);
-  if (!o.csv_file.empty()) write_cam_csv(o.csv_file, d);
+  write_outputs({{"-o", o.output_file, text},
+                 {"--dxf", o.dxf_file, o.dxf_file.empty() ? "" : cam_dxf_text(d)},
+                 {"--csv", o.csv_file, o.csv_file.empty() ? "" : cam_csv_text(d)}},
+                inputs);
   if (o.json_stdout) {
     out << text;
     return 0;
@@ -205,6 +208,7 @@ AlphaRange parse_alpha_range(const std::string& text) {
 }  // namespace
 
 int run_sweep_pressure(const SweepPressureOptions& o, std::ostream& out, std::ostream& err) {
+  check_outputs({{"-o", o.output_file, ""}, {"--csv", o.csv_file, ""}, {"--report", o.report_file, ""}}, {o.timing_file});
   const AlphaRange range = parse_alpha_range(o.alpha);
   std::vector<int> dirs;
   if (o.direction == "both") {
@@ -255,15 +259,14 @@ int run_sweep_pressure(const SweepPressureOptions& o, std::ostream& out, std::os
                   {"length_unit", o.unit_length ? "L" : "m"}};
   doc["rows"] = rows;
   const std::string text = doc.dump(1) + "\n";
-  if (!o.output_file.empty()) write_file_atomically(o.output_file, text);
-  if (!o.csv_file.empty()) {
-    write_file_atomically(o.csv_file, json_rows_to_csv({"direction", "alpha_max_deg", "feasible", "pivot_distance_m",
+  write_outputs({{"-o", o.output_file, text},
+                 {"--csv", o.csv_file, o.csv_file.empty() ? "" : json_rows_to_csv({"direction", "alpha_max_deg", "feasible", "pivot_distance_m",
                                                         "prime_radius_m", "base_radius_m", "min_convex_curvature_radius_m",
                                                         "undercut", "positive_base_radius", "max_pressure_angle_deg",
                                                         "length_unit", "reason"},
-                                                       doc["rows"]));
-  }
-  if (!o.report_file.empty()) write_file_atomically(o.report_file, pressure_report_html(doc));
+                                                       doc["rows"])},
+                 {"--report", o.report_file, o.report_file.empty() ? "" : pressure_report_html(doc)}},
+                {o.timing_file});
   if (o.json_stdout) {
     out << text;
     return 0;

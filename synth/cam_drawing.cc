@@ -2,12 +2,18 @@
 
 #include <dxflib/dl_dxf.h>
 
+#include <unistd.h>
+
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
 #include <iomanip>
 #include <memory>
 #include <sstream>
 
 #include "common/input_error.h"
+#include "common/read_file.h"
 #include "synth/atomic_file.h"
 #include "synth/interrupt_cleanup.h"
 
@@ -25,12 +31,20 @@ void polyline(DL_Dxf& dxf, DL_WriterA& dw, const std::vector<geometry::Point2>& 
 
 }  // namespace
 
-void write_cam_dxf(const std::string& path, const problems::CamDesign& d) {
-  const std::string tmp = path + ".tmp";
+std::string cam_dxf_text(const problems::CamDesign& d) {
+  // dxflib writes only to a named file: a private temporary, read back.
+  std::string tmp = (std::filesystem::temp_directory_path() / "synth-dxf-XXXXXX").string();
+  const int fd = ::mkstemp(tmp.data());
+  if (fd < 0) throw std::runtime_error("cannot create a temporary file for the DXF drawing");
+  ::close(fd);
   const RemoveOnInterrupt guard(tmp, false);
+  struct Remove {
+    const std::string& path;
+    ~Remove() { std::remove(path.c_str()); }
+  } remove{tmp};
   DL_Dxf dxf;
   std::unique_ptr<DL_WriterA> dw(dxf.out(tmp.c_str(), DL_Codes::AC1015));
-  if (!dw) throw InputError("--dxf", path, "cannot write the file");
+  if (!dw) throw std::runtime_error("cannot write the temporary DXF file " + tmp);
   dxf.writeHeader(*dw);
   dw->dxfString(9, "$INSUNITS");
   dw->dxfInt(70, 4);  // millimetres
@@ -81,17 +95,19 @@ void write_cam_dxf(const std::string& path, const problems::CamDesign& d) {
   dxf.writeObjectsEnd(*dw);
   dw->dxfEOF();
   dw->close();
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw InputError("--dxf", path, "cannot write the file");
-  }
+  dw.reset();
+  return read_text_file(tmp, "DXF drawing");
 }
 
-void write_cam_csv(const std::string& path, const problems::CamDesign& d) {
+std::string cam_csv_text(const problems::CamDesign& d) {
   std::ostringstream s;
   s << "x_mm,y_mm\n" << std::setprecision(12);
   for (const geometry::Point2& p : d.profile) s << p.x * kMm << "," << p.y * kMm << "\n";
-  write_file_atomically(path, s.str());
+  return s.str();
+}
+
+void write_cam_dxf(const std::string& path, const problems::CamDesign& d) {
+  write_file_atomically(path, cam_dxf_text(d), "--dxf");
 }
 
 }  // namespace synth

@@ -10,9 +10,11 @@ namespace synth {
 
 // Layers: PROFILE (closed polyline of the cam surface), PITCH (roller-centre
 // path), BASE_CIRCLE (circle of the base radius), PIVOTS (points: cam centre
-// and follower pivot). Written through a temporary file and a rename.
+// and follower pivot).
+std::string cam_dxf_text(const problems::CamDesign& d);
+// The drawing written to `path` (write_file_atomically, option --dxf).
 void write_cam_dxf(const std::string& path, const problems::CamDesign& d);
 // "x_mm,y_mm" header, one profile point per line.
-void write_cam_csv(const std::string& path, const problems::CamDesign& d);
+std::string cam_csv_text(const problems::CamDesign& d);
 
 }  // namespace synth

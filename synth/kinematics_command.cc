@@ -53,6 +53,7 @@ std::vector<double> angles(const CsvTable& t, const std::string& name, double cp
 }  // namespace
 
 int run_kinematics(const KinematicsCommandOptions& o, std::ostream& out, std::ostream& err) {
+  check_outputs({{"-o", o.output_file, ""}}, {o.recording_file, o.params_file});
   if (o.recording_file.empty()) throw InputError("--recording", "", "required: a CSV recording");
   if (!(o.counts_per_rev >= 1)) throw InputError("--counts-per-rev", std::to_string(o.counts_per_rev), "must be >= 1");
   if (!(o.half_window > 0)) throw InputError("--window", std::to_string(o.half_window), "must be > 0 s");
@@ -146,7 +147,7 @@ int run_kinematics(const KinematicsCommandOptions& o, std::ostream& out, std::os
   } else {
     text = format_csv_table(header, rows);
   }
-  if (!o.output_file.empty()) write_file_atomically(o.output_file, text);
+  write_outputs({{"-o", o.output_file, text}}, {o.recording_file, o.params_file});
   if (o.output_file.empty() || o.json_stdout) out << text;
   if (!o.quiet) err << "synth kinematics: " << summary.dump() << "\n";
   return 0;
@@ -183,7 +184,7 @@ int run_simulate_recording(const SimulateRecordingOptions& o, std::ostream& out,
   if (o.output_file.empty()) {
     out << text;
   } else {
-    write_file_atomically(o.output_file, text);
+    write_outputs({{"-o", o.output_file, text}}, {});
     if (!o.quiet) err << "synth simulate-recording: " << rows.size() << " samples written to " << o.output_file << "\n";
   }
   return 0;

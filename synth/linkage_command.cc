@@ -239,10 +239,12 @@ LinkageStage linkage_stage(const LinkageCommandOptions& o, std::ostream& err) {
 }
 
 int run_linkage(const LinkageCommandOptions& o, std::ostream& out, std::ostream& err) {
+  const std::vector<std::string> inputs{o.points_file, o.gait_file};
+  check_outputs({{"-o", o.output_file, ""}}, inputs);
   const LinkageStage stage = linkage_stage(o, err);
   const problems::SearchResult& result = stage.result;
   const std::string text = stage.doc.dump(1) + "\n";
-  if (!o.output_file.empty()) write_file_atomically(o.output_file, text);
+  write_outputs({{"-o", o.output_file, text}}, inputs);
   if (o.json_stdout) {
     out << text;
   } else {

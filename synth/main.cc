@@ -262,6 +262,20 @@ void add_design_command(CLI::App& app, synth::DesignCommandOptions& o, synth::De
   c->add_flag("-q,--quiet", o.quiet, "No progress on stderr");
 }
 
+// An option given with an empty value (-o '') is an error, not "not given".
+void refuse_empty_values(const CLI::App* app) {
+  for (const CLI::Option* opt : app->get_options()) {
+    if (opt->count() == 0 || opt->get_expected_min() == 0) continue;
+    for (const std::string& v : opt->results()) {
+      if (v.empty()) {
+        const std::string name = opt->get_snames().empty() ? opt->get_name() : "-" + opt->get_snames().front();
+        throw synth::InputError(name, "''", "must not be empty");
+      }
+    }
+  }
+  for (const CLI::App* sub : app->get_subcommands()) refuse_empty_values(sub);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -292,6 +306,7 @@ int main(int argc, char** argv) {
   synth::install_interrupt_cleanup();
   try {
     app.parse(argc, argv);
+    refuse_empty_values(&app);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {

@@ -52,7 +52,7 @@ void sort_rows(json* rows) {
 }
 
 int write_table(json rows, const json& input, const std::string& output_file, const std::string& csv_file,
-                const std::string& report_file, bool json_stdout, std::ostream& out) {
+                const std::string& report_file, bool json_stdout, const std::vector<std::string>& inputs, std::ostream& out) {
   sort_rows(&rows);
   json doc;
   doc["synth_version"] = SYNTH_VERSION;
@@ -60,9 +60,10 @@ int write_table(json rows, const json& input, const std::string& output_file, co
   doc["columns"] = kColumns;
   doc["rows"] = rows;
   const std::string text = doc.dump(1) + "\n";
-  if (!output_file.empty()) write_file_atomically(output_file, text);
-  if (!csv_file.empty()) write_file_atomically(csv_file, csv(rows));
-  if (!report_file.empty()) write_file_atomically(report_file, sweep_report_html(doc));
+  write_outputs({{"-o", output_file, text},
+                 {"--csv", csv_file, csv_file.empty() ? "" : csv(rows)},
+                 {"--report", report_file, report_file.empty() ? "" : sweep_report_html(doc)}},
+                inputs);
   if (json_stdout) {
     out << text;
     return 0;
@@ -129,6 +130,7 @@ json sweep_row(double height, double thigh, double shank, const DesignRun* run, 
 }
 
 int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostream& err) {
+  check_outputs({{"-o", o.output_file, ""}, {"--csv", o.csv_file, ""}, {"--report", o.report_file, ""}}, {o.config_file});
   if (o.jobs < 1) throw InputError("--jobs", std::to_string(o.jobs), "must be >= 1");
   const std::vector<double> shard = parse_number_list(o.shard, '/', 2, "--shard", "K/N with 1 <= K <= N");
   if (shard[0] != std::floor(shard[0]) || shard[1] != std::floor(shard[1]) || !(shard[0] >= 1) || shard[0] > shard[1]) {
@@ -190,11 +192,12 @@ int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostr
   }
   json input = {{"from", o.from}, {"to", o.to}, {"step", o.step}, {"thigh_ratio", o.thigh_ratio},
                 {"shank_ratio", o.shank_ratio}, {"config", config_to_json(base)}, {"shard", o.shard}};
-  return write_table(json(rows), input, o.output_file, o.csv_file, o.report_file, o.json_stdout, out);
+  return write_table(json(rows), input, o.output_file, o.csv_file, o.report_file, o.json_stdout, {o.config_file}, out);
 }
 
 int run_sweep_merge(const SweepMergeOptions& o, std::ostream& out, std::ostream&) {
   if (o.inputs.empty()) throw InputError("FILES", "", "give the shard JSON files to merge");
+  check_outputs({{"-o", o.output_file, ""}, {"--csv", o.csv_file, ""}, {"--report", o.report_file, ""}}, o.inputs);
   json rows = json::array(), input;
   for (const std::string& f : o.inputs) {
     const json doc = read_json_file(f, "FILES");
@@ -214,7 +217,7 @@ int run_sweep_merge(const SweepMergeOptions& o, std::ostream& out, std::ostream&
     }
   }
   input["shard"] = "merged from " + std::to_string(o.inputs.size()) + " files";
-  return write_table(rows, input, o.output_file, o.csv_file, o.report_file, false, out);
+  return write_table(rows, input, o.output_file, o.csv_file, o.report_file, false, o.inputs, out);
 }
 
 }  // namespace synth

@@ -114,6 +114,8 @@ TimingStage timing_stage(const TimingCommandOptions& o, const json& given, const
 
 int run_timing(const TimingCommandOptions& o, std::ostream& out, std::ostream& err) {
   if (o.linkage_file.empty()) throw InputError("--linkage", "", "required: a JSON file written by synth linkage");
+  const std::vector<std::string> inputs{o.linkage_file, o.gait_file};
+  check_outputs({{"-o", o.output_file, ""}}, inputs);
   const json source = read_json_file(o.linkage_file, "--linkage");
   const TimingStage stage = timing_stage(o, source, o.linkage_file, err);
   const problems::TimingMap& map = stage.map;
@@ -121,7 +123,7 @@ int run_timing(const TimingCommandOptions& o, std::ostream& out, std::ostream& e
   const problems::FollowerResult& follower = stage.follower;
   const std::vector<problems::GearOption>& gears = stage.gears;
   const std::string text = stage.doc.dump(1) + "\n";
-  if (!o.output_file.empty()) write_file_atomically(o.output_file, text);
+  write_outputs({{"-o", o.output_file, text}}, inputs);
   if (o.json_stdout) {
     out << text;
     return 0;

@@ -9,14 +9,15 @@ expect_error() {  # expect_error NEEDLE SUBCOMMAND ARGS...
   local needle=$1; shift
   local cmd=("$1"); shift
   if [ "${cmd[0]}" = sweep ] || [ "${cmd[0]}" = accel ]; then cmd+=("$1"); shift; fi
-  local out="$dir/out.json"
+  local out="$dir/out.json" a
   rm -f "$out"
-  "$synth" "${cmd[@]}" -q -o "$out" "$@" >"$dir/stdout" 2>"$dir/stderr"
+  for a in "$@"; do [ "$a" = -o ] && out=""; done  # the case gives its own -o
+  "$synth" "${cmd[@]}" -q ${out:+-o "$out"} "$@" >"$dir/stdout" 2>"$dir/stderr"
   local rc=$?
   if [ $rc -ne 2 ]; then echo "FAIL ($*): exit $rc, expected 2"; fail=$((fail+1)); return; fi
   if ! grep -q -- "$needle" "$dir/stderr"; then echo "FAIL ($*): stderr lacks '$needle':"; cat "$dir/stderr"; fail=$((fail+1)); return; fi
   if [ "$(wc -l < "$dir/stderr")" -ne 1 ]; then echo "FAIL ($*): more than one line on stderr"; cat "$dir/stderr"; fail=$((fail+1)); return; fi
-  if [ -e "$out" ] || [ -e "$out.tmp" ]; then echo "FAIL ($*): output file written"; fail=$((fail+1)); return; fi
+  if [ -n "$out" ] && { [ -e "$out" ] || [ -e "$out.tmp" ]; }; then echo "FAIL ($*): output file written"; fail=$((fail+1)); return; fi
   pass=$((pass+1))
 }
 printf 'hip_mean_deg,hip_sd_deg,knee_mean_deg,knee_sd_deg\n20,5,5,4\n10,5,x,4\n' > "$dir/bad.csv"
@@ -195,6 +196,51 @@ expect_error "--jobs = 0" sweep heights --jobs 0
 expect_error "within 0.5-2.5 m" sweep heights --from 2.4 --to 2.6 --step 0.1
 expect_error "--thigh-ratio" sweep heights --thigh-ratio 0.3:0.2:0.01
 expect_error "not valid JSON" design --config "$dir/truncated.json"
+
+
+# Outputs. Only nodes made here, in the temporary folder: never a real device.
+expect_error "^synth: -o = '': must not be empty" timing --linkage "$fixture" -o ''
+expect_error "is an input of this command" timing --linkage "$timing" -o "$timing"
+cp "$fixture" "$dir/copy.json"
+before=$(md5sum < "$dir/copy.json")
+"$synth" timing -q --linkage "$dir/copy.json" -o "$dir/copy.json" > /dev/null 2>&1
+if [ $? -eq 2 ] && [ "$(md5sum < "$dir/copy.json")" = "$before" ]; then pass=$((pass+1)); else echo "FAIL (-o = input): input changed"; fail=$((fail+1)); fi
+expect_error "^synth: --csv = $dir/c.json: is also the file of -o" cam --timing "$timing" --no-cross-check -o "$dir/c.json" --csv "$dir/c.json"
+mkdir -p "$dir/isdir"
+expect_error "^synth: -o = $dir/isdir: is a directory" timing --linkage "$fixture" -o "$dir/isdir"
+written_into() {  # written_into NAME NODE: the node is written into and stays what it was
+  local name=$1 node=$2 kind
+  kind=$(stat -c %F "$node")
+  if "$synth" timing -q --linkage "$fixture" -o "$node" > /dev/null 2>"$dir/stderr" && [ "$(stat -c %F "$node")" = "$kind" ] && [ ! -e "$node.tmp" ]; then
+    pass=$((pass+1))
+  else
+    echo "FAIL (-o onto a $name): exit or node changed: $(stat -c %F "$node")"; cat "$dir/stderr"; fail=$((fail+1))
+  fi
+}
+if mknod "$dir/nul" c 1 3 2>/dev/null; then written_into "character device" "$dir/nul"; else echo "skipped: mknod (not root)"; fi
+mkfifo "$dir/fifo"
+cat "$dir/fifo" > "$dir/fifo.out" &
+reader=$!
+written_into FIFO "$dir/fifo"
+wait $reader
+if grep -q '"follower"' "$dir/fifo.out"; then pass=$((pass+1)); else echo "FAIL (-o onto a FIFO): the reader got no document"; fail=$((fail+1)); fi
+# A symbolic link is followed: its target gets the file, the link stays.
+: > "$dir/target.json"; ln -s "$dir/target.json" "$dir/link.json"
+if "$synth" timing -q --linkage "$fixture" -o "$dir/link.json" > /dev/null 2>&1 && [ -L "$dir/link.json" ] && [ -s "$dir/target.json" ]; then
+  pass=$((pass+1)); else echo "FAIL (-o onto a symbolic link)"; fail=$((fail+1)); fi
+# Several outputs: all or nothing, the error naming the option of the one that fails.
+multi() {  # multi NEEDLE ARGS...: exit 2, NEEDLE on stderr, none of out.json, m.dxf, m.csv, m.html written
+  local needle=$1; shift
+  rm -f "$dir/out.json" "$dir/m.dxf" "$dir/m.csv" "$dir/m.html"
+  "$synth" "$@" >/dev/null 2>"$dir/stderr"
+  local rc=$?
+  if [ $rc -ne 2 ] || ! grep -q -- "$needle" "$dir/stderr" || ls "$dir"/out.json "$dir"/m.* "$dir"/*.tmp > /dev/null 2>&1; then
+    echo "FAIL (all or nothing: $needle): exit $rc"; cat "$dir/stderr"; ls "$dir"; fail=$((fail+1))
+  else pass=$((pass+1)); fi
+}
+multi "^synth: --dxf = $dir/no/c.dxf: the folder" cam -q --no-cross-check --timing "$timing" -o "$dir/out.json" --dxf "$dir/no/c.dxf"
+multi "^synth: --csv = $dir/no/c.csv: the folder" cam -q --no-cross-check --timing "$timing" -o "$dir/out.json" --dxf "$dir/m.dxf" --csv "$dir/no/c.csv"
+multi "^synth: --report = $dir/no/r.html: the folder" sweep pressure -q --timing "$timing" --alpha 60:60:1 -o "$dir/out.json" --csv "$dir/m.csv" --report "$dir/no/r.html"
 
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]
