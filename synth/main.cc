@@ -147,6 +147,7 @@ void add_sweep_command(CLI::App& app, synth::SweepPressureOptions& o, synth::Swe
   mg->add_option("-o,--output", m.output_file, "Write the merged table as JSON");
   mg->add_option("--csv", m.csv_file, "Write the merged table as CSV");
   mg->add_option("--report", m.report_file, "Write the merged sweep's HTML report");
+  mg->add_flag("-q,--quiet", m.quiet, "No progress on stderr (merge prints none)");
   CLI::App* c = sweep->add_subcommand("pressure", "Smallest cam against the pressure-angle limit (Table 3.6)");
   c->add_option("--timing", o.timing_file, "JSON written by synth timing")->required();
   c->add_option("--alpha", o.alpha, "alpha_max values A:B:STEP, degrees")->capture_default_str();

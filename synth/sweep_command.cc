@@ -51,8 +51,61 @@ void sort_rows(json* rows) {
   });
 }
 
+// A row of a shard file, checked before anything is merged: every row has
+// the design's key and `passed`; a passed row every column; a row whose
+// linkage stage ran (sum_distance_m) the linkage columns; any other column
+// is a number or null.
+void check_shard_row(const json& r, const std::string& where) {
+  if (!r.is_object()) throw InputError(where, r.dump().substr(0, 40), "must be an object");
+  if (!r.contains("passed")) throw InputError(where + ".passed", "", "missing");
+  if (!r.at("passed").is_boolean()) throw InputError(where + ".passed", r.at("passed").dump().substr(0, 40), "must be true or false");
+  const bool passed = r.at("passed").get<bool>();
+  const bool linkage = r.contains("sum_distance_m");
+  for (const std::string& k : kColumns) {
+    if (k == "passed") continue;
+    const std::string at = where + "." + k;
+    const bool required = passed || k == "height_m" || k == "thigh_m" || k == "shank_m" ||
+                          (linkage && (k == "sum_distance_m" || k == "crank_m" || k == "b_over_a" || k == "c_over_a" ||
+                                       k == "d_over_a" || k == "e_over_a" || k == "gamma_deg" || k == "timing_lag_range_deg"));
+    if (!r.contains(k)) {
+      if (required) throw InputError(at, "", "missing");
+      continue;
+    }
+    const json& v = r.at(k);
+    if (v.is_null() && !required) {
+      continue;
+    } else if (!v.is_number() || !std::isfinite(v.get<double>())) {
+      throw InputError(at, v.dump().substr(0, 40), "must be a finite number");
+    }
+  }
+  if (r.contains("failure") && !r.at("failure").is_string()) {
+    throw InputError(where + ".failure", r.at("failure").dump().substr(0, 40), "must be a string");
+  }
+}
+
+// "K/N" of a shard file's input.shard.
+std::pair<int, int> shard_label(const json& doc, const std::string& file) {
+  const std::string at = file + ": input.shard";
+  const json input = doc.value("input", json());
+  if (!input.is_object() || !input.contains("shard") || !input.at("shard").is_string()) {
+    throw InputError(at, "", "missing: not a shard written by synth sweep heights");
+  }
+  const std::string label = input.at("shard").get<std::string>();
+  std::vector<double> v;
+  try {
+    v = parse_number_list(label, '/', 2, at, "K/N");
+  } catch (const InputError&) {
+    throw InputError(at, label, "expected K/N (a file merged before cannot be merged again)");
+  }
+  if (v[0] != std::floor(v[0]) || v[1] != std::floor(v[1]) || !(v[0] >= 1) || v[0] > v[1] || v[1] > 1e6) {
+    throw InputError(at, label, "expected K/N with whole numbers 1 <= K <= N");
+  }
+  return {static_cast<int>(v[0]), static_cast<int>(v[1])};
+}
+
 int write_table(json rows, const json& input, const std::string& output_file, const std::string& csv_file,
-                const std::string& report_file, bool json_stdout, const std::vector<std::string>& inputs, std::ostream& out) {
+                const std::string& report_file, bool json_stdout, const std::vector<std::string>& inputs,
+                std::ostream& out, std::ostream& err) {
   sort_rows(&rows);
   json doc;
   doc["synth_version"] = SYNTH_VERSION;
@@ -64,12 +117,15 @@ int write_table(json rows, const json& input, const std::string& output_file, co
                  {"--csv", csv_file, csv_file.empty() ? "" : csv(rows)},
                  {"--report", report_file, report_file.empty() ? "" : sweep_report_html(doc)}},
                 inputs);
-  if (json_stdout) {
-    out << text;
-    return 0;
-  }
   int passed = 0;
   for (const json& r : rows) passed += r.at("passed").get<bool>() ? 1 : 0;
+  // Every design failed: the table is written (it says why), the status is 3.
+  const int status = !rows.empty() && passed == 0 ? 3 : 0;
+  if (status != 0) err << "synth sweep: none of the " << rows.size() << " designs passed every check\n";
+  if (json_stdout) {
+    out << text;
+    return status;
+  }
   out << std::fixed << std::setprecision(4);
   out << "  H (m)  thigh  shank  pass      J (m)  crank (m)   b/a    c/a    d/a    e/a  gamma  lag (deg)  cam pivot (m)\n";
   for (const json& r : rows) {
@@ -91,7 +147,7 @@ int write_table(json rows, const json& input, const std::string& output_file, co
   out << passed << " of " << rows.size() << " designs passed every check\n";
   if (!output_file.empty()) out << "written to " << output_file << "\n";
   if (!report_file.empty()) out << "report: " << report_file << "\n";
-  return 0;
+  return status;
 }
 
 }  // namespace
@@ -192,22 +248,44 @@ int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostr
   }
   json input = {{"from", o.from}, {"to", o.to}, {"step", o.step}, {"thigh_ratio", o.thigh_ratio},
                 {"shank_ratio", o.shank_ratio}, {"config", config_to_json(base)}, {"shard", o.shard}};
-  return write_table(json(rows), input, o.output_file, o.csv_file, o.report_file, o.json_stdout, {o.config_file}, out);
+  return write_table(json(rows), input, o.output_file, o.csv_file, o.report_file, o.json_stdout, {o.config_file}, out, err);
 }
 
-int run_sweep_merge(const SweepMergeOptions& o, std::ostream& out, std::ostream&) {
+int run_sweep_merge(const SweepMergeOptions& o, std::ostream& out, std::ostream& err) {
   if (o.inputs.empty()) throw InputError("FILES", "", "give the shard JSON files to merge");
   check_outputs({{"-o", o.output_file, ""}, {"--csv", o.csv_file, ""}, {"--report", o.report_file, ""}}, o.inputs);
   json rows = json::array(), input;
+  std::vector<std::string> shard_of;  // file of each K
+  int shards = 0;
   for (const std::string& f : o.inputs) {
     const json doc = read_json_file(f, "FILES");
-    if (!doc.contains("rows") || !doc.at("rows").is_array()) throw InputError(f + ": rows", "", "missing: not a sweep table");
+    if (!doc.is_object()) throw InputError(f, "", "must be a JSON object: not a sweep table");
+    if (!doc.contains("rows")) throw InputError(f + ": rows", "", "missing: not a sweep table");
+    if (!doc.at("rows").is_array()) throw InputError(f + ": rows", doc.at("rows").dump().substr(0, 40), "must be an array of rows");
+    for (size_t i = 0; i < doc.at("rows").size(); ++i) check_shard_row(doc.at("rows")[i], f + ": rows[" + std::to_string(i) + "]");
+    const auto [k, n] = shard_label(doc, f);
+    if (shards == 0) {
+      shards = n;
+      shard_of.assign(static_cast<size_t>(n), "");
+    } else if (n != shards) {
+      throw InputError(f + ": input.shard", std::to_string(k) + "/" + std::to_string(n),
+                       "is of a sweep cut into " + std::to_string(n) + " shards, the first file's into " + std::to_string(shards));
+    }
+    std::string& seen = shard_of[static_cast<size_t>(k - 1)];
+    if (!seen.empty()) throw InputError(f + ": input.shard", std::to_string(k) + "/" + std::to_string(n), "is also the shard of " + seen);
+    seen = f;
     if (input.is_null()) {
       input = doc.value("input", json());
     } else if (doc.value("input", json()).value("config", json()) != input.value("config", json())) {
       throw InputError(f + ": input.config", "", "differs from the first shard's: these shards are not one sweep");
     }
     for (const json& r : doc.at("rows")) rows.push_back(r);
+  }
+  for (size_t k = 0; k < shard_of.size(); ++k) {
+    if (shard_of[k].empty()) {
+      throw InputError("FILES", "", "shard " + std::to_string(k + 1) + "/" + std::to_string(shards) +
+                                         " is missing: merge every shard of the sweep");
+    }
   }
   sort_rows(&rows);
   for (size_t i = 1; i < rows.size(); ++i) {
@@ -217,7 +295,7 @@ int run_sweep_merge(const SweepMergeOptions& o, std::ostream& out, std::ostream&
     }
   }
   input["shard"] = "merged from " + std::to_string(o.inputs.size()) + " files";
-  return write_table(rows, input, o.output_file, o.csv_file, o.report_file, false, o.inputs, out);
+  return write_table(rows, input, o.output_file, o.csv_file, o.report_file, false, o.inputs, out, err);
 }
 
 }  // namespace synth

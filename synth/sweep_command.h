@@ -31,6 +31,7 @@ int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostr
 struct SweepMergeOptions {
   std::vector<std::string> inputs;
   std::string output_file, csv_file, report_file;
+  bool quiet = false;  // merge prints no progress; accepted like every command's -q
 };
 
 int run_sweep_merge(const SweepMergeOptions& o, std::ostream& out, std::ostream& err);

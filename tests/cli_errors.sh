@@ -242,5 +242,50 @@ multi "^synth: --dxf = $dir/no/c.dxf: the folder" cam -q --no-cross-check --timi
 multi "^synth: --csv = $dir/no/c.csv: the folder" cam -q --no-cross-check --timing "$timing" -o "$dir/out.json" --dxf "$dir/m.dxf" --csv "$dir/no/c.csv"
 multi "^synth: --report = $dir/no/r.html: the folder" sweep pressure -q --timing "$timing" --alpha 60:60:1 -o "$dir/out.json" --csv "$dir/m.csv" --report "$dir/no/r.html"
 
+
+# synth sweep merge: every row's types, the shard labels, before anything is written.
+python3 - "$dir" <<'PY'
+import copy, json, sys
+d = sys.argv[1]
+columns = ("sum_distance_m rms_distance_m crank_m b_over_a c_over_a d_over_a e_over_a gamma_deg transmission_min_deg "
+           "transmission_max_deg timing_lag_range_deg timing_degree hip_F_deg2 knee_F_deg2 follower_amplitude_deg "
+           "pivot_distance_m prime_radius_m base_radius_m alpha_max_deg max_pressure_angle_deg max_crank_error_deg "
+           "phase_shift_percent shaft_clearance_m").split()
+row = dict({c: 1.0 for c in columns}, height_m=1.75, thigh_m=0.42875, shank_m=0.4305, passed=True, crank_m=0.12)
+def shard(k, n, rows):
+    return {"input": {"config": {"linkage": {}}, "shard": f"{k}/{n}"}, "rows": rows}
+def dump(name, doc):
+    json.dump(doc, open(f"{d}/{name}.json", "w"))
+r2 = dict(row, height_m=1.85, thigh_m=0.45325, shank_m=0.4551)
+dump("sh1", shard(1, 2, [row])); dump("sh2", shard(2, 2, [r2]))
+dump("sh2of3", shard(2, 3, [r2])); dump("sh1b", shard(1, 2, [r2]))
+dump("strnum", shard(1, 2, [dict(row, crank_m="0.12")]))
+dump("maybe", shard(1, 2, [dict(row, passed="maybe")]))
+dump("strh", shard(1, 2, [dict(row, height_m="1.75")]))
+dump("nopassed", shard(1, 2, [{k: v for k, v in row.items() if k != "passed"}]))
+dump("rowsobj", {"input": {"shard": "1/2"}, "rows": {"a": 1}})
+dump("nolabel", {"input": {"config": {}}, "rows": [row]})
+dump("merged", {"input": {"config": {"linkage": {}}, "shard": "merged from 2 files"}, "rows": [row]})
+fail = {"height_m": 1.75, "thigh_m": 0.42875, "shank_m": 0.4305, "passed": False, "failure": "stage cam: ..."}
+dump("f1", shard(1, 2, [fail])); dump("f2", shard(2, 2, [dict(fail, height_m=1.85)]))
+PY
+expect_error "strnum.json: rows\[0\].crank_m = \"0.12\": must be a finite number" sweep merge "$dir/strnum.json" "$dir/sh2.json"
+expect_error "maybe.json: rows\[0\].passed = \"maybe\": must be true or false" sweep merge "$dir/sh2.json" "$dir/maybe.json"
+expect_error "strh.json: rows\[0\].height_m" sweep merge "$dir/strh.json" "$dir/sh2.json"
+expect_error "nopassed.json: rows\[0\].passed: missing" sweep merge "$dir/nopassed.json" "$dir/sh2.json"
+expect_error "rowsobj.json: rows = {\"a\":1}: must be an array" sweep merge "$dir/rowsobj.json"
+expect_error "nolabel.json: input.shard: missing" sweep merge "$dir/nolabel.json"
+expect_error "merged.json: input.shard = merged from 2 files" sweep merge "$dir/merged.json"
+expect_error "shard 2/2 is missing" sweep merge "$dir/sh1.json"
+expect_error "sh2of3.json: input.shard = 2/3: is of a sweep cut into 3 shards" sweep merge "$dir/sh1.json" "$dir/sh2of3.json"
+expect_error "sh1b.json: input.shard = 1/2: is also the shard of $dir/sh1.json" sweep merge "$dir/sh1.json" "$dir/sh1b.json"
+"$synth" sweep merge "$dir/sh2.json" "$dir/sh1.json" -o "$dir/merged-ok.json" > /dev/null 2>&1 && pass=$((pass+1)) || { echo "FAIL (merge of a complete set)"; fail=$((fail+1)); }
+# Every design failed: the table is written, the exit status is 3.
+rm -f "$dir/allfail.json"
+"$synth" sweep merge "$dir/f1.json" "$dir/f2.json" -o "$dir/allfail.json" > /dev/null 2> "$dir/stderr"
+rc=$?
+if [ $rc -eq 3 ] && [ -s "$dir/allfail.json" ] && grep -q "none of the 2 designs passed" "$dir/stderr"; then pass=$((pass+1))
+else echo "FAIL (sweep where every design fails): exit $rc"; cat "$dir/stderr"; fail=$((fail+1)); fi
+
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]
