@@ -74,6 +74,11 @@ std::vector<double> parse_list(const std::string& text, const std::string& optio
   return v;
 }
 
+// Bounds on the work of one error analysis (crank angles x draws, about
+// 0.3 s at the defaults 360 x 2000).
+constexpr int kMaxCrankSamples = 36000;
+constexpr int kMaxMonteCarlo = 100000;
+
 }  // namespace
 
 problems::PedallingSetup pedalling_setup(const MotionOptions& m, problems::MotionMode mode, double separation) {
@@ -85,7 +90,8 @@ problems::PedallingSetup pedalling_setup(const MotionOptions& m, problems::Motio
   for (const auto& [name, v] : lengths) {
     if (!(v > 0) || !std::isfinite(v)) throw InputError(name, number_text(v), "must be a length > 0 in m");
   }
-  if (!std::isfinite(m.crank_speed) || m.crank_speed == 0) throw InputError("--crank-speed", number_text(m.crank_speed), "must be non-zero");
+  if (!std::isfinite(m.crank_speed)) throw InputError("--crank-speed", number_text(m.crank_speed), "must be a finite number");
+  if (m.crank_speed == 0) throw InputError("--crank-speed", number_text(m.crank_speed), "must be non-zero");
   s.params.crank = m.crank_length;
   s.params.pedal = m.pedal_length;
   s.params.calf = m.calf_length;
@@ -96,6 +102,16 @@ problems::PedallingSetup pedalling_setup(const MotionOptions& m, problems::Motio
     try {
       problems::pedalling_state(s, kTwoPi * i / 360);
     } catch (const InfeasibleError& e) {
+      // Too far (the hip's fault) or too near for segments this unequal (the longer one's).
+      const double th = kTwoPi * i / 360;
+      const double dist = std::hypot(s.hip.x - m.crank_length * std::cos(th) - m.pedal_length * std::cos(s.pedal_angle),
+                                     s.hip.y - m.crank_length * std::sin(th) - m.pedal_length * std::sin(s.pedal_angle));
+      if (dist < std::abs(m.calf_length - m.thigh_length)) {
+        const bool thigh = m.thigh_length > m.calf_length;
+        throw InputError(thigh ? "--thigh-length" : "--calf-length", number_text(thigh ? m.thigh_length : m.calf_length),
+                         std::string("longer than ") + (thigh ? "--calf-length" : "--thigh-length") + " by more than the hip's distance to the foot joint (" +
+                             number_text(dist) + " m at crank " + std::to_string(i) + " deg): the leg cannot fold that far");
+      }
       throw InputError("--hip", m.hip, std::string("the leg cannot follow the pedal: ") + e.what());
     }
   }
@@ -211,7 +227,12 @@ int run_sensors(const SensorsCommandOptions& o, std::ostream& out, std::ostream&
   if (!(sep[0] > 0)) {
     throw InputError("--separation", o.separation, "must be > 0: zero separation makes the 2x2 system of Eq. 3.19 singular");
   }
-  if (o.samples < 4 || o.monte_carlo < 0) throw InputError("--samples", std::to_string(o.samples), "must be >= 4");
+  if (o.samples < 4 || o.samples > kMaxCrankSamples) {
+    throw InputError("--samples", std::to_string(o.samples), "must be in [4, " + std::to_string(kMaxCrankSamples) + "]");
+  }
+  if (o.monte_carlo < 0 || o.monte_carlo > kMaxMonteCarlo) {
+    throw InputError("--monte-carlo", std::to_string(o.monte_carlo), "must be in [0, " + std::to_string(kMaxMonteCarlo) + "] (0: none)");
+  }
   problems::SensorErrorOptions eo;
   eo.crank_samples = o.samples;
   eo.monte_carlo = o.monte_carlo;

@@ -59,6 +59,17 @@ problems::CamProfile::Source profile_source(const std::string& s) {
   throw InputError("--profile", s, "must be timing or refit");
 }
 
+// Cam angles sampled: the fine check uses ten times as many, and the exact
+// region's size and time grow with them.
+constexpr int kMinCamSamples = 36, kMaxCamSamples = 36000;
+int cam_samples(int samples) {
+  if (samples < kMinCamSamples || samples > kMaxCamSamples) {
+    throw InputError("--samples", std::to_string(samples),
+                     "must be in [" + std::to_string(kMinCamSamples) + ", " + std::to_string(kMaxCamSamples) + "]");
+  }
+  return samples;
+}
+
 }  // namespace
 
 std::optional<double> parse_alpha_max(const std::string& text) {
@@ -74,7 +85,7 @@ CamStage cam_stage(const CamCommandOptions& o, const json& timing_doc, const std
   spec.follower_length = o.follower_length_m;
   spec.roller_ratio = o.roller_ratio;
   spec.allow_undercut = o.allow_undercut;
-  spec.samples = o.samples;
+  spec.samples = cam_samples(o.samples);
   spec.cross_check = o.cross_check;
   if (!(o.shaft_radius_m >= 0) || !std::isfinite(o.shaft_radius_m)) {
     throw InputError("--shaft-radius", std::to_string(o.shaft_radius_m), "must be a length >= 0 in m");
@@ -221,7 +232,7 @@ int run_sweep_pressure(const SweepPressureOptions& o, std::ostream& out, std::os
   base.follower_length = o.follower_length_m;
   base.roller_ratio = o.roller_ratio;
   base.allow_undercut = o.allow_undercut;
-  base.samples = o.samples;
+  base.samples = cam_samples(o.samples);
   base.cross_check = false;
   const problems::TimingDocument t = load_timing(o.timing_file);
   base.follower = problems::cam_profile(t, profile_source(o.profile));

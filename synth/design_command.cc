@@ -10,7 +10,9 @@
 #include <functional>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <memory>
+#include <type_traits>
 #include <sstream>
 
 #include "common/input_error.h"
@@ -50,9 +52,29 @@ void remove_stale_staging(const std::string& dir) {
 json opt(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
 json opt(const std::optional<int>& v) { return v ? json(*v) : json(nullptr); }
 
-// One typed field of the configuration: read from JSON with the path in errors.
+// One typed field of the configuration: read from JSON with the path in
+// errors. A whole-number field takes only a whole number in its type's
+// range (nlohmann would truncate 20.5 and wrap 1e30 or -1 silently).
 template <typename T>
 void read(const json& j, const std::string& key, const std::string& where, T* out) {
+  if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+    const double v = j.is_number() ? j.get<double>() : std::nan("");
+    const bool whole = j.is_number_integer() || (j.is_number_float() && std::isfinite(v) && v == std::floor(v));
+    const bool in_range = j.is_number_unsigned() ? j.get<unsigned long long>() <= std::numeric_limits<T>::max()
+                          : j.is_number_integer()
+                              ? j.get<long long>() >= static_cast<long long>(std::numeric_limits<T>::min()) &&
+                                    (j.get<long long>() < 0 ||
+                                     static_cast<unsigned long long>(j.get<long long>()) <= std::numeric_limits<T>::max())
+                              : v >= static_cast<double>(std::numeric_limits<T>::min()) &&
+                                    v < static_cast<double>(std::numeric_limits<T>::max());
+    if (!whole || !in_range) {
+      throw InputError(where + "." + key, j.dump(),
+                       "must be a whole number in [" + std::to_string(std::numeric_limits<T>::min()) + ", " +
+                           std::to_string(std::numeric_limits<T>::max()) + "]");
+    }
+  } else if constexpr (std::is_floating_point_v<T>) {
+    if (!j.is_number()) throw InputError(where + "." + key, j.dump(), "must be a number");
+  }
   try {
     *out = j.get<T>();
   } catch (const json::exception&) {

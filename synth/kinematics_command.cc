@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/input_error.h"
+#include "common/number_text.h"
 #include "common/read_file.h"
 #include "common/units.h"
 #include "problems/pedalling_motion.h"
@@ -153,13 +154,21 @@ int run_kinematics(const KinematicsCommandOptions& o, std::ostream& out, std::os
   return 0;
 }
 
+// 10^7 samples: about 2.3 GB of CSV.
+constexpr double kMaxRecordingSamples = 1e7;
+
 int run_simulate_recording(const SimulateRecordingOptions& o, std::ostream& out, std::ostream& err) {
   const problems::MotionMode mode = problems::motion_mode(o.preset, "--preset");
   if (!(o.separation > 0) || o.separation > 0.3) throw InputError("--separation", std::to_string(o.separation), "must be in (0, 0.3] m");
-  if (!(o.rate > 0) || !(o.seconds > 0) || o.rate * o.seconds > 1e7) {
-    throw InputError("--rate", std::to_string(o.rate), "rate and seconds must be > 0 (at most 1e7 samples)");
+  if (!(o.rate > 0) || !std::isfinite(o.rate)) throw InputError("--rate", number_text(o.rate), "must be a finite number > 0 (samples per second)");
+  if (!(o.seconds > 0) || !std::isfinite(o.seconds)) throw InputError("--seconds", number_text(o.seconds), "must be a finite number > 0");
+  if (o.rate * o.seconds > kMaxRecordingSamples) {
+    throw InputError("--seconds", number_text(o.seconds), "--rate x --seconds = " + number_text(o.rate * o.seconds) +
+                                                             " samples: at most " + number_text(kMaxRecordingSamples));
   }
-  if (!(o.noise_percent >= 0)) throw InputError("--noise", std::to_string(o.noise_percent), "must be >= 0 percent");
+  if (!(o.noise_percent >= 0) || !std::isfinite(o.noise_percent)) {
+    throw InputError("--noise", number_text(o.noise_percent), "must be a finite number >= 0 percent");
+  }
   problems::SimulatedRecordingOptions so;
   so.rate = o.rate;
   so.seconds = o.seconds;

@@ -180,6 +180,7 @@ problems::SynthesisSpec linkage_spec(const LinkageCommandOptions& o, std::string
   }
   spec.region = parse_region(o.pivot_region, ymin);
   require_finite("--max-lag-range", o.max_lag_range_deg);
+  if (o.max_lag_range_deg < 0) throw InputError("--max-lag-range", number_text(o.max_lag_range_deg), "must be >= 0 deg (0: no limit)");
   if (o.max_lag_range_deg > 0) {
     if (!spec.closed) throw InputError("--max-lag-range", number_text(o.max_lag_range_deg), "needs a closed path");
     if (o.max_lag_range_deg >= 360) throw InputError("--max-lag-range", number_text(o.max_lag_range_deg), "must be below 360 deg");

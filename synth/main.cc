@@ -15,6 +15,20 @@
 
 namespace {
 
+// A seed: a whole number in [0, 2^64 - 1] (CLI11 alone would clamp a
+// larger one and wrap a negative one).
+CLI::Validator seed_validator() {
+  return CLI::Validator(
+      [](std::string& v) {
+        const bool digits = !v.empty() && v.find_first_not_of("0123456789") == std::string::npos;
+        const std::string max = "18446744073709551615";
+        const std::string d = digits ? v.substr(std::min(v.find_first_not_of('0'), v.size() - 1)) : v;
+        const bool fits = digits && (d.size() < max.size() || (d.size() == max.size() && d <= max));
+        return fits ? std::string() : "must be a whole number in [0, 18446744073709551615], got '" + v + "'";
+      },
+      "UINT64");
+}
+
 void add_linkage_command(CLI::App& app, synth::LinkageCommandOptions& o, std::string& objective,
                          std::string& backend) {
   CLI::App* c = app.add_subcommand("linkage", "Synthesize the four-bar whose coupler point carries the ankle");
@@ -22,23 +36,20 @@ void add_linkage_command(CLI::App& app, synth::LinkageCommandOptions& o, std::st
   c->add_option("--thigh", o.thigh_m, "Measured thigh length in m (with --shank, instead of --height)");
   c->add_option("--shank", o.shank_m, "Measured shank length in m (with --thigh)");
   c->add_option("--gait", o.gait_file, "Gait table, JSON (like data/normative_gait_young.json) or CSV with header");
-  c->add_option("--points", o.points_file, "Any target path instead of gait: CSV x,y per line, metres");
+  CLI::Option* points = c->add_option("--points", o.points_file, "Any target path instead of gait: CSV x,y per line, metres");
   c->add_flag("--open", o.open_path, "With --points: the path is open (visited in order within one crank turn)");
-  c->add_option("--seed", o.seed, "Seed of the multistart search (integer >= 0)")
-      ->check(CLI::Validator(
-          [](std::string& v) {
-            const bool digits = !v.empty() && v.find_first_not_of("0123456789") == std::string::npos;
-            return digits ? std::string() : "must be a whole number >= 0, got '" + v + "'";
-          },
-          "UINT"))
-      ->capture_default_str();
+  c->add_option("--seed", o.seed, "Seed of the multistart search (integer >= 0)")->check(seed_validator())->capture_default_str();
   c->add_option("--starts", o.starts, "Random starts of the global search")->capture_default_str();
   c->add_option("--refine", o.refine, "Distinct designs refined with every constraint")->capture_default_str();
   c->add_option("--min-transmission", o.min_transmission_deg, "Transmission angle kept in [mu, 180 - mu], degrees")
       ->capture_default_str();
-  c->add_option("--band-sd", o.band_sd, "Hip and knee kept within mean +- K SD at every gait sample")->capture_default_str();
+  // Leg conditions: a --points path has no leg.
+  c->add_option("--band-sd", o.band_sd, "Hip and knee kept within mean +- K SD at every gait sample")
+      ->capture_default_str()
+      ->excludes(points);
   c->add_option("--knee-margin", o.knee_margin_deg, "Knee kept at least this far from full extension, degrees")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->excludes(points);
   c->add_option("--pivot-region", o.pivot_region, "Fixed pivots: any | floor (0.05 m below the lowest target) | floor:CLEARANCE (m; negative: above it) | "
                 "XMIN,XMAX,YMIN,YMAX (m, hip at origin)")
       ->capture_default_str();
@@ -211,13 +222,21 @@ void add_sensors_command(CLI::App& app, synth::SensorsCommandOptions& o) {
       ->capture_default_str();
   c->add_option("--samples", o.samples, "Crank angles over the cycle")->capture_default_str();
   c->add_option("--monte-carlo", o.monte_carlo, "Monte Carlo draws per crank angle (0: none)")->capture_default_str();
-  c->add_option("--seed", o.seed, "Seed of the Monte Carlo and of the placement multistart")->capture_default_str();
-  add_motion_options(c, o.motion);
-  c->add_flag("--optimize", o.optimize, "Also find the placement minimizing the worst-case error (largest precision given)");
-  c->add_option("--joint-margin", o.joint_margin, "With --optimize: distance kept from both joints, m")->capture_default_str();
-  c->add_option("--offset-band", o.offset_band, "With --optimize: allowed skin offsets MIN,MAX, m")->capture_default_str();
-  c->add_option("--min-separation", o.min_separation, "With --optimize: smallest accelerometer separation, m")
+  c->add_option("--seed", o.seed, "Seed of the Monte Carlo and of the placement multistart")
+      ->check(seed_validator())
       ->capture_default_str();
+  add_motion_options(c, o.motion);
+  CLI::Option* optimize =
+      c->add_flag("--optimize", o.optimize, "Also find the placement minimizing the worst-case error (largest precision given)");
+  c->add_option("--joint-margin", o.joint_margin, "With --optimize: distance kept from both joints, m")
+      ->capture_default_str()
+      ->needs(optimize);
+  c->add_option("--offset-band", o.offset_band, "With --optimize: allowed skin offsets MIN,MAX, m")
+      ->capture_default_str()
+      ->needs(optimize);
+  c->add_option("--min-separation", o.min_separation, "With --optimize: smallest accelerometer separation, m")
+      ->capture_default_str()
+      ->needs(optimize);
   c->add_option("-o,--output", o.output_file, "Write the rows as JSON to this file");
   c->add_flag("--json", o.json_stdout, "Print the JSON document on stdout instead of the table");
   c->add_flag("-q,--quiet", o.quiet, "No progress on stderr");
@@ -243,7 +262,7 @@ void add_kinematics_commands(CLI::App& app, synth::KinematicsCommandOptions& k, 
   s->add_option("--seconds", r.seconds, "Length of the recording, s")->capture_default_str();
   s->add_option("--noise", r.noise_percent, "Reading noise, percent of each reading (standard deviation)")->capture_default_str();
   s->add_option("--counts-per-rev", r.counts_per_rev, "Encoder counts per revolution")->capture_default_str();
-  s->add_option("--seed", r.seed, "Noise seed")->capture_default_str();
+  s->add_option("--seed", r.seed, "Noise seed")->check(seed_validator())->capture_default_str();
   add_motion_options(s, r.motion);
   s->add_option("-o,--output", r.output_file, "Write the CSV here instead of stdout");
   s->add_flag("-q,--quiet", r.quiet, "No progress on stderr");

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "common/input_error.h"
+#include "common/number_text.h"
 #include "common/read_file.h"
 #include "common/read_json.h"
 #include "common/units.h"
@@ -29,9 +30,20 @@ const std::vector<std::string> kColumns = {
     "timing_degree", "hip_F_deg2", "knee_F_deg2", "follower_amplitude_deg", "pivot_distance_m", "prime_radius_m",
     "base_radius_m", "alpha_max_deg", "max_pressure_angle_deg", "max_crank_error_deg", "phase_shift_percent", "shaft_clearance_m"};
 
+constexpr int kMaxGridValues = 10000;
+
+// Full precision, so the grid is the one given.
+std::string number_text_exact(double v) {
+  std::ostringstream s;
+  s << std::setprecision(17) << v;
+  return s.str();
+}
+
 std::vector<double> range_values(const std::string& text, const std::string& option) {
   const std::vector<double> v = parse_number_list(text, ':', 3, option, "A:B:STEP");
-  if (!(v[2] > 0) || v[0] > v[1] || (v[1] - v[0]) / v[2] > 10000) throw InputError(option, text, "needs A <= B, STEP > 0");
+  if (!(v[2] > 0) || v[0] > v[1] || (v[1] - v[0]) / v[2] > kMaxGridValues) {
+    throw InputError(option, text, "needs A <= B, STEP > 0, at most " + std::to_string(kMaxGridValues + 1) + " values");
+  }
   std::vector<double> out;
   const int n = static_cast<int>(std::floor((v[1] - v[0]) / v[2] + 1e-9));
   for (int k = 0; k <= n; ++k) out.push_back(std::round((v[0] + k * v[2]) * 1e9) / 1e9);
@@ -192,8 +204,18 @@ int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostr
   if (shard[0] != std::floor(shard[0]) || shard[1] != std::floor(shard[1]) || !(shard[0] >= 1) || shard[0] > shard[1]) {
     throw InputError("--shard", o.shard, "expected K/N with whole numbers 1 <= K <= N");
   }
-  const std::vector<double> heights = range_values(std::to_string(o.from) + ":" + std::to_string(o.to) + ":" +
-                                                       std::to_string(o.step), "--from/--to/--step");
+  for (const auto& [name, v] : {std::pair{"--from", o.from}, std::pair{"--to", o.to}, std::pair{"--step", o.step}}) {
+    if (!std::isfinite(v)) throw InputError(name, number_text(v), "must be a finite number");
+  }
+  if (!(o.step > 0)) throw InputError("--step", number_text(o.step), "must be > 0 m");
+  if (o.from > o.to) throw InputError("--from", number_text(o.from), "must be <= --to (" + number_text(o.to) + " m)");
+  if ((o.to - o.from) / o.step > kMaxGridValues) {
+    throw InputError("--step", number_text(o.step), "gives " + number_text(std::floor((o.to - o.from) / o.step) + 1) +
+                                                        " heights from " + number_text(o.from) + " to " + number_text(o.to) +
+                                                        " m: at most " + std::to_string(kMaxGridValues + 1));
+  }
+  const std::vector<double> heights = range_values(number_text_exact(o.from) + ":" + number_text_exact(o.to) + ":" +
+                                                       number_text_exact(o.step), "--from/--to/--step");
   for (double h : heights) {
     if (h < 0.5 || h > 2.5) throw InputError("--from/--to", std::to_string(h), "heights must be within 0.5-2.5 m");
   }

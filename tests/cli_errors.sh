@@ -287,5 +287,30 @@ rc=$?
 if [ $rc -eq 3 ] && [ -s "$dir/allfail.json" ] && grep -q "none of the 2 designs passed" "$dir/stderr"; then pass=$((pass+1))
 else echo "FAIL (sweep where every design fails): exit $rc"; cat "$dir/stderr"; fail=$((fail+1)); fi
 
+
+# Numbers taken silently before: out of range, negative, fractional.
+expect_error "^synth: --seed: must be a whole number in \[0, 18446744073709551615\], got '18446744073709551616'" linkage --seed 18446744073709551616
+expect_error "^synth: --seed: must be a whole number" sensors --seed -1
+expect_error "^synth: --seed: must be a whole number" simulate-recording --seed 18446744073709551616
+printf '{"linkage": {"seed": 1e30}}' > "$dir/seed.json"
+printf '{"linkage": {"starts": 20.5}}' > "$dir/starts.json"
+expect_error "^synth: $dir/seed.json: linkage.seed = 1e+30: must be a whole number" design --config "$dir/seed.json"
+expect_error "^synth: $dir/starts.json: linkage.starts = 20.5: must be a whole number" design --config "$dir/starts.json"
+expect_error "^synth: --set: linkage.seed = -1: must be a whole number" design --set linkage.seed=-1
+expect_error "^synth: --max-lag-range = -5: must be >= 0" linkage --max-lag-range -5
+expect_error "^synth: --crank-speed = nan: must be a finite number" sensors --crank-speed nan
+expect_error "^synth: --step = 1e-12: gives 7.6e+11 heights" sweep heights --step 1e-12
+expect_error "^synth: --samples = 100000000: must be in \[36, 36000\]" cam --timing "$timing" --samples 100000000
+expect_error "^synth: --samples = 100000000: must be in \[4, 36000\]" sensors --samples 100000000
+expect_error "^synth: --seconds = 1e+06: --rate x --seconds" simulate-recording --rate 1000 --seconds 1e6
+# Options without their mode.
+expect_error "^synth: --joint-margin requires --optimize" sensors --joint-margin 0.01
+expect_error "^synth: --points excludes --band-sd" linkage --points "$dir/four.csv" --band-sd 2
+expect_error "^synth: --points excludes --knee-margin" linkage --points "$dir/four.csv" --knee-margin 2
+# Messages that named the wrong option.
+expect_error "^synth: --monte-carlo = -1" sensors --monte-carlo -1
+expect_error "^synth: --seconds = 0" simulate-recording --seconds 0
+expect_error "^synth: --thigh-length = 100: longer than --calf-length" sensors --thigh-length 100
+
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]
