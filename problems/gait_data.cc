@@ -109,7 +109,7 @@ GaitTable parse_gait_json(const std::string& text, const std::string& origin) {
 }
 
 GaitTable parse_gait_csv(const std::string& text, const std::string& origin) {
-  std::istringstream in(text);
+  std::istringstream in(without_utf8_bom(text));
   std::string line;
   int line_no = 0;
   std::vector<std::string> header;
@@ -175,9 +175,16 @@ GaitTable parse_gait_csv(const std::string& text, const std::string& origin) {
   return t;
 }
 
-GaitTable load_gait_file(const std::string& path) {
-  const std::string text = read_text_file(path, "--gait");
-  const bool csv = path.size() >= 4 && path.compare(path.size() - 4, 4, ".csv") == 0;
+GaitTable load_gait_file(const std::string& path, const std::string& option) {
+  const std::string text = read_text_file(path, option);
+  auto ends_with = [&](const char* ext) {
+    const size_t n = std::char_traits<char>::length(ext);
+    return path.size() >= n && path.compare(path.size() - n, n, ext) == 0;
+  };
+  // .csv and .json by name; any other name by content (a JSON table is an object).
+  const std::string body = without_utf8_bom(text);
+  const size_t first = body.find_first_not_of(" \t\r\n");
+  const bool csv = ends_with(".csv") || (!ends_with(".json") && (first == std::string::npos || body[first] != '{'));
   return csv ? parse_gait_csv(text, path) : parse_gait_json(text, path);
 }
 

@@ -32,8 +32,9 @@ constexpr size_t kMaxGaitSamples = 1001;
 // field or file line. They do not close the cycle.
 GaitTable parse_gait_json(const std::string& text, const std::string& origin);
 GaitTable parse_gait_csv(const std::string& text, const std::string& origin);
-// By extension: .csv is CSV, anything else JSON.
-GaitTable load_gait_file(const std::string& path);
+// .csv is CSV, .json JSON, any other name by content ('{' first: JSON).
+// Errors of a file that cannot be read name `option`.
+GaitTable load_gait_file(const std::string& path, const std::string& option = "--gait");
 GaitTable default_gait_table();
 
 // Sets the last sample equal to the first (mean and SD), recording the old values.

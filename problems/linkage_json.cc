@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/input_error.h"
+#include "common/number_text.h"
 #include "common/units.h"
 #include "geometry/cognates.h"
 
@@ -74,10 +75,20 @@ json linkage_to_json(const geometry::FourBar& fb) {
 }
 
 geometry::FourBar linkage_from_json(const json& j, const std::string& where) {
+  if (!j.is_object()) throw InputError(where, j.dump().substr(0, 40), "must be an object");
   auto get = [&](const char* key) {
-    if (!j.contains(key) || !j.at(key).is_number()) throw InputError(where + "." + key, "", "missing or not a number");
+    if (!j.contains(key)) throw InputError(where + "." + key, "", "missing");
+    if (!j.at(key).is_number()) throw InputError(where + "." + key, j.at(key).dump().substr(0, 40), "must be a number");
     const double v = j.at(key).get<double>();
-    if (!std::isfinite(v)) throw InputError(where + "." + key, std::to_string(v), "must be finite");
+    if (!std::isfinite(v)) throw InputError(where + "." + key, number_text(v), "must be finite");
+    return v;
+  };
+  // Link lengths are lengths: a negative crank would turn the design by 180 deg unnoticed.
+  auto length = [&](const char* key, bool zero_allowed) {
+    const double v = get(key);
+    if (v < 0 || (v == 0 && !zero_allowed)) {
+      throw InputError(where + "." + key, number_text(v), zero_allowed ? "must be a length >= 0 m" : "must be a length > 0 m");
+    }
     return v;
   };
   geometry::FourBar fb;
@@ -87,12 +98,12 @@ geometry::FourBar linkage_from_json(const json& j, const std::string& where) {
   }
   fb.p[geometry::kPivotX] = j.at("crank_pivot_m")[0].get<double>();
   fb.p[geometry::kPivotY] = j.at("crank_pivot_m")[1].get<double>();
-  fb.p[geometry::kCrank] = get("crank_m");
-  fb.p[geometry::kCoupler] = get("coupler_m");
-  fb.p[geometry::kRocker] = get("rocker_m");
-  fb.p[geometry::kFrame] = get("frame_m");
+  fb.p[geometry::kCrank] = length("crank_m", false);
+  fb.p[geometry::kCoupler] = length("coupler_m", false);
+  fb.p[geometry::kRocker] = length("rocker_m", false);
+  fb.p[geometry::kFrame] = length("frame_m", false);
   fb.p[geometry::kFrameAngle] = deg_to_rad(get("frame_angle_deg"));
-  fb.p[geometry::kPointDistance] = get("coupler_point_m");
+  fb.p[geometry::kPointDistance] = length("coupler_point_m", true);
   fb.p[geometry::kPointAngle] = deg_to_rad(get("coupler_point_angle_deg"));
   const double br = get("branch");
   if (br != 1.0 && br != -1.0) throw InputError(where + ".branch", std::to_string(br), "must be 1 or -1");

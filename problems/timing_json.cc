@@ -120,13 +120,16 @@ TimingContext timing_context_from_json(const json& doc, const std::string& origi
     if (!gf.is_string()) throw InputError(where + ": input.gait_file", gf.dump(), "must be a string");
     gait_file = gf.get<std::string>();
   }
-  GaitTable table = gait_file.empty() ? default_gait_table() : load_gait_file(gait_file);
+  // A recorded gait file is named by the field that records it, --gait by the option.
+  GaitTable table = gait_file.empty() ? default_gait_table()
+                                      : load_gait_file(gait_file, gait_override.empty() ? where + ": input.gait_file" : "--gait");
   close_cycle(&table);
   if (gait_source) *gait_source = table.source;
   const AnklePath path = ankle_path(table, ctx.leg);
   const json& targets = field(doc, "targets", where);
-  if (!targets.is_array() || targets.size() != path.samples.size()) {
-    throw InputError(where + ": targets", std::to_string(targets.is_array() ? targets.size() : 0),
+  if (!targets.is_array()) throw InputError(where + ": targets", targets.dump().substr(0, 40), "must be an array of targets");
+  if (targets.size() != path.samples.size()) {
+    throw InputError(where + ": targets", std::to_string(targets.size()) + " entries",
                      "must hold one entry per distinct gait sample (" + std::to_string(path.samples.size()) + ")");
   }
   for (size_t i = 0; i < path.samples.size(); ++i) {
@@ -149,6 +152,9 @@ TimingContext timing_context_from_json(const json& doc, const std::string& origi
     ctx.knee_sd.push_back(path.samples[i].knee_sd);
   }
   if (ctx.design_theta.size() != ctx.targets.size()) ctx.design_theta.clear();
+  if (doc.contains("feasible") && !doc.at("feasible").is_boolean()) {
+    throw InputError(where + ": feasible", doc.at("feasible").dump().substr(0, 40), "must be true or false");
+  }
   if (doc.contains("crank_direction") && doc.at("crank_direction").is_string()) {
     ctx.design_direction = doc.at("crank_direction") == "ccw" ? 1 : doc.at("crank_direction") == "cw" ? -1 : 0;
   }

@@ -200,6 +200,7 @@ int run_accel(const AccelCommandOptions& o, std::ostream& out, std::ostream& err
       rows.push_back(row);
     }
   }
+  require_finite_rows(header, rows, t.lines, o.input_file);
   const std::string text = format_csv_table(header, rows);
   if (!o.output_file.empty()) {
     write_outputs({{"-o", o.output_file, text}}, {o.input_file, o.params_file});

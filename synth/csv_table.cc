@@ -5,6 +5,8 @@
 #include <string_view>
 
 #include "common/input_error.h"
+#include "common/number_text.h"
+#include "common/read_file.h"
 
 namespace synth {
 namespace {
@@ -37,9 +39,10 @@ size_t CsvTable::column(const std::string& name, const std::string& origin) cons
   throw InputError(origin + ": header", "", "missing column " + name);
 }
 
-CsvTable parse_csv_table(const std::string& text, const std::string& origin) {
+CsvTable parse_csv_table(const std::string& input, const std::string& origin) {
   CsvTable t;
   std::vector<std::string_view> cells;
+  const std::string text = without_utf8_bom(input);
   const std::string_view all(text);
   size_t pos = 0;
   int number = 0;
@@ -52,7 +55,15 @@ CsvTable parse_csv_table(const std::string& text, const std::string& origin) {
     if (line.empty() || line.front() == '#') continue;
     split(line, &cells);
     if (t.header.empty()) {
-      for (std::string_view c : cells) t.header.emplace_back(c);
+      for (std::string_view c : cells) {
+        for (size_t k = 0; k < t.header.size(); ++k) {
+          if (t.header[k] == c) {
+            throw InputError(origin + ":" + std::to_string(number) + " column " + std::to_string(t.header.size() + 1),
+                             std::string(c), "repeats column " + std::to_string(k + 1) + ": each column once");
+          }
+        }
+        t.header.emplace_back(c);
+      }
       continue;
     }
     if (cells.size() != t.header.size()) {
@@ -78,6 +89,18 @@ CsvTable parse_csv_table(const std::string& text, const std::string& origin) {
   if (t.header.empty()) throw InputError(origin, "", "empty file: expected a header row");
   if (t.rows.empty()) throw InputError(origin, "", "no data rows");
   return t;
+}
+
+void require_finite_rows(const std::vector<std::string>& header, const std::vector<std::vector<double>>& rows,
+                         const std::vector<int>& lines, const std::string& origin) {
+  for (size_t i = 0; i < rows.size(); ++i) {
+    for (size_t c = 0; c < rows[i].size(); ++c) {
+      if (std::isfinite(rows[i][c])) continue;
+      const std::string where = i < lines.size() ? origin + ":" + std::to_string(lines[i]) : origin + " row " + std::to_string(i + 1);
+      throw InputError(where + " column " + (c < header.size() ? header[c] : std::to_string(c + 1)), number_text(rows[i][c]),
+                       "the result for this row is not finite (the input is outside the model's range)");
+    }
+  }
 }
 
 std::string format_csv_table(const std::vector<std::string>& header, const std::vector<std::vector<double>>& rows) {

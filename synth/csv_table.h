@@ -1,6 +1,7 @@
 #pragma once
-// A numeric CSV table with a header row: every cell a finite number. Errors
-// name the file, line and column (synth::InputError).
+// A numeric CSV table with a header row: every cell a finite number, each
+// column once; a UTF-8 byte-order mark and CRLF line ends are accepted.
+// Errors name the file, line and column (synth::InputError).
 #include <string>
 #include <vector>
 
@@ -16,6 +17,12 @@ struct CsvTable {
 
 // Blank lines and lines starting with '#' are skipped.
 CsvTable parse_csv_table(const std::string& text, const std::string& origin);
+
+// Every output cell finite, or an InputError naming the input row (lines[i]
+// of origin, else the row number) and the output column: no output file
+// holds NaN or infinity.
+void require_finite_rows(const std::vector<std::string>& header, const std::vector<std::vector<double>>& rows,
+                         const std::vector<int>& lines, const std::string& origin);
 
 // Writes a header and rows with full precision.
 std::string format_csv_table(const std::vector<std::string>& header, const std::vector<std::vector<double>>& rows);

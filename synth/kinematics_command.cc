@@ -1,5 +1,6 @@
 #include "synth/kinematics_command.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -53,6 +54,8 @@ std::vector<double> angles(const CsvTable& t, const std::string& name, double cp
 
 }  // namespace
 
+constexpr double kMinPeriod = 1e-6, kMaxPeriod = 1.0;  // s
+
 int run_kinematics(const KinematicsCommandOptions& o, std::ostream& out, std::ostream& err) {
   check_outputs({{"-o", o.output_file, ""}}, {o.recording_file, o.params_file});
   if (o.recording_file.empty()) throw InputError("--recording", "", "required: a CSV recording");
@@ -83,6 +86,18 @@ int run_kinematics(const KinematicsCommandOptions& o, std::ostream& out, std::os
       s.omega4_true = r[t.column("omega4_true", o.recording_file)];
     }
     samples.push_back(s);
+  }
+  // Seconds, at 1 Hz to 1 MHz: milliseconds or nanoseconds read as seconds
+  // would give rates off by 10^3 or 10^9.
+  if (t.rows.size() >= 2) {
+    std::vector<double> periods;
+    for (size_t i = 1; i < t.rows.size(); ++i) periods.push_back(t.rows[i][tc] - t.rows[i - 1][tc]);
+    std::nth_element(periods.begin(), periods.begin() + periods.size() / 2, periods.end());
+    const double median = periods[periods.size() / 2];
+    if (median > 0 && (median < kMinPeriod || median > kMaxPeriod)) {
+      throw InputError(o.recording_file + ": time_s", number_text(median) + " s median period",
+                       "must be seconds at a rate of 1 Hz to 1 MHz (milliseconds or nanoseconds?)");
+    }
   }
   problems::IntegrityOptions io;
   io.counts_per_rev = o.counts_per_rev;
@@ -136,6 +151,7 @@ int run_kinematics(const KinematicsCommandOptions& o, std::ostream& out, std::os
     summary["omega3_rms_error"] = std::sqrt(sw3 / nt);
     summary["omega4_rms_error"] = std::sqrt(sw4 / nt);
   }
+  require_finite_rows(header, rows, samples.size() == t.rows.size() ? t.lines : std::vector<int>{}, o.recording_file);
   const bool as_json = o.json_stdout || (o.output_file.size() >= 5 && o.output_file.substr(o.output_file.size() - 5) == ".json");
   std::string text;
   if (as_json) {

@@ -1,16 +1,19 @@
 #include "synth/points_file.h"
 
 #include <cmath>
+#include <map>
 #include <sstream>
 
 #include "common/input_error.h"
+#include "common/number_text.h"
 #include "common/read_file.h"
 
 namespace synth {
 
 std::vector<geometry::Point2> parse_points_csv(const std::string& text, const std::string& origin) {
   std::vector<geometry::Point2> out;
-  std::istringstream in(text);
+  std::vector<int> lines;  // source line of each point
+  std::istringstream in(without_utf8_bom(text));
   std::string line;
   int line_no = 0;
   bool first = true;
@@ -44,6 +47,18 @@ std::vector<geometry::Point2> parse_points_csv(const std::string& text, const st
       }
     }
     out.push_back({v[0], v[1]});
+    lines.push_back(line_no);
+  }
+  // Each point once; only the last may repeat the first (a closed path's closing point).
+  size_t n = out.size();
+  if (n > 1 && out.front().x == out.back().x && out.front().y == out.back().y) --n;
+  std::map<std::pair<double, double>, int> seen;  // point -> its line
+  for (size_t i = 0; i < n; ++i) {
+    const auto [it, fresh] = seen.emplace(std::pair{out[i].x, out[i].y}, lines[i]);
+    if (!fresh) {
+      throw InputError(origin + ":" + std::to_string(lines[i]), number_text(out[i].x) + "," + number_text(out[i].y),
+                       "repeats the point of line " + std::to_string(it->second) + ": each target point once");
+    }
   }
   return out;
 }

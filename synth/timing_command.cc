@@ -74,6 +74,10 @@ TimingStage timing_stage(const TimingCommandOptions& o, const json& given, const
   std::string gait_source;
   const problems::TimingContext ctx = problems::timing_context_from_json(source, origin, o.gait_file, &gait_source);
   if (!o.quiet) err << "synth timing: " << origin << " (gait " << gait_source << ")\n";
+  // The closest design of a failed synthesis has a timing too; it is computed, with a warning (also under -q).
+  if (source.value("feasible", true) == false) {
+    err << "synth timing: warning: " << origin << " records feasible: false (the linkage misses a condition of its synthesis; see its violations)\n";
+  }
   TimingStage stage;
   problems::TimingMap& map = stage.map;
   if (o.crank_angles == "design") {

@@ -312,5 +312,75 @@ expect_error "^synth: --monte-carlo = -1" sensors --monte-carlo -1
 expect_error "^synth: --seconds = 0" simulate-recording --seconds 0
 expect_error "^synth: --thigh-length = 100: longer than --calf-length" sensors --thigh-length 100
 
+
+# Nonsense accepted before.
+python3 - "$fixture" "$timing" "$dir" <<'PY'
+import json, sys
+fixture, timing, d = sys.argv[1:4]
+def edit(src, name, f):
+    doc = json.load(open(src)); f(doc); json.dump(doc, open(f"{d}/{name}.json", "w"))
+edit(fixture, "negcrank", lambda j: j["linkage"].update(crank_m=-j["linkage"]["crank_m"]))
+edit(fixture, "negcoupler", lambda j: j["linkage"].update(coupler_m=-0.3))
+edit(fixture, "infeasible", lambda j: j.update(feasible=False))
+edit(fixture, "strtargets", lambda j: j.update(targets="many"))
+edit(fixture, "strcrank", lambda j: j["linkage"].update(crank_m="0.12"))
+edit(fixture, "gonegait", lambda j: j["input"].update(gait_file=d + "/gone.json"))
+edit(timing, "tnegrocker", lambda j: j["source_linkage"]["linkage"].update(rocker_m=-0.3))
+PY
+expect_error "negcrank.json: linkage.crank_m = -0.1[0-9]*: must be a length > 0 m" timing --linkage "$dir/negcrank.json"
+expect_error "negcoupler.json: linkage.coupler_m = -0.3: must be a length > 0 m" timing --linkage "$dir/negcoupler.json"
+expect_error "tnegrocker.json: source_linkage: linkage.rocker_m = -0.3: must be a length > 0 m" cam --timing "$dir/tnegrocker.json"
+expect_error "strtargets.json: targets = \"many\": must be an array" timing --linkage "$dir/strtargets.json"
+expect_error "strcrank.json: linkage.crank_m = \"0.12\": must be a number" timing --linkage "$dir/strcrank.json"
+expect_error "gonegait.json: input.gait_file = $dir/gone.json: cannot open" timing --linkage "$dir/gonegait.json"
+# An infeasible linkage is timed, with a warning (also under -q).
+"$synth" timing -q --linkage "$dir/infeasible.json" -o "$dir/t-inf.json" > /dev/null 2> "$dir/stderr"
+if [ $? -eq 0 ] && grep -q "warning: .*records feasible: false" "$dir/stderr" && [ -s "$dir/t-inf.json" ]; then pass=$((pass+1))
+else echo "FAIL (timing of an infeasible linkage: no warning)"; cat "$dir/stderr"; fail=$((fail+1)); fi
+# accel: a reading whose result is not finite names the row and column; no file holds NaN or inf.
+printf 'theta1_deg,omega1,alpha1,theta2_deg,omega2,alpha2,omega3,alpha3,theta03_deg,omega4,alpha4,theta04_deg\n10,2,0,30,3,1.5,4,2.5,45,2,1,135\n10,1e300,0,30,3,1.5,4,2.5,45,2,1,135\n' > "$dir/huge.csv"
+expect_error "huge.csv:3 column a_c1x = -\?inf: the result for this row is not finite" accel forward --input "$dir/huge.csv"
+printf 'theta1_deg,omega1,alpha1,theta2_deg,omega2,alpha2,omega3,alpha3,theta03_deg,omega4,alpha4,theta04_deg,omega1\n10,2,0,30,3,1.5,4,2.5,45,2,1,135,2\n' > "$dir/dupcol.csv"
+expect_error "dupcol.csv:1 column 13 = omega1: repeats column 2" accel forward --input "$dir/dupcol.csv"
+# A points file listing the path twice.
+python3 -c "
+import math
+pts = [(0.3 * math.cos(2 * math.pi * i / 20), 0.1 * math.sin(2 * math.pi * i / 20)) for i in range(20)]
+open('$dir/twice.csv', 'w').write(''.join(f'{x},{y}\n' for x, y in pts + pts))
+open('$dir/closed.csv', 'w').write(''.join(f'{x},{y}\n' for x, y in pts + pts[:1]))"
+expect_error "twice.csv:21 = 0.3,0: repeats the point of line 1" linkage --points "$dir/twice.csv"
+# Timestamps in nanoseconds (or milliseconds) are not seconds.
+python3 - "$dir" <<'PY'
+import sys
+d = sys.argv[1]
+lines = open(d + "/rec.csv").read().splitlines()
+out = [lines[0]]
+for l in lines[1:]:
+    c = l.split(","); c[0] = repr(float(c[0]) * 1e9); out.append(",".join(c))
+open(d + "/ns.csv", "w").write("\n".join(out) + "\n")
+PY
+expect_error "ns.csv: time_s = [0-9.e+]* s median period: must be seconds" kinematics --recording "$dir/ns.csv"
+# Friction: a UTF-8 byte-order mark and CRLF line ends are accepted; a CSV gait table needs no .csv name.
+gait_csv=$(python3 - "$(dirname "$0")/../data/normative_gait_young.json" <<'PY'
+import json, sys
+g = json.load(open(sys.argv[1]))
+rows = zip(g["hip_flexion_deg"]["mean"], g["hip_flexion_deg"]["sd"], g["knee_flexion_deg"]["mean"], g["knee_flexion_deg"]["sd"])
+print("hip_mean_deg,hip_sd_deg,knee_mean_deg,knee_sd_deg\\r\\n" + "".join(f"{a},{b},{c},{d}\\r\\n" for a, b, c, d in rows), end="")
+PY
+)
+printf '\xef\xbb\xbf%b' "$gait_csv" > "$dir/bom.csv"
+printf '%b' "$gait_csv" > "$dir/gait.txt"
+printf '\xef\xbb\xbfx_m,y_m\r\n' > "$dir/bompts.csv"; tr -d '\r' < "$dir/closed.csv" | sed 's/$/\r/' >> "$dir/bompts.csv"
+head -c 3 "$dir/bom.csv" | od -An -tx1 | grep -q "ef bb bf" || { echo "FAIL: fixture has no BOM"; fail=$((fail+1)); }
+for g in bom.csv gait.txt; do
+  if "$synth" linkage -q --starts 3 --refine 1 --gait "$dir/$g" -o "$dir/lg.json" > /dev/null 2> "$dir/stderr" || [ $? -eq 3 ]; then pass=$((pass+1))
+  else echo "FAIL (gait table $g refused)"; cat "$dir/stderr"; fail=$((fail+1)); fi
+done
+if "$synth" linkage -q --starts 3 --refine 1 --points "$dir/bompts.csv" -o "$dir/lp.json" > /dev/null 2> "$dir/stderr" || [ $? -eq 3 ]; then pass=$((pass+1))
+else echo "FAIL (points with BOM and CRLF refused)"; cat "$dir/stderr"; fail=$((fail+1)); fi
+{ printf '\xef\xbb\xbf'; sed 's/$/\r/' "$dir/rec.csv"; } > "$dir/bomrec.csv"
+if "$synth" kinematics -q --recording "$dir/bomrec.csv" -o "$dir/k.csv" > /dev/null 2> "$dir/stderr"; then pass=$((pass+1))
+else echo "FAIL (recording with BOM and CRLF refused)"; cat "$dir/stderr"; fail=$((fail+1)); fi
+
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]
