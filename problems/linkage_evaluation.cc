@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <sstream>
 
 #include "common/units.h"
@@ -26,8 +27,16 @@ void require_at_least(std::vector<Violation>* out, const std::string& check, con
 }  // namespace
 
 std::string describe(const Violation& v) {
+  // Messages speak the CLI's units: angles in degrees (the JSON keeps SI).
+  static const char* const kAngles[] = {"transmission_angle_min", "transmission_angle_max", "crank_order", "crank_once_round",
+                                        "timing_lag_range", "hip_band", "knee_band", "loop_closes"};
+  const bool angle = std::find(std::begin(kAngles), std::end(kAngles), v.check) != std::end(kAngles);
   std::ostringstream s;
-  s << v.check << " at " << v.where << ": " << v.value << " (bound " << v.bound << ")";
+  if (angle) {
+    s << v.check << " at " << v.where << ": " << rad_to_deg(v.value) << " deg (bound " << rad_to_deg(v.bound) << " deg)";
+  } else {
+    s << v.check << " at " << v.where << ": " << v.value << " (bound " << v.bound << ")";
+  }
   return s.str();
 }
 

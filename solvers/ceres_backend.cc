@@ -75,6 +75,15 @@ std::vector<double*> block_pointers(const ConstrainedLeastSquares& p, const Term
 
 }  // namespace
 
+void quiet_solver_logging(const char* program) {
+  static bool done = false;
+  if (done) return;
+  done = true;
+  FLAGS_logtostderr = true;  // no log files in /tmp
+  FLAGS_minloglevel = google::GLOG_ERROR;
+  if (!google::IsGoogleLoggingInitialized()) google::InitGoogleLogging(program);
+}
+
 SolveResult solve_with_ceres(ConstrainedLeastSquares& problem, const CeresOptions& options) {
   double weight = options.initial_penalty;
   ceres::Problem::Options po;

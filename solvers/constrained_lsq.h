@@ -97,6 +97,10 @@ struct IpoptOptions {
 };
 
 SolveResult solve_with_ceres(ConstrainedLeastSquares& problem, const CeresOptions& options);
+// Initializes Ceres' logging (glog) once, to stderr only and errors only:
+// no "Logging before InitGoogleLogging()" notice, no warnings, no log files.
+// The CLI calls it first thing, so a message of ours is the only line.
+void quiet_solver_logging(const char* program);
 SolveResult solve_with_ipopt(ConstrainedLeastSquares& problem, const IpoptOptions& options);
 
 }  // namespace synth::solvers

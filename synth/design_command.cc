@@ -279,6 +279,8 @@ int run_design(const DesignCommandOptions& o, std::ostream& out, std::ostream& e
     return 0;
   }
   if (o.output_dir.empty()) throw InputError("-o", "", "needs a directory");
+  // A killed run's staging folder goes whatever this run's outcome (exit 3 too).
+  if (std::filesystem::is_directory(o.output_dir)) remove_stale_staging(o.output_dir);
   config.linkage.quiet = config.timing.quiet = config.cam.quiet = o.quiet;
   const DesignRun run = run_pipeline(config, err);
   const LinkageStage& linkage = run.linkage;

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "common/input_error.h"
+#include "solvers/constrained_lsq.h"
 #include "synth/interrupt_cleanup.h"
 #include "synth/linkage_command.h"
 #include "synth/timing_command.h"
@@ -296,6 +297,29 @@ void refuse_empty_values(const CLI::App* app) {
   for (const CLI::App* sub : app->get_subcommands()) refuse_empty_values(sub);
 }
 
+// The first words of the command line must name a command (and, under
+// sweep and accel, a subcommand): CLI11 alone says only "A subcommand is
+// required" for a misspelt one.
+void refuse_unknown_commands(CLI::App& app, int argc, char** argv) {
+  CLI::App* cur = &app;
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    std::vector<CLI::App*> subs = cur->get_subcommands([](CLI::App*) { return true; });
+    if (subs.empty() || word.empty() || word[0] == '-') return;
+    CLI::App* next = nullptr;
+    std::string names;
+    for (CLI::App* s : subs) {
+      if (s->get_name() == word) next = s;
+      names += (names.empty() ? "" : ", ") + s->get_name();
+    }
+    if (!next) {
+      const std::string where = cur == &app ? "command" : cur->get_name() + " subcommand";
+      throw synth::InputError(where, word, "unknown: expected one of " + names);
+    }
+    cur = next;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -324,7 +348,9 @@ int main(int argc, char** argv) {
   synth::DesignShortcuts design_shortcuts;
   add_design_command(app, design, design_shortcuts);
   synth::install_interrupt_cleanup();
+  synth::solvers::quiet_solver_logging(argv[0]);
   try {
+    refuse_unknown_commands(app, argc, argv);
     app.parse(argc, argv);
     refuse_empty_values(&app);
   } catch (const CLI::CallForHelp& e) {

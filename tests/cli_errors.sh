@@ -175,6 +175,12 @@ rc=$?
 if [ $rc -ne 3 ] || ! grep -q "stage cam: the permissible region is empty" "$dir/stderr" || [ -e "$dir/design" ]; then
   echo "FAIL (design infeasible): exit $rc"; cat "$dir/stderr"; fail=$((fail+1))
 else pass=$((pass+1)); fi
+# A staging folder left by a killed run goes also when this run exits 3.
+mkdir -p "$dir/stale/.synth-staging-2147483646"
+"$synth" design -q --set linkage.starts=20 --set cam.alpha_max_deg=45 -o "$dir/stale" > /dev/null 2>&1
+rc=$?
+if [ $rc -eq 3 ] && [ ! -e "$dir/stale/.synth-staging-2147483646" ]; then pass=$((pass+1))
+else echo "FAIL (stale staging after an exit-3 run): exit $rc"; ls -a "$dir/stale"; fail=$((fail+1)); fi
 expect_error "--set: cam.alpha: unknown option" design --set cam.alpha=45
 # A design.json serves as the linkage file of synth timing and the timing file of synth cam.
 if "$synth" design -q --set linkage.starts=20 -o "$dir/whole" > /dev/null &&
@@ -381,6 +387,10 @@ else echo "FAIL (points with BOM and CRLF refused)"; cat "$dir/stderr"; fail=$((
 { printf '\xef\xbb\xbf'; sed 's/$/\r/' "$dir/rec.csv"; } > "$dir/bomrec.csv"
 if "$synth" kinematics -q --recording "$dir/bomrec.csv" -o "$dir/k.csv" > /dev/null 2> "$dir/stderr"; then pass=$((pass+1))
 else echo "FAIL (recording with BOM and CRLF refused)"; cat "$dir/stderr"; fail=$((fail+1)); fi
+
+expect_error "^synth: command = frobnicate: unknown: expected one of linkage" frobnicate
+expect_error "^synth: sweep subcommand = nothing: unknown: expected one of heights, merge, pressure" sweep nothing
+expect_error "^synth: accel subcommand = sideways: unknown" accel sideways
 
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

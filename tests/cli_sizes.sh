@@ -43,7 +43,7 @@ check "120 points" 0 "" "$synth" linkage -q --starts 3 --refine 1 --points "$dir
 check "121 points" 0 "" "$synth" linkage -q --starts 3 --refine 1 --points "$dir/e121.csv" -o "$dir/o.json"
 # A resampled gait table need not pass every condition (exit 3), but it is searched and written.
 rm -f "$dir/o.json"
-check "122 gait samples" 3 "no design satisfies every condition" "$synth" linkage -q --starts 3 --refine 1 --gait "$dir/g122.json" -o "$dir/o.json"
+check "122 gait samples" 3 "no design satisfies every condition; closest misses .* deg (bound .* deg)" "$synth" linkage -q --starts 3 --refine 1 --gait "$dir/g122.json" -o "$dir/o.json"
 if [ -s "$dir/o.json" ]; then pass=$((pass+1)); else echo "FAIL (122 gait samples): no closest design written"; fail=$((fail+1)); fi
 # The limits: 1000 target points, 1001 gait samples (1000 distinct targets).
 check "1001 points" 2 "e1001.csv = 1001 points: at most 1000 target points" "$synth" linkage -q --points "$dir/e1001.csv"

@@ -4,6 +4,7 @@
 #include <set>
 
 #include <ceres/autodiff_cost_function.h>
+#include <glog/logging.h>
 #include <gtest/gtest.h>
 
 #include "solvers/constrained_lsq.h"
@@ -134,6 +135,21 @@ TEST(ConstrainedLsq, ReportsViolationOfBoundsAndConstraints) {
   double v = 0;
   ASSERT_TRUE(p.max_violation(&v));
   EXPECT_DOUBLE_EQ(v, 4.0);  // x exceeds its bound by 4 (and x + y exceeds 2 by 3)
+}
+
+}  // namespace
+}  // namespace synth::solvers
+
+namespace synth::solvers {
+namespace {
+
+// Ceres' glog lines reached the CLI's stderr before its one-line message.
+TEST(SolverLogging, WarningsDoNotReachStderr) {
+  quiet_solver_logging("solvers_test");
+  ::testing::internal::CaptureStderr();
+  LOG(WARNING) << "a solver warning";
+  LOG(INFO) << "a solver note";
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
 }
 
 }  // namespace
