@@ -15,7 +15,8 @@ jobs=$(nproc 2>/dev/null || echo 2)
 seconds=${FUZZ_SECONDS:-20}
 CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g" \
   -DSYNTH_FUZZ=ON -DSYNTH_BUILD_TESTS=OFF -DSYNTH_BUILD_BENCHMARKS=OFF > /dev/null
-targets=(fuzz_gait_json fuzz_gait_csv fuzz_points_csv fuzz_csv_table fuzz_linkage_json fuzz_timing_json fuzz_design_config)
+targets=(fuzz_gait_json fuzz_gait_csv fuzz_points_csv fuzz_csv_table fuzz_linkage_json fuzz_timing_json fuzz_design_config
+         fuzz_sweep_shard fuzz_cam_timing fuzz_accel_params fuzz_recording)
 cmake --build build-fuzz -j"$jobs" --target "${targets[@]}"
 corpus=build-fuzz/corpus
 mkdir -p "$corpus"
@@ -27,11 +28,45 @@ printf 'x_m,y_m\n0,0\n1,0\n1,1\n0,1\n0.5,2\n' > "$corpus/points.csv"
 seed fuzz_points_csv "$corpus/points.csv"
 seed fuzz_csv_table "$corpus/points.csv"
 seed fuzz_linkage_json tests/data/linkage-H1.75.json
+# The cases of issue 13: BOM and CRLF, a repeated column, a repeated point,
+# a negative link, wrong JSON types, shards of an incomplete or mixed set.
+printf '\xef\xbb\xbfx_m,y_m\r\n0,0\r\n1,0\r\n1,1\r\n0,1\r\n0,0\r\n1,0\r\n' > "$corpus/points-bom.csv"
+seed fuzz_points_csv "$corpus/points-bom.csv"
+printf 'a,b,a\n1,2,3\n' > "$corpus/dupcol.csv"
+seed fuzz_csv_table "$corpus/dupcol.csv"
+python3 - "$corpus" tests/data/linkage-H1.75.json <<'PY'
+import json, sys
+c, fixture = sys.argv[1], sys.argv[2]
+d = json.load(open(fixture)); d["linkage"]["crank_m"] = -d["linkage"]["crank_m"]
+json.dump(d, open(f"{c}/negcrank.json", "w"))
+row = {"height_m": 1.75, "thigh_m": 0.42875, "shank_m": 0.4305, "passed": "maybe", "crank_m": "0.12"}
+json.dump({"input": {"config": {}, "shard": "1/2"}, "rows": [row]}, open(f"{c}/shard-types.json", "w"))
+ok = dict(row, passed=False, crank_m=0.12, failure="stage cam")
+json.dump([{"input": {"config": {}, "shard": "1/3"}, "rows": [ok]},
+           {"input": {"config": {}, "shard": "2/2"}, "rows": [dict(ok, height_m=1.8)]}], open(f"{c}/shards-mixed.json", "w"))
+json.dump({"crank": 35, "pedal": 15, "calf": 40, "thigh": 40, "rc1": [-10, -5], "rc2": [-30, -5],
+           "rt1": [-10, -5], "rt2": [-30, -5], "g": 980}, open(f"{c}/params.json", "w"))
+json.dump({"crank": "35", "pedal": -15, "calf": 40, "thigh": 40, "rc1": [-10], "rc2": [-30, -5],
+           "rt1": [-10, -5], "rt2": [-10, -5], "g": 980}, open(f"{c}/params-bad.json", "w"))
+PY
+seed fuzz_linkage_json "$corpus/negcrank.json"
+seed fuzz_sweep_shard "$corpus/shard-types.json"
+seed fuzz_sweep_shard "$corpus/shards-mixed.json"
+seed fuzz_accel_params "$corpus/params.json"
+seed fuzz_accel_params "$corpus/params-bad.json"
 if [ -x build/synth ]; then
   build/synth timing -q --linkage tests/data/linkage-H1.75.json -o "$corpus/timing.json"
   seed fuzz_timing_json "$corpus/timing.json"
+  seed fuzz_cam_timing "$corpus/timing.json"
   build/synth design --print-config > "$corpus/config.json"
   seed fuzz_design_config "$corpus/config.json"
+  build/synth simulate-recording -q --seconds 0.5 -o "$corpus/recording.csv"
+  seed fuzz_recording "$corpus/recording.csv"
+  awk -F, 'BEGIN { OFS = "," } NR > 1 { $1 = $1 * 1e9 } { print }' "$corpus/recording.csv" > "$corpus/recording-ns.csv"
+  seed fuzz_recording "$corpus/recording-ns.csv"
+  build/synth sweep heights -q --from 1.75 --to 1.75 --set linkage.starts=5 --set linkage.refine=1 --shard 1/1 \
+    -o "$corpus/shard.json" > /dev/null || true
+  if [ -s "$corpus/shard.json" ]; then seed fuzz_sweep_shard "$corpus/shard.json"; fi
 fi
 export ASAN_OPTIONS=detect_leaks=0
 for t in "${targets[@]}"; do

@@ -29,7 +29,8 @@ const std::vector<std::string> kSegmentColumns = {"omega3", "alpha3", "theta03_d
 const std::vector<std::string> kReadingColumns = {"a_c1x", "a_c1y", "a_c2x", "a_c2y", "a_t1x", "a_t1y", "a_t2x", "a_t2y"};
 
 double positive(const json& j, const char* key, const std::string& where) {
-  if (!j.contains(key) || !j.at(key).is_number()) throw InputError(where + "." + key, "", "missing or not a number");
+  if (!j.contains(key)) throw InputError(where + "." + key, "", "missing");
+  if (!j.at(key).is_number()) throw InputError(where + "." + key, j.at(key).dump().substr(0, 40), "must be a number");
   const double v = j.at(key).get<double>();
   if (!(v > 0) || !std::isfinite(v)) throw InputError(where + "." + key, number_text(v), "must be > 0");
   return v;
@@ -118,23 +119,26 @@ problems::PedallingSetup pedalling_setup(const MotionOptions& m, problems::Motio
   return s;
 }
 
+geometry::AccelParams accel_params_from_json(const json& j, const std::string& origin) {
+  if (!j.is_object()) throw InputError(origin, j.dump().substr(0, 40), "must be a JSON object");
+  geometry::AccelParams p;
+  p.crank = positive(j, "crank", origin);
+  p.pedal = positive(j, "pedal", origin);
+  p.calf = positive(j, "calf", origin);
+  p.thigh = positive(j, "thigh", origin);
+  p.rc1 = point(j, "rc1", origin);
+  p.rc2 = point(j, "rc2", origin);
+  p.rt1 = point(j, "rt1", origin);
+  p.rt2 = point(j, "rt2", origin);
+  p.g = positive(j, "g", origin);
+  check_params(p, origin);
+  return p;
+}
+
 geometry::AccelParams accel_params(const std::string& preset, const std::string& params_file) {
   if (!preset.empty() && !params_file.empty()) throw InputError("--params", params_file, "give either --preset or --params");
   geometry::AccelParams p;
-  if (!params_file.empty()) {
-    const json j = read_json_file(params_file, "--params");
-    p.crank = positive(j, "crank", params_file);
-    p.pedal = positive(j, "pedal", params_file);
-    p.calf = positive(j, "calf", params_file);
-    p.thigh = positive(j, "thigh", params_file);
-    p.rc1 = point(j, "rc1", params_file);
-    p.rc2 = point(j, "rc2", params_file);
-    p.rt1 = point(j, "rt1", params_file);
-    p.rt2 = point(j, "rt2", params_file);
-    p.g = positive(j, "g", params_file);
-    check_params(p, params_file);
-    return p;
-  }
+  if (!params_file.empty()) return accel_params_from_json(read_json_file(params_file, "--params"), params_file);
   if (preset.empty() || preset == "appendix") return geometry::appendix_accel_params();
   if (preset == "thesis") return problems::thesis_setup(0.20, problems::MotionMode::kThesis).params;
   throw InputError("--preset", preset, "must be appendix or thesis");

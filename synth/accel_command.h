@@ -5,6 +5,8 @@
 #include <iosfwd>
 #include <string>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "geometry/limb_accel.h"
 #include "problems/pedalling_motion.h"
 
@@ -22,6 +24,8 @@ struct AccelCommandOptions {
 
 // Parameters of a preset or a params file; throws InputError naming the field.
 geometry::AccelParams accel_params(const std::string& preset, const std::string& params_file);
+// A --params document (origin names it in errors); checks every field.
+geometry::AccelParams accel_params_from_json(const nlohmann::json& j, const std::string& origin);
 
 int run_accel(const AccelCommandOptions& o, std::ostream& out, std::ostream& err);
 

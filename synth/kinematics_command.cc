@@ -56,18 +56,12 @@ std::vector<double> angles(const CsvTable& t, const std::string& name, double cp
 
 constexpr double kMinPeriod = 1e-6, kMaxPeriod = 1.0;  // s
 
-int run_kinematics(const KinematicsCommandOptions& o, std::ostream& out, std::ostream& err) {
-  check_outputs({{"-o", o.output_file, ""}}, {o.recording_file, o.params_file});
-  if (o.recording_file.empty()) throw InputError("--recording", "", "required: a CSV recording");
-  if (!(o.counts_per_rev >= 1)) throw InputError("--counts-per-rev", std::to_string(o.counts_per_rev), "must be >= 1");
-  if (!(o.half_window > 0)) throw InputError("--window", std::to_string(o.half_window), "must be > 0 s");
-  const geometry::AccelParams params = accel_params(o.preset.empty() && o.params_file.empty() ? "thesis" : o.preset, o.params_file);
-  const CsvTable t = parse_csv_table(read_text_file(o.recording_file, "--recording"), o.recording_file);
-  const size_t tc = t.column("time_s", o.recording_file);
+std::vector<problems::RecordingSample> recording_samples(const CsvTable& t, double counts_per_rev, const std::string& origin) {
+  const size_t tc = t.column("time_s", origin);
   std::vector<size_t> rc;
-  for (const char* c : kReadings) rc.push_back(t.column(c, o.recording_file));
-  const std::vector<double> crank = angles(t, "crank", o.counts_per_rev, o.recording_file);
-  const std::vector<double> pedal = angles(t, "pedal", o.counts_per_rev, o.recording_file);
+  for (const char* c : kReadings) rc.push_back(t.column(c, origin));
+  const std::vector<double> crank = angles(t, "crank", counts_per_rev, origin);
+  const std::vector<double> pedal = angles(t, "pedal", counts_per_rev, origin);
   const bool truth = has_column(t, "theta03_true_deg") && has_column(t, "theta04_true_deg") &&
                      has_column(t, "omega3_true") && has_column(t, "omega4_true");
   std::vector<problems::RecordingSample> samples;
@@ -80,10 +74,10 @@ int run_kinematics(const KinematicsCommandOptions& o, std::ostream& out, std::os
     s.readings = {{r[rc[0]], r[rc[1]]}, {r[rc[2]], r[rc[3]]}, {r[rc[4]], r[rc[5]]}, {r[rc[6]], r[rc[7]]}};
     if (truth) {
       s.has_truth = true;
-      s.theta03_true = deg_to_rad(r[t.column("theta03_true_deg", o.recording_file)]);
-      s.theta04_true = deg_to_rad(r[t.column("theta04_true_deg", o.recording_file)]);
-      s.omega3_true = r[t.column("omega3_true", o.recording_file)];
-      s.omega4_true = r[t.column("omega4_true", o.recording_file)];
+      s.theta03_true = deg_to_rad(r[t.column("theta03_true_deg", origin)]);
+      s.theta04_true = deg_to_rad(r[t.column("theta04_true_deg", origin)]);
+      s.omega3_true = r[t.column("omega3_true", origin)];
+      s.omega4_true = r[t.column("omega4_true", origin)];
     }
     samples.push_back(s);
   }
@@ -95,10 +89,21 @@ int run_kinematics(const KinematicsCommandOptions& o, std::ostream& out, std::os
     std::nth_element(periods.begin(), periods.begin() + periods.size() / 2, periods.end());
     const double median = periods[periods.size() / 2];
     if (median > 0 && (median < kMinPeriod || median > kMaxPeriod)) {
-      throw InputError(o.recording_file + ": time_s", number_text(median) + " s median period",
+      throw InputError(origin + ": time_s", number_text(median) + " s median period",
                        "must be seconds at a rate of 1 Hz to 1 MHz (milliseconds or nanoseconds?)");
     }
   }
+  return samples;
+}
+
+int run_kinematics(const KinematicsCommandOptions& o, std::ostream& out, std::ostream& err) {
+  check_outputs({{"-o", o.output_file, ""}}, {o.recording_file, o.params_file});
+  if (o.recording_file.empty()) throw InputError("--recording", "", "required: a CSV recording");
+  if (!(o.counts_per_rev >= 1)) throw InputError("--counts-per-rev", std::to_string(o.counts_per_rev), "must be >= 1");
+  if (!(o.half_window > 0)) throw InputError("--window", std::to_string(o.half_window), "must be > 0 s");
+  const geometry::AccelParams params = accel_params(o.preset.empty() && o.params_file.empty() ? "thesis" : o.preset, o.params_file);
+  const CsvTable t = parse_csv_table(read_text_file(o.recording_file, "--recording"), o.recording_file);
+  std::vector<problems::RecordingSample> samples = recording_samples(t, o.counts_per_rev, o.recording_file);
   problems::IntegrityOptions io;
   io.counts_per_rev = o.counts_per_rev;
   std::vector<problems::IntegrityIssue> issues;

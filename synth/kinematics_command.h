@@ -5,7 +5,11 @@
 #include <iosfwd>
 #include <string>
 
+#include <vector>
+
+#include "problems/recording.h"
 #include "synth/accel_command.h"
+#include "synth/csv_table.h"
 
 namespace synth {
 
@@ -21,6 +25,10 @@ struct KinematicsCommandOptions {
 };
 
 int run_kinematics(const KinematicsCommandOptions& o, std::ostream& out, std::ostream& err);
+
+// The samples of a recording table (origin names it in errors): its
+// columns, encoder unwrapping, and timestamps in seconds (1 Hz to 1 MHz).
+std::vector<problems::RecordingSample> recording_samples(const CsvTable& t, double counts_per_rev, const std::string& origin);
 
 struct SimulateRecordingOptions {
   MotionOptions motion;

@@ -109,8 +109,8 @@ std::pair<int, int> shard_label(const json& doc, const std::string& file) {
   } catch (const InputError&) {
     throw InputError(at, label, "expected K/N (a file merged before cannot be merged again)");
   }
-  if (v[0] != std::floor(v[0]) || v[1] != std::floor(v[1]) || !(v[0] >= 1) || v[0] > v[1] || v[1] > 1e6) {
-    throw InputError(at, label, "expected K/N with whole numbers 1 <= K <= N");
+  if (v[0] != std::floor(v[0]) || v[1] != std::floor(v[1]) || !(v[0] >= 1) || v[0] > v[1] || v[1] > 1e5) {
+    throw InputError(at, label, "expected K/N with whole numbers 1 <= K <= N <= 100000");
   }
   return {static_cast<int>(v[0]), static_cast<int>(v[1])};
 }
@@ -276,11 +276,18 @@ int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostr
 int run_sweep_merge(const SweepMergeOptions& o, std::ostream& out, std::ostream& err) {
   if (o.inputs.empty()) throw InputError("FILES", "", "give the shard JSON files to merge");
   check_outputs({{"-o", o.output_file, ""}, {"--csv", o.csv_file, ""}, {"--report", o.report_file, ""}}, o.inputs);
+  std::vector<std::pair<std::string, json>> shards;
+  for (const std::string& f : o.inputs) shards.emplace_back(f, read_json_file(f, "FILES"));
+  const MergedSweep merged = merge_sweep_shards(shards);
+  return write_table(merged.rows, merged.input, o.output_file, o.csv_file, o.report_file, false, o.inputs, out, err);
+}
+
+MergedSweep merge_sweep_shards(const std::vector<std::pair<std::string, json>>& files) {
+  if (files.empty()) throw InputError("FILES", "", "give the shard JSON files to merge");
   json rows = json::array(), input;
   std::vector<std::string> shard_of;  // file of each K
   int shards = 0;
-  for (const std::string& f : o.inputs) {
-    const json doc = read_json_file(f, "FILES");
+  for (const auto& [f, doc] : files) {
     if (!doc.is_object()) throw InputError(f, "", "must be a JSON object: not a sweep table");
     if (!doc.contains("rows")) throw InputError(f + ": rows", "", "missing: not a sweep table");
     if (!doc.at("rows").is_array()) throw InputError(f + ": rows", doc.at("rows").dump().substr(0, 40), "must be an array of rows");
@@ -316,8 +323,8 @@ int run_sweep_merge(const SweepMergeOptions& o, std::ostream& out, std::ostream&
       throw InputError("FILES", "", "the same design appears in two shards (height " + rows[i].at("height_m").dump() + ")");
     }
   }
-  input["shard"] = "merged from " + std::to_string(o.inputs.size()) + " files";
-  return write_table(rows, input, o.output_file, o.csv_file, o.report_file, false, o.inputs, out, err);
+  input["shard"] = "merged from " + std::to_string(files.size()) + " files";
+  return {rows, input};
 }
 
 }  // namespace synth

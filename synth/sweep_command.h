@@ -36,4 +36,12 @@ struct SweepMergeOptions {
 
 int run_sweep_merge(const SweepMergeOptions& o, std::ostream& out, std::ostream& err);
 
+// Shard documents (file name, parsed JSON) joined into one sweep: every row
+// checked, the labels K/N one complete set, one configuration, no design
+// twice; InputError naming file: field otherwise.
+struct MergedSweep {
+  nlohmann::json rows, input;
+};
+MergedSweep merge_sweep_shards(const std::vector<std::pair<std::string, nlohmann::json>>& shards);
+
 }  // namespace synth

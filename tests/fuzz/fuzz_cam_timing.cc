@@ -1,0 +1,16 @@
+// A `synth timing` document (or design.json) as `synth cam` reads it, on to
+// the displacement profile the cam is built for (both sources).
+#include <nlohmann/json.hpp>
+
+#include "fuzz_common.h"
+#include "problems/timing_json.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const nlohmann::json j = nlohmann::json::parse(synth::fuzz::text(data, size), nullptr, false);
+  if (j.is_discarded()) return 0;
+  return synth::fuzz::expect_input_errors_only([&] {
+    const synth::problems::TimingDocument t = synth::problems::timing_document_from_json(j, "fuzz");
+    synth::problems::cam_profile(t, synth::problems::CamProfile::Source::kTiming);
+    synth::problems::cam_profile(t, synth::problems::CamProfile::Source::kRefit);
+  });
+}
