@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/input_error.h"
+#include "common/option_range.h"
 #include "common/number_text.h"
 #include "common/read_file.h"
 #include "common/read_json.h"
@@ -90,9 +91,11 @@ problems::PedallingSetup pedalling_setup(const MotionOptions& m, problems::Motio
                                                     {"--calf-length", m.calf_length}, {"--thigh-length", m.thigh_length}};
   for (const auto& [name, v] : lengths) {
     if (!(v > 0) || !std::isfinite(v)) throw InputError(name, number_text(v), "must be a length > 0 in m");
+    require_in_range(name, v, 1e-3, 10.0, "m");
   }
   if (!std::isfinite(m.crank_speed)) throw InputError("--crank-speed", number_text(m.crank_speed), "must be a finite number");
   if (m.crank_speed == 0) throw InputError("--crank-speed", number_text(m.crank_speed), "must be non-zero");
+  require_in_range("--crank-speed", std::abs(m.crank_speed), 1e-3, 1000.0, "rad/s in magnitude (negative: backwards)");
   s.params.crank = m.crank_length;
   s.params.pedal = m.pedal_length;
   s.params.calf = m.calf_length;
@@ -137,7 +140,6 @@ geometry::AccelParams accel_params_from_json(const json& j, const std::string& o
 
 geometry::AccelParams accel_params(const std::string& preset, const std::string& params_file) {
   if (!preset.empty() && !params_file.empty()) throw InputError("--params", params_file, "give either --preset or --params");
-  geometry::AccelParams p;
   if (!params_file.empty()) return accel_params_from_json(read_json_file(params_file, "--params"), params_file);
   if (preset.empty() || preset == "appendix") return geometry::appendix_accel_params();
   if (preset == "thesis") return problems::thesis_setup(0.20, problems::MotionMode::kThesis).params;
@@ -224,6 +226,18 @@ int run_sensors(const SensorsCommandOptions& o, std::ostream& out, std::ostream&
   const std::vector<double> precision = parse_list(o.precision, "--precision");
   for (double v : precision) {
     if (!(v > 0)) throw InputError("--precision", number_text(v), "must be a percentage > 0");
+    require_in_range("--precision", v, 0.0, 100.0, "percent");
+  }
+  // The placement's options, checked before the error analysis runs.
+  std::vector<double> band;
+  if (o.optimize) {
+    const double half = std::min(o.motion.calf_length, o.motion.thigh_length) / 2;
+    require_in_range("--joint-margin", o.joint_margin, 0.0, half, "m (half the shorter segment)");
+    require_in_range("--min-separation", o.min_separation, 1e-3, 2 * half, "m (the shorter segment)");
+    band = parse_number_list(o.offset_band, ',', 2, "--offset-band", "MIN,MAX in metres");
+    if (!(band[0] < band[1]) || std::abs(band[0]) > half || std::abs(band[1]) > half) {
+      throw InputError("--offset-band", o.offset_band, "needs MIN < MAX, both within +-" + number_text(half) + " m of the segment line");
+    }
   }
   const std::vector<double> sep = parse_number_list(o.separation, ':', 3, "--separation", "A:B:STEP in metres");
   if (!(sep[2] > 0) || sep[0] > sep[1] || (sep[1] - sep[0]) / sep[2] > 1000) {
@@ -277,7 +291,6 @@ int run_sensors(const SensorsCommandOptions& o, std::ostream& out, std::ostream&
   }
   json placements = json::array();
   if (o.optimize) {
-    const std::vector<double> band = parse_number_list(o.offset_band, ',', 2, "--offset-band", "MIN,MAX in metres");
     problems::PlacementOptions po;
     po.joint_margin = o.joint_margin;
     po.y_min = band[0];

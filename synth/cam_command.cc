@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/input_error.h"
+#include "common/option_range.h"
 #include "common/number_text.h"
 #include "common/read_file.h"
 #include "common/read_json.h"
@@ -62,6 +63,13 @@ problems::CamProfile::Source profile_source(const std::string& s) {
 // Cam angles sampled: the fine check uses ten times as many, and the exact
 // region's size and time grow with them.
 constexpr int kMinCamSamples = 36, kMaxCamSamples = 36000;
+// The geometry options of both cam commands: L and the roller within
+// physical sizes (the roller ratio's own bound [0, 1) is the design's).
+void check_cam_geometry(double follower_length, double roller_ratio) {
+  require_in_range("--follower-length", follower_length, 1e-3, 10.0, "m");
+  require_in_range("--roller-ratio", roller_ratio, 0.0, 1.0, "");
+}
+
 int cam_samples(int samples) {
   if (samples < kMinCamSamples || samples > kMaxCamSamples) {
     throw InputError("--samples", std::to_string(samples),
@@ -82,19 +90,23 @@ CamStage cam_stage(const CamCommandOptions& o, const json& timing_doc, const std
   problems::CamSpec& spec = stage.spec;
   spec.cam_direction = direction_sign(o.direction);
   spec.objective = objective_of(o.objective);
+  check_cam_geometry(o.follower_length_m, o.roller_ratio);
   spec.follower_length = o.follower_length_m;
   spec.roller_ratio = o.roller_ratio;
   spec.allow_undercut = o.allow_undercut;
   spec.samples = cam_samples(o.samples);
   spec.cross_check = o.cross_check;
-  if (!(o.shaft_radius_m >= 0) || !std::isfinite(o.shaft_radius_m)) {
-    throw InputError("--shaft-radius", std::to_string(o.shaft_radius_m), "must be a length >= 0 in m");
+  require_in_range("--shaft-radius", o.shaft_radius_m, 0.0, 10.0, "m");
+  {
   }
   if (o.alpha_max_deg && !(*o.alpha_max_deg > 0 && *o.alpha_max_deg < 90)) {
     throw InputError("--alpha-max", number_text(*o.alpha_max_deg), "must be between 0 and 90 deg (exclusive), or auto");
   }
   if (!(o.max_pivot_distance_m > 0) || !std::isfinite(o.max_pivot_distance_m)) {
     throw InputError("--max-pivot-distance", number_text(o.max_pivot_distance_m), "must be a length > 0 in m");
+  }
+  require_in_range("--max-pivot-distance", o.max_pivot_distance_m, 1e-3, 100.0, "m");
+  {
   }
   const problems::TimingDocument t = problems::timing_document_from_json(timing_doc, origin);
   spec.follower = problems::cam_profile(t, profile_source(o.profile));
@@ -229,6 +241,7 @@ int run_sweep_pressure(const SweepPressureOptions& o, std::ostream& out, std::os
   }
   problems::CamSpec base;
   base.objective = objective_of(o.objective);
+  check_cam_geometry(o.follower_length_m, o.roller_ratio);
   base.follower_length = o.follower_length_m;
   base.roller_ratio = o.roller_ratio;
   base.allow_undercut = o.allow_undercut;

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/input_error.h"
+#include "common/option_range.h"
 #include "common/number_text.h"
 #include "common/read_file.h"
 #include "common/units.h"
@@ -100,7 +101,9 @@ int run_kinematics(const KinematicsCommandOptions& o, std::ostream& out, std::os
   check_outputs({{"-o", o.output_file, ""}}, {o.recording_file, o.params_file});
   if (o.recording_file.empty()) throw InputError("--recording", "", "required: a CSV recording");
   if (!(o.counts_per_rev >= 1)) throw InputError("--counts-per-rev", std::to_string(o.counts_per_rev), "must be >= 1");
+  require_in_range("--counts-per-rev", o.counts_per_rev, 1.0, 1e9, "");
   if (!(o.half_window > 0)) throw InputError("--window", std::to_string(o.half_window), "must be > 0 s");
+  require_in_range("--window", o.half_window, 1e-4, 10.0, "s");
   const geometry::AccelParams params = accel_params(o.preset.empty() && o.params_file.empty() ? "thesis" : o.preset, o.params_file);
   const CsvTable t = parse_csv_table(read_text_file(o.recording_file, "--recording"), o.recording_file);
   std::vector<problems::RecordingSample> samples = recording_samples(t, o.counts_per_rev, o.recording_file);
@@ -180,16 +183,19 @@ constexpr double kMaxRecordingSamples = 1e7;
 
 int run_simulate_recording(const SimulateRecordingOptions& o, std::ostream& out, std::ostream& err) {
   const problems::MotionMode mode = problems::motion_mode(o.preset, "--preset");
-  if (!(o.separation > 0) || o.separation > 0.3) throw InputError("--separation", std::to_string(o.separation), "must be in (0, 0.3] m");
+  require_in_range("--separation", o.separation, 1e-3, 0.3, "m");
   if (!(o.rate > 0) || !std::isfinite(o.rate)) throw InputError("--rate", number_text(o.rate), "must be a finite number > 0 (samples per second)");
+  require_in_range("--rate", o.rate, 1.0, 1e6, "Hz");
   if (!(o.seconds > 0) || !std::isfinite(o.seconds)) throw InputError("--seconds", number_text(o.seconds), "must be a finite number > 0");
+  if (o.rate * o.seconds < 2) {
+    throw InputError("--seconds", number_text(o.seconds), "--rate x --seconds = " + number_text(o.rate * o.seconds) + " samples: at least 2");
+  }
+  require_in_range("--counts-per-rev", o.counts_per_rev, 1.0, 1e9, "");
   if (o.rate * o.seconds > kMaxRecordingSamples) {
     throw InputError("--seconds", number_text(o.seconds), "--rate x --seconds = " + number_text(o.rate * o.seconds) +
                                                              " samples: at most " + number_text(kMaxRecordingSamples));
   }
-  if (!(o.noise_percent >= 0) || !std::isfinite(o.noise_percent)) {
-    throw InputError("--noise", number_text(o.noise_percent), "must be a finite number >= 0 percent");
-  }
+  require_in_range("--noise", o.noise_percent, 0.0, 100.0, "percent");
   problems::SimulatedRecordingOptions so;
   so.rate = o.rate;
   so.seconds = o.seconds;

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "common/input_error.h"
+#include "common/option_range.h"
 #include "common/number_text.h"
 #include "common/units.h"
 #include "problems/ankle_trajectory.h"
@@ -65,11 +66,8 @@ problems::SynthesisSpec linkage_spec(const LinkageCommandOptions& o, std::string
   if (o.starts < 1) throw InputError("--starts", std::to_string(o.starts), "must be at least 1");
   if (o.refine < 1) throw InputError("--refine", std::to_string(o.refine), "must be at least 1");
   require_finite("--min-transmission", o.min_transmission_deg);
-  if (o.min_transmission_deg <= 0.0 || o.min_transmission_deg >= 90.0) {
-    throw InputError("--min-transmission", number_text(o.min_transmission_deg), "must be in (0, 90) degrees");
-  }
-  require_finite("--band-sd", o.band_sd);
-  if (o.band_sd <= 0.0) throw InputError("--band-sd", number_text(o.band_sd), "must be > 0");
+  require_in_range("--min-transmission", o.min_transmission_deg, 1.0, 89.0, "degrees");
+  require_in_range("--band-sd", o.band_sd, 0.01, 10.0, "SD");
   require_finite("--knee-margin", o.knee_margin_deg);
   if (o.knee_margin_deg < kMinKneeMarginDeg || o.knee_margin_deg > 10.0) {
     throw InputError("--knee-margin", number_text(o.knee_margin_deg),
@@ -180,7 +178,7 @@ problems::SynthesisSpec linkage_spec(const LinkageCommandOptions& o, std::string
   }
   spec.region = parse_region(o.pivot_region, ymin);
   require_finite("--max-lag-range", o.max_lag_range_deg);
-  if (o.max_lag_range_deg < 0) throw InputError("--max-lag-range", number_text(o.max_lag_range_deg), "must be >= 0 deg (0: no limit)");
+  if (o.max_lag_range_deg != 0) require_in_range("--max-lag-range", o.max_lag_range_deg, 1.0, 359.0, "deg (0: no limit)");
   if (o.max_lag_range_deg > 0) {
     if (!spec.closed) throw InputError("--max-lag-range", number_text(o.max_lag_range_deg), "needs a closed path");
     if (o.max_lag_range_deg >= 360) throw InputError("--max-lag-range", number_text(o.max_lag_range_deg), "must be below 360 deg");

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "common/input_error.h"
+#include "common/option_range.h"
 #include "common/number_text.h"
 #include "common/read_file.h"
 #include "common/read_json.h"
@@ -204,9 +205,9 @@ int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostr
   if (shard[0] != std::floor(shard[0]) || shard[1] != std::floor(shard[1]) || !(shard[0] >= 1) || shard[0] > shard[1]) {
     throw InputError("--shard", o.shard, "expected K/N with whole numbers 1 <= K <= N");
   }
-  for (const auto& [name, v] : {std::pair{"--from", o.from}, std::pair{"--to", o.to}, std::pair{"--step", o.step}}) {
-    if (!std::isfinite(v)) throw InputError(name, number_text(v), "must be a finite number");
-  }
+  require_in_range("--from", o.from, 0.5, 2.5, "m (heights within 0.5-2.5 m)");
+  require_in_range("--to", o.to, 0.5, 2.5, "m (heights within 0.5-2.5 m)");
+  require_in_range("--step", o.step, 0.0, 2.0, "m");
   if (!(o.step > 0)) throw InputError("--step", number_text(o.step), "must be > 0 m");
   if (o.from > o.to) throw InputError("--from", number_text(o.from), "must be <= --to (" + number_text(o.to) + " m)");
   if ((o.to - o.from) / o.step > kMaxGridValues) {

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/input_error.h"
+#include "common/option_range.h"
 #include "common/read_file.h"
 #include "common/read_json.h"
 #include "common/units.h"
@@ -68,8 +69,8 @@ TimingStage timing_stage(const TimingCommandOptions& o, const json& given, const
   }
   fo.degree = o.follower_degree;
   fo.continuity = o.continuity;
-  fo.p0_slope = o.p0_slope;
-  fo.pin_start_weight = o.pin_start_weight;
+  fo.p0_slope = require_in_range("--p0-slope", o.p0_slope, -100.0, 100.0, "deg/deg");
+  fo.pin_start_weight = require_in_range("--pin-start-weight", o.pin_start_weight, 0.0, 1e6, "(0: off)");
 
   std::string gait_source;
   const problems::TimingContext ctx = problems::timing_context_from_json(source, origin, o.gait_file, &gait_source);

@@ -303,7 +303,7 @@ printf '{"linkage": {"starts": 20.5}}' > "$dir/starts.json"
 expect_error "^synth: $dir/seed.json: linkage.seed = 1e+30: must be a whole number" design --config "$dir/seed.json"
 expect_error "^synth: $dir/starts.json: linkage.starts = 20.5: must be a whole number" design --config "$dir/starts.json"
 expect_error "^synth: --set: linkage.seed = -1: must be a whole number" design --set linkage.seed=-1
-expect_error "^synth: --max-lag-range = -5: must be >= 0" linkage --max-lag-range -5
+expect_error "^synth: --max-lag-range = -5: must be in \[1, 359\] deg (0: no limit)" linkage --max-lag-range -5
 expect_error "^synth: --crank-speed = nan: must be a finite number" sensors --crank-speed nan
 expect_error "^synth: --step = 1e-12: gives 7.6e+11 heights" sweep heights --step 1e-12
 expect_error "^synth: --samples = 100000000: must be in \[36, 36000\]" cam --timing "$timing" --samples 100000000
@@ -316,7 +316,8 @@ expect_error "^synth: --points excludes --knee-margin" linkage --points "$dir/fo
 # Messages that named the wrong option.
 expect_error "^synth: --monte-carlo = -1" sensors --monte-carlo -1
 expect_error "^synth: --seconds = 0" simulate-recording --seconds 0
-expect_error "^synth: --thigh-length = 100: longer than --calf-length" sensors --thigh-length 100
+expect_error "^synth: --thigh-length = 100: must be in \[0.001, 10\] m" sensors --thigh-length 100
+expect_error "^synth: --thigh-length = 2: longer than --calf-length" sensors --thigh-length 2
 
 
 # Nonsense accepted before.
