@@ -29,5 +29,5 @@ PY
 if "$synth" sweep merge "$dir/s1.json" "$dir/s1.json" -o "$dir/bad.json" 2> "$dir/err" > /dev/null; then
   echo "FAIL: merging a shard twice was accepted"; exit 1
 fi
-grep -q "appears in two shards" "$dir/err" || { echo "FAIL: merge error message"; cat "$dir/err"; exit 1; }
+grep -q "input.shard = 1/2: is also the shard of" "$dir/err" || { echo "FAIL: merge error message"; cat "$dir/err"; exit 1; }
 echo "5 passed, 0 failed"
