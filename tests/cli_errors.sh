@@ -393,5 +393,13 @@ expect_error "^synth: command = frobnicate: unknown: expected one of linkage" fr
 expect_error "^synth: sweep subcommand = nothing: unknown: expected one of heights, merge, pressure" sweep nothing
 expect_error "^synth: accel subcommand = sideways: unknown" accel sideways
 
+# A sweep in which every design fails: its table is written, exit 3.
+rm -f "$dir/failsweep.json"
+"$synth" sweep heights -q --from 1.75 --to 1.75 --set linkage.starts=5 --set linkage.refine=1 --set cam.alpha_max_deg=45 \
+  -o "$dir/failsweep.json" > /dev/null 2> "$dir/stderr"
+rc=$?
+if [ $rc -eq 3 ] && [ -s "$dir/failsweep.json" ] && grep -q "none of the 1 designs passed" "$dir/stderr"; then pass=$((pass+1))
+else echo "FAIL (sweep heights where every design fails): exit $rc"; cat "$dir/stderr"; fail=$((fail+1)); fi
+
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]
