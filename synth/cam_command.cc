@@ -97,17 +97,10 @@ CamStage cam_stage(const CamCommandOptions& o, const json& timing_doc, const std
   spec.samples = cam_samples(o.samples);
   spec.cross_check = o.cross_check;
   require_in_range("--shaft-radius", o.shaft_radius_m, 0.0, 10.0, "m");
-  {
-  }
   if (o.alpha_max_deg && !(*o.alpha_max_deg > 0 && *o.alpha_max_deg < 90)) {
     throw InputError("--alpha-max", number_text(*o.alpha_max_deg), "must be between 0 and 90 deg (exclusive), or auto");
   }
-  if (!(o.max_pivot_distance_m > 0) || !std::isfinite(o.max_pivot_distance_m)) {
-    throw InputError("--max-pivot-distance", number_text(o.max_pivot_distance_m), "must be a length > 0 in m");
-  }
   require_in_range("--max-pivot-distance", o.max_pivot_distance_m, 1e-3, 100.0, "m");
-  {
-  }
   const problems::TimingDocument t = problems::timing_document_from_json(timing_doc, origin);
   spec.follower = problems::cam_profile(t, profile_source(o.profile));
   spec.crank_direction = t.direction;

@@ -100,9 +100,7 @@ std::vector<problems::RecordingSample> recording_samples(const CsvTable& t, doub
 int run_kinematics(const KinematicsCommandOptions& o, std::ostream& out, std::ostream& err) {
   check_outputs({{"-o", o.output_file, ""}}, {o.recording_file, o.params_file});
   if (o.recording_file.empty()) throw InputError("--recording", "", "required: a CSV recording");
-  if (!(o.counts_per_rev >= 1)) throw InputError("--counts-per-rev", std::to_string(o.counts_per_rev), "must be >= 1");
   require_in_range("--counts-per-rev", o.counts_per_rev, 1.0, 1e9, "");
-  if (!(o.half_window > 0)) throw InputError("--window", std::to_string(o.half_window), "must be > 0 s");
   require_in_range("--window", o.half_window, 1e-4, 10.0, "s");
   const geometry::AccelParams params = accel_params(o.preset.empty() && o.params_file.empty() ? "thesis" : o.preset, o.params_file);
   const CsvTable t = parse_csv_table(read_text_file(o.recording_file, "--recording"), o.recording_file);
@@ -184,7 +182,6 @@ constexpr double kMaxRecordingSamples = 1e7;
 int run_simulate_recording(const SimulateRecordingOptions& o, std::ostream& out, std::ostream& err) {
   const problems::MotionMode mode = problems::motion_mode(o.preset, "--preset");
   require_in_range("--separation", o.separation, 1e-3, 0.3, "m");
-  if (!(o.rate > 0) || !std::isfinite(o.rate)) throw InputError("--rate", number_text(o.rate), "must be a finite number > 0 (samples per second)");
   require_in_range("--rate", o.rate, 1.0, 1e6, "Hz");
   if (!(o.seconds > 0) || !std::isfinite(o.seconds)) throw InputError("--seconds", number_text(o.seconds), "must be a finite number > 0");
   if (o.rate * o.seconds < 2) {
