@@ -23,13 +23,18 @@ struct GaitTable {
   size_t samples() const { return hip.mean_deg.size(); }
 };
 
-// Parsers validate everything (equal lengths, >= 8 samples, finite numbers,
+// Largest table: 1001 samples, so at most 1000 distinct targets (the
+// synthesis's limit; its time grows with the square of the target count).
+constexpr size_t kMaxGaitSamples = 1001;
+
+// Parsers validate everything (equal lengths, 8 to kMaxGaitSamples samples, finite numbers,
 // SD >= 0, plausible angle ranges) and throw synth::InputError naming the
 // field or file line. They do not close the cycle.
 GaitTable parse_gait_json(const std::string& text, const std::string& origin);
 GaitTable parse_gait_csv(const std::string& text, const std::string& origin);
-// By extension: .csv is CSV, anything else JSON.
-GaitTable load_gait_file(const std::string& path);
+// .csv is CSV, .json JSON, any other name by content ('{' first: JSON).
+// Errors of a file that cannot be read name `option`.
+GaitTable load_gait_file(const std::string& path, const std::string& option = "--gait");
 GaitTable default_gait_table();
 
 // Sets the last sample equal to the first (mean and SD), recording the old values.

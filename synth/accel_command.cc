@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/input_error.h"
+#include "common/option_range.h"
 #include "common/number_text.h"
 #include "common/read_file.h"
 #include "common/read_json.h"
@@ -29,7 +30,8 @@ const std::vector<std::string> kSegmentColumns = {"omega3", "alpha3", "theta03_d
 const std::vector<std::string> kReadingColumns = {"a_c1x", "a_c1y", "a_c2x", "a_c2y", "a_t1x", "a_t1y", "a_t2x", "a_t2y"};
 
 double positive(const json& j, const char* key, const std::string& where) {
-  if (!j.contains(key) || !j.at(key).is_number()) throw InputError(where + "." + key, "", "missing or not a number");
+  if (!j.contains(key)) throw InputError(where + "." + key, "", "missing");
+  if (!j.at(key).is_number()) throw InputError(where + "." + key, j.at(key).dump().substr(0, 40), "must be a number");
   const double v = j.at(key).get<double>();
   if (!(v > 0) || !std::isfinite(v)) throw InputError(where + "." + key, number_text(v), "must be > 0");
   return v;
@@ -74,6 +76,11 @@ std::vector<double> parse_list(const std::string& text, const std::string& optio
   return v;
 }
 
+// Bounds on the work of one error analysis (crank angles x draws, about
+// 0.3 s at the defaults 360 x 2000).
+constexpr int kMaxCrankSamples = 36000;
+constexpr int kMaxMonteCarlo = 100000;
+
 }  // namespace
 
 problems::PedallingSetup pedalling_setup(const MotionOptions& m, problems::MotionMode mode, double separation) {
@@ -84,8 +91,11 @@ problems::PedallingSetup pedalling_setup(const MotionOptions& m, problems::Motio
                                                     {"--calf-length", m.calf_length}, {"--thigh-length", m.thigh_length}};
   for (const auto& [name, v] : lengths) {
     if (!(v > 0) || !std::isfinite(v)) throw InputError(name, number_text(v), "must be a length > 0 in m");
+    require_in_range(name, v, 1e-3, 10.0, "m");
   }
-  if (!std::isfinite(m.crank_speed) || m.crank_speed == 0) throw InputError("--crank-speed", number_text(m.crank_speed), "must be non-zero");
+  if (!std::isfinite(m.crank_speed)) throw InputError("--crank-speed", number_text(m.crank_speed), "must be a finite number");
+  if (m.crank_speed == 0) throw InputError("--crank-speed", number_text(m.crank_speed), "must be non-zero");
+  require_in_range("--crank-speed", std::abs(m.crank_speed), 1e-3, 1000.0, "rad/s in magnitude (negative: backwards)");
   s.params.crank = m.crank_length;
   s.params.pedal = m.pedal_length;
   s.params.calf = m.calf_length;
@@ -96,35 +106,48 @@ problems::PedallingSetup pedalling_setup(const MotionOptions& m, problems::Motio
     try {
       problems::pedalling_state(s, kTwoPi * i / 360);
     } catch (const InfeasibleError& e) {
+      // Too far (the hip's fault) or too near for segments this unequal (the longer one's).
+      const double th = kTwoPi * i / 360;
+      const double dist = std::hypot(s.hip.x - m.crank_length * std::cos(th) - m.pedal_length * std::cos(s.pedal_angle),
+                                     s.hip.y - m.crank_length * std::sin(th) - m.pedal_length * std::sin(s.pedal_angle));
+      if (dist < std::abs(m.calf_length - m.thigh_length)) {
+        const bool thigh = m.thigh_length > m.calf_length;
+        throw InputError(thigh ? "--thigh-length" : "--calf-length", number_text(thigh ? m.thigh_length : m.calf_length),
+                         std::string("longer than ") + (thigh ? "--calf-length" : "--thigh-length") + " by more than the hip's distance to the foot joint (" +
+                             number_text(dist) + " m at crank " + std::to_string(i) + " deg): the leg cannot fold that far");
+      }
       throw InputError("--hip", m.hip, std::string("the leg cannot follow the pedal: ") + e.what());
     }
   }
   return s;
 }
 
+geometry::AccelParams accel_params_from_json(const json& j, const std::string& origin) {
+  if (!j.is_object()) throw InputError(origin, j.dump().substr(0, 40), "must be a JSON object");
+  geometry::AccelParams p;
+  p.crank = positive(j, "crank", origin);
+  p.pedal = positive(j, "pedal", origin);
+  p.calf = positive(j, "calf", origin);
+  p.thigh = positive(j, "thigh", origin);
+  p.rc1 = point(j, "rc1", origin);
+  p.rc2 = point(j, "rc2", origin);
+  p.rt1 = point(j, "rt1", origin);
+  p.rt2 = point(j, "rt2", origin);
+  p.g = positive(j, "g", origin);
+  check_params(p, origin);
+  return p;
+}
+
 geometry::AccelParams accel_params(const std::string& preset, const std::string& params_file) {
   if (!preset.empty() && !params_file.empty()) throw InputError("--params", params_file, "give either --preset or --params");
-  geometry::AccelParams p;
-  if (!params_file.empty()) {
-    const json j = read_json_file(params_file, "--params");
-    p.crank = positive(j, "crank", params_file);
-    p.pedal = positive(j, "pedal", params_file);
-    p.calf = positive(j, "calf", params_file);
-    p.thigh = positive(j, "thigh", params_file);
-    p.rc1 = point(j, "rc1", params_file);
-    p.rc2 = point(j, "rc2", params_file);
-    p.rt1 = point(j, "rt1", params_file);
-    p.rt2 = point(j, "rt2", params_file);
-    p.g = positive(j, "g", params_file);
-    check_params(p, params_file);
-    return p;
-  }
+  if (!params_file.empty()) return accel_params_from_json(read_json_file(params_file, "--params"), params_file);
   if (preset.empty() || preset == "appendix") return geometry::appendix_accel_params();
   if (preset == "thesis") return problems::thesis_setup(0.20, problems::MotionMode::kThesis).params;
   throw InputError("--preset", preset, "must be appendix or thesis");
 }
 
 int run_accel(const AccelCommandOptions& o, std::ostream& out, std::ostream& err) {
+  check_outputs({{"-o", o.output_file, ""}}, {o.input_file, o.params_file});
   const geometry::AccelParams p = accel_params(o.preset, o.params_file);
   if (o.input_file.empty()) throw InputError("--input", "", "required: a CSV file with a header row");
   if (o.omega_sign != "positive" && o.omega_sign != "continuity") {
@@ -183,9 +206,10 @@ int run_accel(const AccelCommandOptions& o, std::ostream& out, std::ostream& err
       rows.push_back(row);
     }
   }
+  require_finite_rows(header, rows, t.lines, o.input_file);
   const std::string text = format_csv_table(header, rows);
   if (!o.output_file.empty()) {
-    write_file_atomically(o.output_file, text);
+    write_outputs({{"-o", o.output_file, text}}, {o.input_file, o.params_file});
     if (!o.quiet) err << "synth accel: " << rows.size() << " rows written to " << o.output_file << "\n";
   } else {
     out << text;
@@ -194,6 +218,7 @@ int run_accel(const AccelCommandOptions& o, std::ostream& out, std::ostream& err
 }
 
 int run_sensors(const SensorsCommandOptions& o, std::ostream& out, std::ostream& err) {
+  check_outputs({{"-o", o.output_file, ""}}, {});
   const problems::MotionMode mode = problems::motion_mode(o.preset, "--preset");
   if (o.segment != "calf" && o.segment != "thigh" && o.segment != "both") {
     throw InputError("--segment", o.segment, "must be calf, thigh or both");
@@ -201,6 +226,18 @@ int run_sensors(const SensorsCommandOptions& o, std::ostream& out, std::ostream&
   const std::vector<double> precision = parse_list(o.precision, "--precision");
   for (double v : precision) {
     if (!(v > 0)) throw InputError("--precision", number_text(v), "must be a percentage > 0");
+    require_in_range("--precision", v, 0.0, 100.0, "percent");
+  }
+  // The placement's options, checked before the error analysis runs.
+  std::vector<double> band;
+  if (o.optimize) {
+    const double half = std::min(o.motion.calf_length, o.motion.thigh_length) / 2;
+    require_in_range("--joint-margin", o.joint_margin, 0.0, half, "m (half the shorter segment)");
+    require_in_range("--min-separation", o.min_separation, 1e-3, 2 * half, "m (the shorter segment)");
+    band = parse_number_list(o.offset_band, ',', 2, "--offset-band", "MIN,MAX in metres");
+    if (!(band[0] < band[1]) || std::abs(band[0]) > half || std::abs(band[1]) > half) {
+      throw InputError("--offset-band", o.offset_band, "needs MIN < MAX, both within +-" + number_text(half) + " m of the segment line");
+    }
   }
   const std::vector<double> sep = parse_number_list(o.separation, ':', 3, "--separation", "A:B:STEP in metres");
   if (!(sep[2] > 0) || sep[0] > sep[1] || (sep[1] - sep[0]) / sep[2] > 1000) {
@@ -209,7 +246,12 @@ int run_sensors(const SensorsCommandOptions& o, std::ostream& out, std::ostream&
   if (!(sep[0] > 0)) {
     throw InputError("--separation", o.separation, "must be > 0: zero separation makes the 2x2 system of Eq. 3.19 singular");
   }
-  if (o.samples < 4 || o.monte_carlo < 0) throw InputError("--samples", std::to_string(o.samples), "must be >= 4");
+  if (o.samples < 4 || o.samples > kMaxCrankSamples) {
+    throw InputError("--samples", std::to_string(o.samples), "must be in [4, " + std::to_string(kMaxCrankSamples) + "]");
+  }
+  if (o.monte_carlo < 0 || o.monte_carlo > kMaxMonteCarlo) {
+    throw InputError("--monte-carlo", std::to_string(o.monte_carlo), "must be in [0, " + std::to_string(kMaxMonteCarlo) + "] (0: none)");
+  }
   problems::SensorErrorOptions eo;
   eo.crank_samples = o.samples;
   eo.monte_carlo = o.monte_carlo;
@@ -249,7 +291,6 @@ int run_sensors(const SensorsCommandOptions& o, std::ostream& out, std::ostream&
   }
   json placements = json::array();
   if (o.optimize) {
-    const std::vector<double> band = parse_number_list(o.offset_band, ',', 2, "--offset-band", "MIN,MAX in metres");
     problems::PlacementOptions po;
     po.joint_margin = o.joint_margin;
     po.y_min = band[0];
@@ -289,7 +330,7 @@ int run_sensors(const SensorsCommandOptions& o, std::ostream& out, std::ostream&
   doc["error"] = rows;
   if (o.optimize) doc["placement"] = placements;
   const std::string text = doc.dump(1) + "\n";
-  if (!o.output_file.empty()) write_file_atomically(o.output_file, text);
+  write_outputs({{"-o", o.output_file, text}}, {});
   if (o.json_stdout) {
     out << text;
     return 0;

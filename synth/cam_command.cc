@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/input_error.h"
+#include "common/option_range.h"
 #include "common/number_text.h"
 #include "common/read_file.h"
 #include "common/read_json.h"
@@ -59,6 +60,24 @@ problems::CamProfile::Source profile_source(const std::string& s) {
   throw InputError("--profile", s, "must be timing or refit");
 }
 
+// Cam angles sampled: the fine check uses ten times as many, and the exact
+// region's size and time grow with them.
+constexpr int kMinCamSamples = 36, kMaxCamSamples = 36000;
+// The geometry options of both cam commands: L and the roller within
+// physical sizes (the roller ratio's own bound [0, 1) is the design's).
+void check_cam_geometry(double follower_length, double roller_ratio) {
+  require_in_range("--follower-length", follower_length, 1e-3, 10.0, "m");
+  require_in_range("--roller-ratio", roller_ratio, 0.0, 1.0, "");
+}
+
+int cam_samples(int samples) {
+  if (samples < kMinCamSamples || samples > kMaxCamSamples) {
+    throw InputError("--samples", std::to_string(samples),
+                     "must be in [" + std::to_string(kMinCamSamples) + ", " + std::to_string(kMaxCamSamples) + "]");
+  }
+  return samples;
+}
+
 }  // namespace
 
 std::optional<double> parse_alpha_max(const std::string& text) {
@@ -71,20 +90,17 @@ CamStage cam_stage(const CamCommandOptions& o, const json& timing_doc, const std
   problems::CamSpec& spec = stage.spec;
   spec.cam_direction = direction_sign(o.direction);
   spec.objective = objective_of(o.objective);
+  check_cam_geometry(o.follower_length_m, o.roller_ratio);
   spec.follower_length = o.follower_length_m;
   spec.roller_ratio = o.roller_ratio;
   spec.allow_undercut = o.allow_undercut;
-  spec.samples = o.samples;
+  spec.samples = cam_samples(o.samples);
   spec.cross_check = o.cross_check;
-  if (!(o.shaft_radius_m >= 0) || !std::isfinite(o.shaft_radius_m)) {
-    throw InputError("--shaft-radius", std::to_string(o.shaft_radius_m), "must be a length >= 0 in m");
-  }
+  require_in_range("--shaft-radius", o.shaft_radius_m, 0.0, 10.0, "m");
   if (o.alpha_max_deg && !(*o.alpha_max_deg > 0 && *o.alpha_max_deg < 90)) {
     throw InputError("--alpha-max", number_text(*o.alpha_max_deg), "must be between 0 and 90 deg (exclusive), or auto");
   }
-  if (!(o.max_pivot_distance_m > 0) || !std::isfinite(o.max_pivot_distance_m)) {
-    throw InputError("--max-pivot-distance", number_text(o.max_pivot_distance_m), "must be a length > 0 in m");
-  }
+  require_in_range("--max-pivot-distance", o.max_pivot_distance_m, 1e-3, 100.0, "m");
   const problems::TimingDocument t = problems::timing_document_from_json(timing_doc, origin);
   spec.follower = problems::cam_profile(t, profile_source(o.profile));
   spec.crank_direction = t.direction;
@@ -137,14 +153,17 @@ CamStage cam_stage(const CamCommandOptions& o, const json& timing_doc, const std
 }
 
 int run_cam(const CamCommandOptions& o, std::ostream& out, std::ostream& err) {
+  const std::vector<std::string> inputs{o.timing_file};
+  check_outputs({{"-o", o.output_file, ""}, {"--dxf", o.dxf_file, ""}, {"--csv", o.csv_file, ""}}, inputs);
   const CamStage stage = cam_stage(o, load_timing_json(o.timing_file), o.timing_file, err);
   const problems::CamSpec& spec = stage.spec;
   const problems::CamDesign& d = stage.design;
   const problems::CamSimulation& sim = stage.simulation;
   const std::string text = stage.doc.dump(1) + "\n";
-  if (!o.output_file.empty()) write_file_atomically(o.output_file, text);
-  if (!o.dxf_file.empty()) write_cam_dxf(o.dxf_file, d);
-  if (!o.csv_file.empty()) write_cam_csv(o.csv_file, d);
+  write_outputs({{"-o", o.output_file, text},
+                 {"--dxf", o.dxf_file, o.dxf_file.empty() ? "" : cam_dxf_text(d)},
+                 {"--csv", o.csv_file, o.csv_file.empty() ? "" : cam_csv_text(d)}},
+                inputs);
   if (o.json_stdout) {
     out << text;
     return 0;
@@ -205,6 +224,7 @@ AlphaRange parse_alpha_range(const std::string& text) {
 }  // namespace
 
 int run_sweep_pressure(const SweepPressureOptions& o, std::ostream& out, std::ostream& err) {
+  check_outputs({{"-o", o.output_file, ""}, {"--csv", o.csv_file, ""}, {"--report", o.report_file, ""}}, {o.timing_file});
   const AlphaRange range = parse_alpha_range(o.alpha);
   std::vector<int> dirs;
   if (o.direction == "both") {
@@ -214,10 +234,11 @@ int run_sweep_pressure(const SweepPressureOptions& o, std::ostream& out, std::os
   }
   problems::CamSpec base;
   base.objective = objective_of(o.objective);
+  check_cam_geometry(o.follower_length_m, o.roller_ratio);
   base.follower_length = o.follower_length_m;
   base.roller_ratio = o.roller_ratio;
   base.allow_undercut = o.allow_undercut;
-  base.samples = o.samples;
+  base.samples = cam_samples(o.samples);
   base.cross_check = false;
   const problems::TimingDocument t = load_timing(o.timing_file);
   base.follower = problems::cam_profile(t, profile_source(o.profile));
@@ -255,15 +276,14 @@ int run_sweep_pressure(const SweepPressureOptions& o, std::ostream& out, std::os
                   {"length_unit", o.unit_length ? "L" : "m"}};
   doc["rows"] = rows;
   const std::string text = doc.dump(1) + "\n";
-  if (!o.output_file.empty()) write_file_atomically(o.output_file, text);
-  if (!o.csv_file.empty()) {
-    write_file_atomically(o.csv_file, json_rows_to_csv({"direction", "alpha_max_deg", "feasible", "pivot_distance_m",
+  write_outputs({{"-o", o.output_file, text},
+                 {"--csv", o.csv_file, o.csv_file.empty() ? "" : json_rows_to_csv({"direction", "alpha_max_deg", "feasible", "pivot_distance_m",
                                                         "prime_radius_m", "base_radius_m", "min_convex_curvature_radius_m",
                                                         "undercut", "positive_base_radius", "max_pressure_angle_deg",
                                                         "length_unit", "reason"},
-                                                       doc["rows"]));
-  }
-  if (!o.report_file.empty()) write_file_atomically(o.report_file, pressure_report_html(doc));
+                                                       doc["rows"])},
+                 {"--report", o.report_file, o.report_file.empty() ? "" : pressure_report_html(doc)}},
+                {o.timing_file});
   if (o.json_stdout) {
     out << text;
     return 0;

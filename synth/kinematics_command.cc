@@ -1,5 +1,6 @@
 #include "synth/kinematics_command.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -8,6 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "common/input_error.h"
+#include "common/option_range.h"
+#include "common/number_text.h"
 #include "common/read_file.h"
 #include "common/units.h"
 #include "problems/pedalling_motion.h"
@@ -52,17 +55,14 @@ std::vector<double> angles(const CsvTable& t, const std::string& name, double cp
 
 }  // namespace
 
-int run_kinematics(const KinematicsCommandOptions& o, std::ostream& out, std::ostream& err) {
-  if (o.recording_file.empty()) throw InputError("--recording", "", "required: a CSV recording");
-  if (!(o.counts_per_rev >= 1)) throw InputError("--counts-per-rev", std::to_string(o.counts_per_rev), "must be >= 1");
-  if (!(o.half_window > 0)) throw InputError("--window", std::to_string(o.half_window), "must be > 0 s");
-  const geometry::AccelParams params = accel_params(o.preset.empty() && o.params_file.empty() ? "thesis" : o.preset, o.params_file);
-  const CsvTable t = parse_csv_table(read_text_file(o.recording_file, "--recording"), o.recording_file);
-  const size_t tc = t.column("time_s", o.recording_file);
+constexpr double kMinPeriod = 1e-6, kMaxPeriod = 1.0;  // s
+
+std::vector<problems::RecordingSample> recording_samples(const CsvTable& t, double counts_per_rev, const std::string& origin) {
+  const size_t tc = t.column("time_s", origin);
   std::vector<size_t> rc;
-  for (const char* c : kReadings) rc.push_back(t.column(c, o.recording_file));
-  const std::vector<double> crank = angles(t, "crank", o.counts_per_rev, o.recording_file);
-  const std::vector<double> pedal = angles(t, "pedal", o.counts_per_rev, o.recording_file);
+  for (const char* c : kReadings) rc.push_back(t.column(c, origin));
+  const std::vector<double> crank = angles(t, "crank", counts_per_rev, origin);
+  const std::vector<double> pedal = angles(t, "pedal", counts_per_rev, origin);
   const bool truth = has_column(t, "theta03_true_deg") && has_column(t, "theta04_true_deg") &&
                      has_column(t, "omega3_true") && has_column(t, "omega4_true");
   std::vector<problems::RecordingSample> samples;
@@ -75,13 +75,36 @@ int run_kinematics(const KinematicsCommandOptions& o, std::ostream& out, std::os
     s.readings = {{r[rc[0]], r[rc[1]]}, {r[rc[2]], r[rc[3]]}, {r[rc[4]], r[rc[5]]}, {r[rc[6]], r[rc[7]]}};
     if (truth) {
       s.has_truth = true;
-      s.theta03_true = deg_to_rad(r[t.column("theta03_true_deg", o.recording_file)]);
-      s.theta04_true = deg_to_rad(r[t.column("theta04_true_deg", o.recording_file)]);
-      s.omega3_true = r[t.column("omega3_true", o.recording_file)];
-      s.omega4_true = r[t.column("omega4_true", o.recording_file)];
+      s.theta03_true = deg_to_rad(r[t.column("theta03_true_deg", origin)]);
+      s.theta04_true = deg_to_rad(r[t.column("theta04_true_deg", origin)]);
+      s.omega3_true = r[t.column("omega3_true", origin)];
+      s.omega4_true = r[t.column("omega4_true", origin)];
     }
     samples.push_back(s);
   }
+  // Seconds, at 1 Hz to 1 MHz: milliseconds or nanoseconds read as seconds
+  // would give rates off by 10^3 or 10^9.
+  if (t.rows.size() >= 2) {
+    std::vector<double> periods;
+    for (size_t i = 1; i < t.rows.size(); ++i) periods.push_back(t.rows[i][tc] - t.rows[i - 1][tc]);
+    std::nth_element(periods.begin(), periods.begin() + periods.size() / 2, periods.end());
+    const double median = periods[periods.size() / 2];
+    if (median > 0 && (median < kMinPeriod || median > kMaxPeriod)) {
+      throw InputError(origin + ": time_s", number_text(median) + " s median period",
+                       "must be seconds at a rate of 1 Hz to 1 MHz (milliseconds or nanoseconds?)");
+    }
+  }
+  return samples;
+}
+
+int run_kinematics(const KinematicsCommandOptions& o, std::ostream& out, std::ostream& err) {
+  check_outputs({{"-o", o.output_file, ""}}, {o.recording_file, o.params_file});
+  if (o.recording_file.empty()) throw InputError("--recording", "", "required: a CSV recording");
+  require_in_range("--counts-per-rev", o.counts_per_rev, 1.0, 1e9, "");
+  require_in_range("--window", o.half_window, 1e-4, 10.0, "s");
+  const geometry::AccelParams params = accel_params(o.preset.empty() && o.params_file.empty() ? "thesis" : o.preset, o.params_file);
+  const CsvTable t = parse_csv_table(read_text_file(o.recording_file, "--recording"), o.recording_file);
+  std::vector<problems::RecordingSample> samples = recording_samples(t, o.counts_per_rev, o.recording_file);
   problems::IntegrityOptions io;
   io.counts_per_rev = o.counts_per_rev;
   std::vector<problems::IntegrityIssue> issues;
@@ -134,6 +157,7 @@ int run_kinematics(const KinematicsCommandOptions& o, std::ostream& out, std::os
     summary["omega3_rms_error"] = std::sqrt(sw3 / nt);
     summary["omega4_rms_error"] = std::sqrt(sw4 / nt);
   }
+  require_finite_rows(header, rows, samples.size() == t.rows.size() ? t.lines : std::vector<int>{}, o.recording_file);
   const bool as_json = o.json_stdout || (o.output_file.size() >= 5 && o.output_file.substr(o.output_file.size() - 5) == ".json");
   std::string text;
   if (as_json) {
@@ -146,19 +170,29 @@ int run_kinematics(const KinematicsCommandOptions& o, std::ostream& out, std::os
   } else {
     text = format_csv_table(header, rows);
   }
-  if (!o.output_file.empty()) write_file_atomically(o.output_file, text);
+  write_outputs({{"-o", o.output_file, text}}, {o.recording_file, o.params_file});
   if (o.output_file.empty() || o.json_stdout) out << text;
   if (!o.quiet) err << "synth kinematics: " << summary.dump() << "\n";
   return 0;
 }
 
+// 10^7 samples: about 2.3 GB of CSV.
+constexpr double kMaxRecordingSamples = 1e7;
+
 int run_simulate_recording(const SimulateRecordingOptions& o, std::ostream& out, std::ostream& err) {
   const problems::MotionMode mode = problems::motion_mode(o.preset, "--preset");
-  if (!(o.separation > 0) || o.separation > 0.3) throw InputError("--separation", std::to_string(o.separation), "must be in (0, 0.3] m");
-  if (!(o.rate > 0) || !(o.seconds > 0) || o.rate * o.seconds > 1e7) {
-    throw InputError("--rate", std::to_string(o.rate), "rate and seconds must be > 0 (at most 1e7 samples)");
+  require_in_range("--separation", o.separation, 1e-3, 0.3, "m");
+  require_in_range("--rate", o.rate, 1.0, 1e6, "Hz");
+  if (!(o.seconds > 0) || !std::isfinite(o.seconds)) throw InputError("--seconds", number_text(o.seconds), "must be a finite number > 0");
+  if (o.rate * o.seconds < 2) {
+    throw InputError("--seconds", number_text(o.seconds), "--rate x --seconds = " + number_text(o.rate * o.seconds) + " samples: at least 2");
   }
-  if (!(o.noise_percent >= 0)) throw InputError("--noise", std::to_string(o.noise_percent), "must be >= 0 percent");
+  require_in_range("--counts-per-rev", o.counts_per_rev, 1.0, 1e9, "");
+  if (o.rate * o.seconds > kMaxRecordingSamples) {
+    throw InputError("--seconds", number_text(o.seconds), "--rate x --seconds = " + number_text(o.rate * o.seconds) +
+                                                             " samples: at most " + number_text(kMaxRecordingSamples));
+  }
+  require_in_range("--noise", o.noise_percent, 0.0, 100.0, "percent");
   problems::SimulatedRecordingOptions so;
   so.rate = o.rate;
   so.seconds = o.seconds;
@@ -183,7 +217,7 @@ int run_simulate_recording(const SimulateRecordingOptions& o, std::ostream& out,
   if (o.output_file.empty()) {
     out << text;
   } else {
-    write_file_atomically(o.output_file, text);
+    write_outputs({{"-o", o.output_file, text}}, {});
     if (!o.quiet) err << "synth simulate-recording: " << rows.size() << " samples written to " << o.output_file << "\n";
   }
   return 0;

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "common/input_error.h"
+#include "common/option_range.h"
 #include "common/number_text.h"
 #include "common/units.h"
 #include "problems/ankle_trajectory.h"
@@ -22,6 +23,9 @@ namespace {
 
 constexpr double kFloorClearance = 0.05;  // m below the lowest ankle point
 constexpr size_t kMinPoints = 5;
+// The search's time grows with the square of the target count (about 100 s
+// at this limit with the default 100 starts).
+constexpr size_t kMaxPoints = 1000;
 constexpr double kMinKneeMarginDeg = 0.05;
 
 void require_finite(const char* field, double v) {
@@ -62,11 +66,8 @@ problems::SynthesisSpec linkage_spec(const LinkageCommandOptions& o, std::string
   if (o.starts < 1) throw InputError("--starts", std::to_string(o.starts), "must be at least 1");
   if (o.refine < 1) throw InputError("--refine", std::to_string(o.refine), "must be at least 1");
   require_finite("--min-transmission", o.min_transmission_deg);
-  if (o.min_transmission_deg <= 0.0 || o.min_transmission_deg >= 90.0) {
-    throw InputError("--min-transmission", number_text(o.min_transmission_deg), "must be in (0, 90) degrees");
-  }
-  require_finite("--band-sd", o.band_sd);
-  if (o.band_sd <= 0.0) throw InputError("--band-sd", number_text(o.band_sd), "must be > 0");
+  require_in_range("--min-transmission", o.min_transmission_deg, 1.0, 89.0, "degrees");
+  require_in_range("--band-sd", o.band_sd, 0.01, 10.0, "SD");
   require_finite("--knee-margin", o.knee_margin_deg);
   if (o.knee_margin_deg < kMinKneeMarginDeg || o.knee_margin_deg > 10.0) {
     throw InputError("--knee-margin", number_text(o.knee_margin_deg),
@@ -91,6 +92,10 @@ problems::SynthesisSpec linkage_spec(const LinkageCommandOptions& o, std::string
     if (pts.size() < kMinPoints) {
       throw InputError(o.points_file, std::to_string(pts.size()) + " points",
                        "at least " + std::to_string(kMinPoints) + " distinct target points are needed");
+    }
+    if (pts.size() > kMaxPoints) {
+      throw InputError(o.points_file, std::to_string(pts.size()) + " points",
+                       "at most " + std::to_string(kMaxPoints) + " target points");
     }
     spec.targets = pts;
     spec.closed = !o.open_path;
@@ -173,6 +178,7 @@ problems::SynthesisSpec linkage_spec(const LinkageCommandOptions& o, std::string
   }
   spec.region = parse_region(o.pivot_region, ymin);
   require_finite("--max-lag-range", o.max_lag_range_deg);
+  if (o.max_lag_range_deg != 0) require_in_range("--max-lag-range", o.max_lag_range_deg, 1.0, 359.0, "deg (0: no limit)");
   if (o.max_lag_range_deg > 0) {
     if (!spec.closed) throw InputError("--max-lag-range", number_text(o.max_lag_range_deg), "needs a closed path");
     if (o.max_lag_range_deg >= 360) throw InputError("--max-lag-range", number_text(o.max_lag_range_deg), "must be below 360 deg");
@@ -212,6 +218,10 @@ LinkageStage linkage_stage(const LinkageCommandOptions& o, std::ostream& err) {
     so.progress = [&err](const std::string& s) { err << "  " << s << "\n"; };
   }
   stage.result = problems::synthesize_path(spec, so);
+  if (stage.result.design.theta.size() != spec.targets.size()) {
+    throw InfeasibleError("no start of the search could be placed on the " + std::to_string(spec.targets.size()) +
+                          " targets (" + std::to_string(o.starts) + " starts)");
+  }
   const problems::SearchResult& result = stage.result;
   nlohmann::json& doc = stage.doc;
   doc["synth_version"] = SYNTH_VERSION;
@@ -256,10 +266,12 @@ void select_ranked_design(LinkageStage* stage, size_t k) {
 }
 
 int run_linkage(const LinkageCommandOptions& o, std::ostream& out, std::ostream& err) {
+  const std::vector<std::string> inputs{o.points_file, o.gait_file};
+  check_outputs({{"-o", o.output_file, ""}}, inputs);
   const LinkageStage stage = linkage_stage(o, err);
   const problems::SearchResult& result = stage.result;
   const std::string text = stage.doc.dump(1) + "\n";
-  if (!o.output_file.empty()) write_file_atomically(o.output_file, text);
+  write_outputs({{"-o", o.output_file, text}}, inputs);
   if (o.json_stdout) {
     out << text;
   } else {

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "common/input_error.h"
+#include "solvers/constrained_lsq.h"
 #include "synth/interrupt_cleanup.h"
 #include "synth/linkage_command.h"
 #include "synth/timing_command.h"
@@ -15,6 +16,20 @@
 
 namespace {
 
+// A seed: a whole number in [0, 2^64 - 1] (CLI11 alone would clamp a
+// larger one and wrap a negative one).
+CLI::Validator seed_validator() {
+  return CLI::Validator(
+      [](std::string& v) {
+        const bool digits = !v.empty() && v.find_first_not_of("0123456789") == std::string::npos;
+        const std::string max = "18446744073709551615";
+        const std::string d = digits ? v.substr(std::min(v.find_first_not_of('0'), v.size() - 1)) : v;
+        const bool fits = digits && (d.size() < max.size() || (d.size() == max.size() && d <= max));
+        return fits ? std::string() : "must be a whole number in [0, 18446744073709551615], got '" + v + "'";
+      },
+      "UINT64");
+}
+
 void add_linkage_command(CLI::App& app, synth::LinkageCommandOptions& o, std::string& objective,
                          std::string& backend) {
   CLI::App* c = app.add_subcommand("linkage", "Synthesize the four-bar whose coupler point carries the ankle");
@@ -22,23 +37,20 @@ void add_linkage_command(CLI::App& app, synth::LinkageCommandOptions& o, std::st
   c->add_option("--thigh", o.thigh_m, "Measured thigh length in m (with --shank, instead of --height)");
   c->add_option("--shank", o.shank_m, "Measured shank length in m (with --thigh)");
   c->add_option("--gait", o.gait_file, "Gait table, JSON (like data/normative_gait_young.json) or CSV with header");
-  c->add_option("--points", o.points_file, "Any target path instead of gait: CSV x,y per line, metres");
+  CLI::Option* points = c->add_option("--points", o.points_file, "Any target path instead of gait: CSV x,y per line, metres");
   c->add_flag("--open", o.open_path, "With --points: the path is open (visited in order within one crank turn)");
-  c->add_option("--seed", o.seed, "Seed of the multistart search (integer >= 0)")
-      ->check(CLI::Validator(
-          [](std::string& v) {
-            const bool digits = !v.empty() && v.find_first_not_of("0123456789") == std::string::npos;
-            return digits ? std::string() : "must be a whole number >= 0, got '" + v + "'";
-          },
-          "UINT"))
-      ->capture_default_str();
+  c->add_option("--seed", o.seed, "Seed of the multistart search (integer >= 0)")->check(seed_validator())->capture_default_str();
   c->add_option("--starts", o.starts, "Random starts of the global search")->capture_default_str();
   c->add_option("--refine", o.refine, "Distinct designs refined with every constraint")->capture_default_str();
   c->add_option("--min-transmission", o.min_transmission_deg, "Transmission angle kept in [mu, 180 - mu], degrees")
       ->capture_default_str();
-  c->add_option("--band-sd", o.band_sd, "Hip and knee kept within mean +- K SD at every gait sample")->capture_default_str();
+  // Leg conditions: a --points path has no leg.
+  c->add_option("--band-sd", o.band_sd, "Hip and knee kept within mean +- K SD at every gait sample")
+      ->capture_default_str()
+      ->excludes(points);
   c->add_option("--knee-margin", o.knee_margin_deg, "Knee kept at least this far from full extension, degrees")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->excludes(points);
   c->add_option("--pivot-region", o.pivot_region, "Fixed pivots: any | floor (0.05 m below the lowest target) | floor:CLEARANCE (m; negative: above it) | "
                 "XMIN,XMAX,YMIN,YMAX (m, hip at origin)")
       ->capture_default_str();
@@ -147,6 +159,7 @@ void add_sweep_command(CLI::App& app, synth::SweepPressureOptions& o, synth::Swe
   mg->add_option("-o,--output", m.output_file, "Write the merged table as JSON");
   mg->add_option("--csv", m.csv_file, "Write the merged table as CSV");
   mg->add_option("--report", m.report_file, "Write the merged sweep's HTML report");
+  mg->add_flag("-q,--quiet", m.quiet, "No progress on stderr (merge prints none)");
   CLI::App* c = sweep->add_subcommand("pressure", "Smallest cam against the pressure-angle limit (Table 3.6)");
   c->add_option("--timing", o.timing_file, "JSON written by synth timing")->required();
   c->add_option("--alpha", o.alpha, "alpha_max values A:B:STEP, degrees")->capture_default_str();
@@ -210,13 +223,21 @@ void add_sensors_command(CLI::App& app, synth::SensorsCommandOptions& o) {
       ->capture_default_str();
   c->add_option("--samples", o.samples, "Crank angles over the cycle")->capture_default_str();
   c->add_option("--monte-carlo", o.monte_carlo, "Monte Carlo draws per crank angle (0: none)")->capture_default_str();
-  c->add_option("--seed", o.seed, "Seed of the Monte Carlo and of the placement multistart")->capture_default_str();
-  add_motion_options(c, o.motion);
-  c->add_flag("--optimize", o.optimize, "Also find the placement minimizing the worst-case error (largest precision given)");
-  c->add_option("--joint-margin", o.joint_margin, "With --optimize: distance kept from both joints, m")->capture_default_str();
-  c->add_option("--offset-band", o.offset_band, "With --optimize: allowed skin offsets MIN,MAX, m")->capture_default_str();
-  c->add_option("--min-separation", o.min_separation, "With --optimize: smallest accelerometer separation, m")
+  c->add_option("--seed", o.seed, "Seed of the Monte Carlo and of the placement multistart")
+      ->check(seed_validator())
       ->capture_default_str();
+  add_motion_options(c, o.motion);
+  CLI::Option* optimize =
+      c->add_flag("--optimize", o.optimize, "Also find the placement minimizing the worst-case error (largest precision given)");
+  c->add_option("--joint-margin", o.joint_margin, "With --optimize: distance kept from both joints, m")
+      ->capture_default_str()
+      ->needs(optimize);
+  c->add_option("--offset-band", o.offset_band, "With --optimize: allowed skin offsets MIN,MAX, m")
+      ->capture_default_str()
+      ->needs(optimize);
+  c->add_option("--min-separation", o.min_separation, "With --optimize: smallest accelerometer separation, m")
+      ->capture_default_str()
+      ->needs(optimize);
   c->add_option("-o,--output", o.output_file, "Write the rows as JSON to this file");
   c->add_flag("--json", o.json_stdout, "Print the JSON document on stdout instead of the table");
   c->add_flag("-q,--quiet", o.quiet, "No progress on stderr");
@@ -242,7 +263,7 @@ void add_kinematics_commands(CLI::App& app, synth::KinematicsCommandOptions& k, 
   s->add_option("--seconds", r.seconds, "Length of the recording, s")->capture_default_str();
   s->add_option("--noise", r.noise_percent, "Reading noise, percent of each reading (standard deviation)")->capture_default_str();
   s->add_option("--counts-per-rev", r.counts_per_rev, "Encoder counts per revolution")->capture_default_str();
-  s->add_option("--seed", r.seed, "Noise seed")->capture_default_str();
+  s->add_option("--seed", r.seed, "Noise seed")->check(seed_validator())->capture_default_str();
   add_motion_options(s, r.motion);
   s->add_option("-o,--output", r.output_file, "Write the CSV here instead of stdout");
   s->add_flag("-q,--quiet", r.quiet, "No progress on stderr");
@@ -260,6 +281,43 @@ void add_design_command(CLI::App& app, synth::DesignCommandOptions& o, synth::De
   c->add_option("-o,--output", o.output_dir, "Directory for design.json")->capture_default_str();
   c->add_flag("--json", o.json_stdout, "Print design.json on stdout too");
   c->add_flag("-q,--quiet", o.quiet, "No progress on stderr");
+}
+
+// An option given with an empty value (-o '') is an error, not "not given".
+void refuse_empty_values(const CLI::App* app) {
+  for (const CLI::Option* opt : app->get_options()) {
+    if (opt->count() == 0 || opt->get_expected_min() == 0) continue;
+    for (const std::string& v : opt->results()) {
+      if (v.empty()) {
+        const std::string name = opt->get_snames().empty() ? opt->get_name() : "-" + opt->get_snames().front();
+        throw synth::InputError(name, "''", "must not be empty");
+      }
+    }
+  }
+  for (const CLI::App* sub : app->get_subcommands()) refuse_empty_values(sub);
+}
+
+// The first words of the command line must name a command (and, under
+// sweep and accel, a subcommand): CLI11 alone says only "A subcommand is
+// required" for a misspelt one.
+void refuse_unknown_commands(CLI::App& app, int argc, char** argv) {
+  CLI::App* cur = &app;
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    std::vector<CLI::App*> subs = cur->get_subcommands([](CLI::App*) { return true; });
+    if (subs.empty() || word.empty() || word[0] == '-') return;
+    CLI::App* next = nullptr;
+    std::string names;
+    for (CLI::App* s : subs) {
+      if (s->get_name() == word) next = s;
+      names += (names.empty() ? "" : ", ") + s->get_name();
+    }
+    if (!next) {
+      const std::string where = cur == &app ? "command" : cur->get_name() + " subcommand";
+      throw synth::InputError(where, word, "unknown: expected one of " + names);
+    }
+    cur = next;
+  }
 }
 
 }  // namespace
@@ -290,8 +348,11 @@ int main(int argc, char** argv) {
   synth::DesignShortcuts design_shortcuts;
   add_design_command(app, design, design_shortcuts);
   synth::install_interrupt_cleanup();
+  synth::solvers::quiet_solver_logging(argv[0]);
   try {
+    refuse_unknown_commands(app, argc, argv);
     app.parse(argc, argv);
+    refuse_empty_values(&app);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {

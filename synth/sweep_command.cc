@@ -9,6 +9,8 @@
 #include <sstream>
 
 #include "common/input_error.h"
+#include "common/option_range.h"
+#include "common/number_text.h"
 #include "common/read_file.h"
 #include "common/read_json.h"
 #include "common/units.h"
@@ -29,9 +31,20 @@ const std::vector<std::string> kColumns = {
     "timing_degree", "hip_F_deg2", "knee_F_deg2", "follower_amplitude_deg", "pivot_distance_m", "prime_radius_m",
     "base_radius_m", "alpha_max_deg", "max_pressure_angle_deg", "max_crank_error_deg", "phase_shift_percent", "shaft_clearance_m"};
 
+constexpr int kMaxGridValues = 10000;
+
+// Full precision, so the grid is the one given.
+std::string number_text_exact(double v) {
+  std::ostringstream s;
+  s << std::setprecision(17) << v;
+  return s.str();
+}
+
 std::vector<double> range_values(const std::string& text, const std::string& option) {
   const std::vector<double> v = parse_number_list(text, ':', 3, option, "A:B:STEP");
-  if (!(v[2] > 0) || v[0] > v[1] || (v[1] - v[0]) / v[2] > 10000) throw InputError(option, text, "needs A <= B, STEP > 0");
+  if (!(v[2] > 0) || v[0] > v[1] || (v[1] - v[0]) / v[2] > kMaxGridValues) {
+    throw InputError(option, text, "needs A <= B, STEP > 0, at most " + std::to_string(kMaxGridValues + 1) + " values");
+  }
   std::vector<double> out;
   const int n = static_cast<int>(std::floor((v[1] - v[0]) / v[2] + 1e-9));
   for (int k = 0; k <= n; ++k) out.push_back(std::round((v[0] + k * v[2]) * 1e9) / 1e9);
@@ -51,8 +64,61 @@ void sort_rows(json* rows) {
   });
 }
 
+// A row of a shard file, checked before anything is merged: every row has
+// the design's key and `passed`; a passed row every column; a row whose
+// linkage stage ran (sum_distance_m) the linkage columns; any other column
+// is a number or null.
+void check_shard_row(const json& r, const std::string& where) {
+  if (!r.is_object()) throw InputError(where, r.dump().substr(0, 40), "must be an object");
+  if (!r.contains("passed")) throw InputError(where + ".passed", "", "missing");
+  if (!r.at("passed").is_boolean()) throw InputError(where + ".passed", r.at("passed").dump().substr(0, 40), "must be true or false");
+  const bool passed = r.at("passed").get<bool>();
+  const bool linkage = r.contains("sum_distance_m");
+  for (const std::string& k : kColumns) {
+    if (k == "passed") continue;
+    const std::string at = where + "." + k;
+    const bool required = passed || k == "height_m" || k == "thigh_m" || k == "shank_m" ||
+                          (linkage && (k == "sum_distance_m" || k == "crank_m" || k == "b_over_a" || k == "c_over_a" ||
+                                       k == "d_over_a" || k == "e_over_a" || k == "gamma_deg" || k == "timing_lag_range_deg"));
+    if (!r.contains(k)) {
+      if (required) throw InputError(at, "", "missing");
+      continue;
+    }
+    const json& v = r.at(k);
+    if (v.is_null() && !required) {
+      continue;
+    } else if (!v.is_number() || !std::isfinite(v.get<double>())) {
+      throw InputError(at, v.dump().substr(0, 40), "must be a finite number");
+    }
+  }
+  if (r.contains("failure") && !r.at("failure").is_string()) {
+    throw InputError(where + ".failure", r.at("failure").dump().substr(0, 40), "must be a string");
+  }
+}
+
+// "K/N" of a shard file's input.shard.
+std::pair<int, int> shard_label(const json& doc, const std::string& file) {
+  const std::string at = file + ": input.shard";
+  const json input = doc.value("input", json());
+  if (!input.is_object() || !input.contains("shard") || !input.at("shard").is_string()) {
+    throw InputError(at, "", "missing: not a shard written by synth sweep heights");
+  }
+  const std::string label = input.at("shard").get<std::string>();
+  std::vector<double> v;
+  try {
+    v = parse_number_list(label, '/', 2, at, "K/N");
+  } catch (const InputError&) {
+    throw InputError(at, label, "expected K/N (a file merged before cannot be merged again)");
+  }
+  if (v[0] != std::floor(v[0]) || v[1] != std::floor(v[1]) || !(v[0] >= 1) || v[0] > v[1] || v[1] > 1e5) {
+    throw InputError(at, label, "expected K/N with whole numbers 1 <= K <= N <= 100000");
+  }
+  return {static_cast<int>(v[0]), static_cast<int>(v[1])};
+}
+
 int write_table(json rows, const json& input, const std::string& output_file, const std::string& csv_file,
-                const std::string& report_file, bool json_stdout, std::ostream& out) {
+                const std::string& report_file, bool json_stdout, const std::vector<std::string>& inputs,
+                std::ostream& out, std::ostream& err) {
   sort_rows(&rows);
   json doc;
   doc["synth_version"] = SYNTH_VERSION;
@@ -60,15 +126,19 @@ int write_table(json rows, const json& input, const std::string& output_file, co
   doc["columns"] = kColumns;
   doc["rows"] = rows;
   const std::string text = doc.dump(1) + "\n";
-  if (!output_file.empty()) write_file_atomically(output_file, text);
-  if (!csv_file.empty()) write_file_atomically(csv_file, csv(rows));
-  if (!report_file.empty()) write_file_atomically(report_file, sweep_report_html(doc));
-  if (json_stdout) {
-    out << text;
-    return 0;
-  }
+  write_outputs({{"-o", output_file, text},
+                 {"--csv", csv_file, csv_file.empty() ? "" : csv(rows)},
+                 {"--report", report_file, report_file.empty() ? "" : sweep_report_html(doc)}},
+                inputs);
   int passed = 0;
   for (const json& r : rows) passed += r.at("passed").get<bool>() ? 1 : 0;
+  // Every design failed: the table is written (it says why), the status is 3.
+  const int status = !rows.empty() && passed == 0 ? 3 : 0;
+  if (status != 0) err << "synth sweep: none of the " << rows.size() << " designs passed every check\n";
+  if (json_stdout) {
+    out << text;
+    return status;
+  }
   out << std::fixed << std::setprecision(4);
   out << "  H (m)  thigh  shank  pass      J (m)  crank (m)   b/a    c/a    d/a    e/a  gamma  lag (deg)  cam pivot (m)\n";
   for (const json& r : rows) {
@@ -90,7 +160,7 @@ int write_table(json rows, const json& input, const std::string& output_file, co
   out << passed << " of " << rows.size() << " designs passed every check\n";
   if (!output_file.empty()) out << "written to " << output_file << "\n";
   if (!report_file.empty()) out << "report: " << report_file << "\n";
-  return 0;
+  return status;
 }
 
 }  // namespace
@@ -129,13 +199,24 @@ json sweep_row(double height, double thigh, double shank, const DesignRun* run, 
 }
 
 int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostream& err) {
+  check_outputs({{"-o", o.output_file, ""}, {"--csv", o.csv_file, ""}, {"--report", o.report_file, ""}}, {o.config_file});
   if (o.jobs < 1) throw InputError("--jobs", std::to_string(o.jobs), "must be >= 1");
   const std::vector<double> shard = parse_number_list(o.shard, '/', 2, "--shard", "K/N with 1 <= K <= N");
   if (shard[0] != std::floor(shard[0]) || shard[1] != std::floor(shard[1]) || !(shard[0] >= 1) || shard[0] > shard[1]) {
     throw InputError("--shard", o.shard, "expected K/N with whole numbers 1 <= K <= N");
   }
-  const std::vector<double> heights = range_values(std::to_string(o.from) + ":" + std::to_string(o.to) + ":" +
-                                                       std::to_string(o.step), "--from/--to/--step");
+  require_in_range("--from", o.from, 0.5, 2.5, "m (heights within 0.5-2.5 m)");
+  require_in_range("--to", o.to, 0.5, 2.5, "m (heights within 0.5-2.5 m)");
+  require_in_range("--step", o.step, 0.0, 2.0, "m");
+  if (!(o.step > 0)) throw InputError("--step", number_text(o.step), "must be > 0 m");
+  if (o.from > o.to) throw InputError("--from", number_text(o.from), "must be <= --to (" + number_text(o.to) + " m)");
+  if ((o.to - o.from) / o.step > kMaxGridValues) {
+    throw InputError("--step", number_text(o.step), "gives " + number_text(std::floor((o.to - o.from) / o.step) + 1) +
+                                                        " heights from " + number_text(o.from) + " to " + number_text(o.to) +
+                                                        " m: at most " + std::to_string(kMaxGridValues + 1));
+  }
+  const std::vector<double> heights = range_values(number_text_exact(o.from) + ":" + number_text_exact(o.to) + ":" +
+                                                       number_text_exact(o.step), "--from/--to/--step");
   for (double h : heights) {
     if (h < 0.5 || h > 2.5) throw InputError("--from/--to", std::to_string(h), "heights must be within 0.5-2.5 m");
   }
@@ -190,21 +271,51 @@ int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostr
   }
   json input = {{"from", o.from}, {"to", o.to}, {"step", o.step}, {"thigh_ratio", o.thigh_ratio},
                 {"shank_ratio", o.shank_ratio}, {"config", config_to_json(base)}, {"shard", o.shard}};
-  return write_table(json(rows), input, o.output_file, o.csv_file, o.report_file, o.json_stdout, out);
+  return write_table(json(rows), input, o.output_file, o.csv_file, o.report_file, o.json_stdout, {o.config_file}, out, err);
 }
 
-int run_sweep_merge(const SweepMergeOptions& o, std::ostream& out, std::ostream&) {
+int run_sweep_merge(const SweepMergeOptions& o, std::ostream& out, std::ostream& err) {
   if (o.inputs.empty()) throw InputError("FILES", "", "give the shard JSON files to merge");
+  check_outputs({{"-o", o.output_file, ""}, {"--csv", o.csv_file, ""}, {"--report", o.report_file, ""}}, o.inputs);
+  std::vector<std::pair<std::string, json>> shards;
+  for (const std::string& f : o.inputs) shards.emplace_back(f, read_json_file(f, "FILES"));
+  const MergedSweep merged = merge_sweep_shards(shards);
+  return write_table(merged.rows, merged.input, o.output_file, o.csv_file, o.report_file, false, o.inputs, out, err);
+}
+
+MergedSweep merge_sweep_shards(const std::vector<std::pair<std::string, json>>& files) {
+  if (files.empty()) throw InputError("FILES", "", "give the shard JSON files to merge");
   json rows = json::array(), input;
-  for (const std::string& f : o.inputs) {
-    const json doc = read_json_file(f, "FILES");
-    if (!doc.contains("rows") || !doc.at("rows").is_array()) throw InputError(f + ": rows", "", "missing: not a sweep table");
+  std::vector<std::string> shard_of;  // file of each K
+  int shards = 0;
+  for (const auto& [f, doc] : files) {
+    if (!doc.is_object()) throw InputError(f, "", "must be a JSON object: not a sweep table");
+    if (!doc.contains("rows")) throw InputError(f + ": rows", "", "missing: not a sweep table");
+    if (!doc.at("rows").is_array()) throw InputError(f + ": rows", doc.at("rows").dump().substr(0, 40), "must be an array of rows");
+    for (size_t i = 0; i < doc.at("rows").size(); ++i) check_shard_row(doc.at("rows")[i], f + ": rows[" + std::to_string(i) + "]");
+    const auto [k, n] = shard_label(doc, f);
+    if (shards == 0) {
+      shards = n;
+      shard_of.assign(static_cast<size_t>(n), "");
+    } else if (n != shards) {
+      throw InputError(f + ": input.shard", std::to_string(k) + "/" + std::to_string(n),
+                       "is of a sweep cut into " + std::to_string(n) + " shards, the first file's into " + std::to_string(shards));
+    }
+    std::string& seen = shard_of[static_cast<size_t>(k - 1)];
+    if (!seen.empty()) throw InputError(f + ": input.shard", std::to_string(k) + "/" + std::to_string(n), "is also the shard of " + seen);
+    seen = f;
     if (input.is_null()) {
       input = doc.value("input", json());
     } else if (doc.value("input", json()).value("config", json()) != input.value("config", json())) {
       throw InputError(f + ": input.config", "", "differs from the first shard's: these shards are not one sweep");
     }
     for (const json& r : doc.at("rows")) rows.push_back(r);
+  }
+  for (size_t k = 0; k < shard_of.size(); ++k) {
+    if (shard_of[k].empty()) {
+      throw InputError("FILES", "", "shard " + std::to_string(k + 1) + "/" + std::to_string(shards) +
+                                         " is missing: merge every shard of the sweep");
+    }
   }
   sort_rows(&rows);
   for (size_t i = 1; i < rows.size(); ++i) {
@@ -213,8 +324,8 @@ int run_sweep_merge(const SweepMergeOptions& o, std::ostream& out, std::ostream&
       throw InputError("FILES", "", "the same design appears in two shards (height " + rows[i].at("height_m").dump() + ")");
     }
   }
-  input["shard"] = "merged from " + std::to_string(o.inputs.size()) + " files";
-  return write_table(rows, input, o.output_file, o.csv_file, o.report_file, false, out);
+  input["shard"] = "merged from " + std::to_string(files.size()) + " files";
+  return {rows, input};
 }
 
 }  // namespace synth

@@ -31,8 +31,17 @@ int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostr
 struct SweepMergeOptions {
   std::vector<std::string> inputs;
   std::string output_file, csv_file, report_file;
+  bool quiet = false;  // merge prints no progress; accepted like every command's -q
 };
 
 int run_sweep_merge(const SweepMergeOptions& o, std::ostream& out, std::ostream& err);
+
+// Shard documents (file name, parsed JSON) joined into one sweep: every row
+// checked, the labels K/N one complete set, one configuration, no design
+// twice; InputError naming file: field otherwise.
+struct MergedSweep {
+  nlohmann::json rows, input;
+};
+MergedSweep merge_sweep_shards(const std::vector<std::pair<std::string, nlohmann::json>>& shards);
 
 }  // namespace synth

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/input_error.h"
+#include "common/option_range.h"
 #include "common/read_file.h"
 #include "common/read_json.h"
 #include "common/units.h"
@@ -68,12 +69,16 @@ TimingStage timing_stage(const TimingCommandOptions& o, const json& given, const
   }
   fo.degree = o.follower_degree;
   fo.continuity = o.continuity;
-  fo.p0_slope = o.p0_slope;
-  fo.pin_start_weight = o.pin_start_weight;
+  fo.p0_slope = require_in_range("--p0-slope", o.p0_slope, -100.0, 100.0, "deg/deg");
+  fo.pin_start_weight = require_in_range("--pin-start-weight", o.pin_start_weight, 0.0, 1e6, "(0: off)");
 
   std::string gait_source;
   const problems::TimingContext ctx = problems::timing_context_from_json(source, origin, o.gait_file, &gait_source);
   if (!o.quiet) err << "synth timing: " << origin << " (gait " << gait_source << ")\n";
+  // The closest design of a failed synthesis has a timing too; it is computed, with a warning (also under -q).
+  if (source.value("feasible", true) == false) {
+    err << "synth timing: warning: " << origin << " records feasible: false (the linkage misses a condition of its synthesis; see its violations)\n";
+  }
   TimingStage stage;
   problems::TimingMap& map = stage.map;
   if (o.crank_angles == "design") {
@@ -114,6 +119,8 @@ TimingStage timing_stage(const TimingCommandOptions& o, const json& given, const
 
 int run_timing(const TimingCommandOptions& o, std::ostream& out, std::ostream& err) {
   if (o.linkage_file.empty()) throw InputError("--linkage", "", "required: a JSON file written by synth linkage");
+  const std::vector<std::string> inputs{o.linkage_file, o.gait_file};
+  check_outputs({{"-o", o.output_file, ""}}, inputs);
   const json source = read_json_file(o.linkage_file, "--linkage");
   const TimingStage stage = timing_stage(o, source, o.linkage_file, err);
   const problems::TimingMap& map = stage.map;
@@ -121,7 +128,7 @@ int run_timing(const TimingCommandOptions& o, std::ostream& out, std::ostream& e
   const problems::FollowerResult& follower = stage.follower;
   const std::vector<problems::GearOption>& gears = stage.gears;
   const std::string text = stage.doc.dump(1) + "\n";
-  if (!o.output_file.empty()) write_file_atomically(o.output_file, text);
+  write_outputs({{"-o", o.output_file, text}}, inputs);
   if (o.json_stdout) {
     out << text;
     return 0;

@@ -9,14 +9,15 @@ expect_error() {  # expect_error NEEDLE SUBCOMMAND ARGS...
   local needle=$1; shift
   local cmd=("$1"); shift
   if [ "${cmd[0]}" = sweep ] || [ "${cmd[0]}" = accel ]; then cmd+=("$1"); shift; fi
-  local out="$dir/out.json"
+  local out="$dir/out.json" a
   rm -f "$out"
-  "$synth" "${cmd[@]}" -q -o "$out" "$@" >"$dir/stdout" 2>"$dir/stderr"
+  for a in "$@"; do [ "$a" = -o ] && out=""; done  # the case gives its own -o
+  "$synth" "${cmd[@]}" -q ${out:+-o "$out"} "$@" >"$dir/stdout" 2>"$dir/stderr"
   local rc=$?
   if [ $rc -ne 2 ]; then echo "FAIL ($*): exit $rc, expected 2"; fail=$((fail+1)); return; fi
   if ! grep -q -- "$needle" "$dir/stderr"; then echo "FAIL ($*): stderr lacks '$needle':"; cat "$dir/stderr"; fail=$((fail+1)); return; fi
   if [ "$(wc -l < "$dir/stderr")" -ne 1 ]; then echo "FAIL ($*): more than one line on stderr"; cat "$dir/stderr"; fail=$((fail+1)); return; fi
-  if [ -e "$out" ] || [ -e "$out.tmp" ]; then echo "FAIL ($*): output file written"; fail=$((fail+1)); return; fi
+  if [ -n "$out" ] && { [ -e "$out" ] || [ -e "$out.tmp" ]; }; then echo "FAIL ($*): output file written"; fail=$((fail+1)); return; fi
   pass=$((pass+1))
 }
 printf 'hip_mean_deg,hip_sd_deg,knee_mean_deg,knee_sd_deg\n20,5,5,4\n10,5,x,4\n' > "$dir/bad.csv"
@@ -175,6 +176,12 @@ rc=$?
 if [ $rc -ne 3 ] || ! grep -q "stage cam: cw: the permissible region is empty" "$dir/stderr" || [ -e "$dir/design" ]; then
   echo "FAIL (design infeasible): exit $rc"; cat "$dir/stderr"; fail=$((fail+1))
 else pass=$((pass+1)); fi
+# A staging folder left by a killed run goes also when this run exits 3.
+mkdir -p "$dir/stale/.synth-staging-2147483646"
+"$synth" design -q --set linkage.starts=20 --set cam.alpha_max_deg=45 -o "$dir/stale" > /dev/null 2>&1
+rc=$?
+if [ $rc -eq 3 ] && [ ! -e "$dir/stale/.synth-staging-2147483646" ]; then pass=$((pass+1))
+else echo "FAIL (stale staging after an exit-3 run): exit $rc"; ls -a "$dir/stale"; fail=$((fail+1)); fi
 expect_error "--set: cam.alpha: unknown option" design --set cam.alpha=45
 # The cam-aware linkage needs what its proxy assumes of the later stages.
 expect_error "cam.alpha_max_deg = null: must be given when linkage.cam_aware is true" design --set cam.alpha_max_deg=null
@@ -202,6 +209,204 @@ expect_error "--jobs = 0" sweep heights --jobs 0
 expect_error "within 0.5-2.5 m" sweep heights --from 2.4 --to 2.6 --step 0.1
 expect_error "--thigh-ratio" sweep heights --thigh-ratio 0.3:0.2:0.01
 expect_error "not valid JSON" design --config "$dir/truncated.json"
+
+
+# Outputs. Only nodes made here, in the temporary folder: never a real device.
+expect_error "^synth: -o = '': must not be empty" timing --linkage "$fixture" -o ''
+expect_error "is an input of this command" timing --linkage "$timing" -o "$timing"
+cp "$fixture" "$dir/copy.json"
+before=$(md5sum < "$dir/copy.json")
+"$synth" timing -q --linkage "$dir/copy.json" -o "$dir/copy.json" > /dev/null 2>&1
+if [ $? -eq 2 ] && [ "$(md5sum < "$dir/copy.json")" = "$before" ]; then pass=$((pass+1)); else echo "FAIL (-o = input): input changed"; fail=$((fail+1)); fi
+expect_error "^synth: --csv = $dir/c.json: is also the file of -o" cam --timing "$timing" --no-cross-check -o "$dir/c.json" --csv "$dir/c.json"
+mkdir -p "$dir/isdir"
+expect_error "^synth: -o = $dir/isdir: is a directory" timing --linkage "$fixture" -o "$dir/isdir"
+written_into() {  # written_into NAME NODE: the node is written into and stays what it was
+  local name=$1 node=$2 kind
+  kind=$(stat -c %F "$node")
+  if "$synth" timing -q --linkage "$fixture" -o "$node" > /dev/null 2>"$dir/stderr" && [ "$(stat -c %F "$node")" = "$kind" ] && [ ! -e "$node.tmp" ]; then
+    pass=$((pass+1))
+  else
+    echo "FAIL (-o onto a $name): exit or node changed: $(stat -c %F "$node")"; cat "$dir/stderr"; fail=$((fail+1))
+  fi
+}
+if mknod "$dir/nul" c 1 3 2>/dev/null; then written_into "character device" "$dir/nul"; else echo "skipped: mknod (not root)"; fi
+mkfifo "$dir/fifo"
+cat "$dir/fifo" > "$dir/fifo.out" &
+reader=$!
+written_into FIFO "$dir/fifo"
+wait $reader
+if grep -q '"follower"' "$dir/fifo.out"; then pass=$((pass+1)); else echo "FAIL (-o onto a FIFO): the reader got no document"; fail=$((fail+1)); fi
+# A symbolic link is followed: its target gets the file, the link stays.
+: > "$dir/target.json"; ln -s "$dir/target.json" "$dir/link.json"
+if "$synth" timing -q --linkage "$fixture" -o "$dir/link.json" > /dev/null 2>&1 && [ -L "$dir/link.json" ] && [ -s "$dir/target.json" ]; then
+  pass=$((pass+1)); else echo "FAIL (-o onto a symbolic link)"; fail=$((fail+1)); fi
+# Several outputs: all or nothing, the error naming the option of the one that fails.
+multi() {  # multi NEEDLE ARGS...: exit 2, NEEDLE on stderr, none of out.json, m.dxf, m.csv, m.html written
+  local needle=$1; shift
+  rm -f "$dir/out.json" "$dir/m.dxf" "$dir/m.csv" "$dir/m.html"
+  "$synth" "$@" >/dev/null 2>"$dir/stderr"
+  local rc=$?
+  if [ $rc -ne 2 ] || ! grep -q -- "$needle" "$dir/stderr" || ls "$dir"/out.json "$dir"/m.* "$dir"/*.tmp > /dev/null 2>&1; then
+    echo "FAIL (all or nothing: $needle): exit $rc"; cat "$dir/stderr"; ls "$dir"; fail=$((fail+1))
+  else pass=$((pass+1)); fi
+}
+multi "^synth: --dxf = $dir/no/c.dxf: the folder" cam -q --no-cross-check --timing "$timing" -o "$dir/out.json" --dxf "$dir/no/c.dxf"
+multi "^synth: --csv = $dir/no/c.csv: the folder" cam -q --no-cross-check --timing "$timing" -o "$dir/out.json" --dxf "$dir/m.dxf" --csv "$dir/no/c.csv"
+multi "^synth: --report = $dir/no/r.html: the folder" sweep pressure -q --timing "$timing" --alpha 60:60:1 -o "$dir/out.json" --csv "$dir/m.csv" --report "$dir/no/r.html"
+
+
+# synth sweep merge: every row's types, the shard labels, before anything is written.
+python3 - "$dir" <<'PY'
+import copy, json, sys
+d = sys.argv[1]
+columns = ("sum_distance_m rms_distance_m crank_m b_over_a c_over_a d_over_a e_over_a gamma_deg transmission_min_deg "
+           "transmission_max_deg timing_lag_range_deg timing_degree hip_F_deg2 knee_F_deg2 follower_amplitude_deg "
+           "pivot_distance_m prime_radius_m base_radius_m alpha_max_deg max_pressure_angle_deg max_crank_error_deg "
+           "phase_shift_percent shaft_clearance_m").split()
+row = dict({c: 1.0 for c in columns}, height_m=1.75, thigh_m=0.42875, shank_m=0.4305, passed=True, crank_m=0.12)
+def shard(k, n, rows):
+    return {"input": {"config": {"linkage": {}}, "shard": f"{k}/{n}"}, "rows": rows}
+def dump(name, doc):
+    json.dump(doc, open(f"{d}/{name}.json", "w"))
+r2 = dict(row, height_m=1.85, thigh_m=0.45325, shank_m=0.4551)
+dump("sh1", shard(1, 2, [row])); dump("sh2", shard(2, 2, [r2]))
+dump("sh2of3", shard(2, 3, [r2])); dump("sh1b", shard(1, 2, [r2]))
+dump("strnum", shard(1, 2, [dict(row, crank_m="0.12")]))
+dump("maybe", shard(1, 2, [dict(row, passed="maybe")]))
+dump("strh", shard(1, 2, [dict(row, height_m="1.75")]))
+dump("nopassed", shard(1, 2, [{k: v for k, v in row.items() if k != "passed"}]))
+dump("rowsobj", {"input": {"shard": "1/2"}, "rows": {"a": 1}})
+dump("nolabel", {"input": {"config": {}}, "rows": [row]})
+dump("merged", {"input": {"config": {"linkage": {}}, "shard": "merged from 2 files"}, "rows": [row]})
+fail = {"height_m": 1.75, "thigh_m": 0.42875, "shank_m": 0.4305, "passed": False, "failure": "stage cam: ..."}
+dump("f1", shard(1, 2, [fail])); dump("f2", shard(2, 2, [dict(fail, height_m=1.85)]))
+PY
+expect_error "strnum.json: rows\[0\].crank_m = \"0.12\": must be a finite number" sweep merge "$dir/strnum.json" "$dir/sh2.json"
+expect_error "maybe.json: rows\[0\].passed = \"maybe\": must be true or false" sweep merge "$dir/sh2.json" "$dir/maybe.json"
+expect_error "strh.json: rows\[0\].height_m" sweep merge "$dir/strh.json" "$dir/sh2.json"
+expect_error "nopassed.json: rows\[0\].passed: missing" sweep merge "$dir/nopassed.json" "$dir/sh2.json"
+expect_error "rowsobj.json: rows = {\"a\":1}: must be an array" sweep merge "$dir/rowsobj.json"
+expect_error "nolabel.json: input.shard: missing" sweep merge "$dir/nolabel.json"
+expect_error "merged.json: input.shard = merged from 2 files" sweep merge "$dir/merged.json"
+expect_error "shard 2/2 is missing" sweep merge "$dir/sh1.json"
+expect_error "sh2of3.json: input.shard = 2/3: is of a sweep cut into 3 shards" sweep merge "$dir/sh1.json" "$dir/sh2of3.json"
+expect_error "sh1b.json: input.shard = 1/2: is also the shard of $dir/sh1.json" sweep merge "$dir/sh1.json" "$dir/sh1b.json"
+"$synth" sweep merge "$dir/sh2.json" "$dir/sh1.json" -o "$dir/merged-ok.json" > /dev/null 2>&1 && pass=$((pass+1)) || { echo "FAIL (merge of a complete set)"; fail=$((fail+1)); }
+# Every design failed: the table is written, the exit status is 3.
+rm -f "$dir/allfail.json"
+"$synth" sweep merge "$dir/f1.json" "$dir/f2.json" -o "$dir/allfail.json" > /dev/null 2> "$dir/stderr"
+rc=$?
+if [ $rc -eq 3 ] && [ -s "$dir/allfail.json" ] && grep -q "none of the 2 designs passed" "$dir/stderr"; then pass=$((pass+1))
+else echo "FAIL (sweep where every design fails): exit $rc"; cat "$dir/stderr"; fail=$((fail+1)); fi
+
+
+# Numbers taken silently before: out of range, negative, fractional.
+expect_error "^synth: --seed: must be a whole number in \[0, 18446744073709551615\], got '18446744073709551616'" linkage --seed 18446744073709551616
+expect_error "^synth: --seed: must be a whole number" sensors --seed -1
+expect_error "^synth: --seed: must be a whole number" simulate-recording --seed 18446744073709551616
+printf '{"linkage": {"seed": 1e30}}' > "$dir/seed.json"
+printf '{"linkage": {"starts": 20.5}}' > "$dir/starts.json"
+expect_error "^synth: $dir/seed.json: linkage.seed = 1e+30: must be a whole number" design --config "$dir/seed.json"
+expect_error "^synth: $dir/starts.json: linkage.starts = 20.5: must be a whole number" design --config "$dir/starts.json"
+expect_error "^synth: --set: linkage.seed = -1: must be a whole number" design --set linkage.seed=-1
+expect_error "^synth: --max-lag-range = -5: must be in \[1, 359\] deg (0: no limit)" linkage --max-lag-range -5
+expect_error "^synth: --crank-speed = nan: must be a finite number" sensors --crank-speed nan
+expect_error "^synth: --step = 1e-12: gives 7.6e+11 heights" sweep heights --step 1e-12
+expect_error "^synth: --samples = 100000000: must be in \[36, 36000\]" cam --timing "$timing" --samples 100000000
+expect_error "^synth: --samples = 100000000: must be in \[4, 36000\]" sensors --samples 100000000
+expect_error "^synth: --seconds = 1e+06: --rate x --seconds" simulate-recording --rate 1000 --seconds 1e6
+# Options without their mode.
+expect_error "^synth: --joint-margin requires --optimize" sensors --joint-margin 0.01
+expect_error "^synth: --points excludes --band-sd" linkage --points "$dir/four.csv" --band-sd 2
+expect_error "^synth: --points excludes --knee-margin" linkage --points "$dir/four.csv" --knee-margin 2
+# Messages that named the wrong option.
+expect_error "^synth: --monte-carlo = -1" sensors --monte-carlo -1
+expect_error "^synth: --seconds = 0" simulate-recording --seconds 0
+expect_error "^synth: --thigh-length = 100: must be in \[0.001, 10\] m" sensors --thigh-length 100
+expect_error "^synth: --thigh-length = 2: longer than --calf-length" sensors --thigh-length 2
+
+
+# Nonsense accepted before.
+python3 - "$fixture" "$timing" "$dir" <<'PY'
+import json, sys
+fixture, timing, d = sys.argv[1:4]
+def edit(src, name, f):
+    doc = json.load(open(src)); f(doc); json.dump(doc, open(f"{d}/{name}.json", "w"))
+edit(fixture, "negcrank", lambda j: j["linkage"].update(crank_m=-j["linkage"]["crank_m"]))
+edit(fixture, "negcoupler", lambda j: j["linkage"].update(coupler_m=-0.3))
+edit(fixture, "infeasible", lambda j: j.update(feasible=False))
+edit(fixture, "strtargets", lambda j: j.update(targets="many"))
+edit(fixture, "strcrank", lambda j: j["linkage"].update(crank_m="0.12"))
+edit(fixture, "gonegait", lambda j: j["input"].update(gait_file=d + "/gone.json"))
+edit(timing, "tnegrocker", lambda j: j["source_linkage"]["linkage"].update(rocker_m=-0.3))
+PY
+expect_error "negcrank.json: linkage.crank_m = -0.1[0-9]*: must be a length > 0 m" timing --linkage "$dir/negcrank.json"
+expect_error "negcoupler.json: linkage.coupler_m = -0.3: must be a length > 0 m" timing --linkage "$dir/negcoupler.json"
+expect_error "tnegrocker.json: source_linkage: linkage.rocker_m = -0.3: must be a length > 0 m" cam --timing "$dir/tnegrocker.json"
+expect_error "strtargets.json: targets = \"many\": must be an array" timing --linkage "$dir/strtargets.json"
+expect_error "strcrank.json: linkage.crank_m = \"0.12\": must be a number" timing --linkage "$dir/strcrank.json"
+expect_error "gonegait.json: input.gait_file = $dir/gone.json: cannot open" timing --linkage "$dir/gonegait.json"
+# An infeasible linkage is timed, with a warning (also under -q).
+"$synth" timing -q --linkage "$dir/infeasible.json" -o "$dir/t-inf.json" > /dev/null 2> "$dir/stderr"
+if [ $? -eq 0 ] && grep -q "warning: .*records feasible: false" "$dir/stderr" && [ -s "$dir/t-inf.json" ]; then pass=$((pass+1))
+else echo "FAIL (timing of an infeasible linkage: no warning)"; cat "$dir/stderr"; fail=$((fail+1)); fi
+# accel: a reading whose result is not finite names the row and column; no file holds NaN or inf.
+printf 'theta1_deg,omega1,alpha1,theta2_deg,omega2,alpha2,omega3,alpha3,theta03_deg,omega4,alpha4,theta04_deg\n10,2,0,30,3,1.5,4,2.5,45,2,1,135\n10,1e300,0,30,3,1.5,4,2.5,45,2,1,135\n' > "$dir/huge.csv"
+expect_error "huge.csv:3 column a_c1x = -\?inf: the result for this row is not finite" accel forward --input "$dir/huge.csv"
+printf 'theta1_deg,omega1,alpha1,theta2_deg,omega2,alpha2,omega3,alpha3,theta03_deg,omega4,alpha4,theta04_deg,omega1\n10,2,0,30,3,1.5,4,2.5,45,2,1,135,2\n' > "$dir/dupcol.csv"
+expect_error "dupcol.csv:1 column 13 = omega1: repeats column 2" accel forward --input "$dir/dupcol.csv"
+# A points file listing the path twice.
+python3 -c "
+import math
+pts = [(0.3 * math.cos(2 * math.pi * i / 20), 0.1 * math.sin(2 * math.pi * i / 20)) for i in range(20)]
+open('$dir/twice.csv', 'w').write(''.join(f'{x},{y}\n' for x, y in pts + pts))
+open('$dir/closed.csv', 'w').write(''.join(f'{x},{y}\n' for x, y in pts + pts[:1]))"
+expect_error "twice.csv:21 = 0.3,0: repeats the point of line 1" linkage --points "$dir/twice.csv"
+# Timestamps in nanoseconds (or milliseconds) are not seconds.
+python3 - "$dir" <<'PY'
+import sys
+d = sys.argv[1]
+lines = open(d + "/rec.csv").read().splitlines()
+out = [lines[0]]
+for l in lines[1:]:
+    c = l.split(","); c[0] = repr(float(c[0]) * 1e9); out.append(",".join(c))
+open(d + "/ns.csv", "w").write("\n".join(out) + "\n")
+PY
+expect_error "ns.csv: time_s = [0-9.e+]* s median period: must be seconds" kinematics --recording "$dir/ns.csv"
+# Friction: a UTF-8 byte-order mark and CRLF line ends are accepted; a CSV gait table needs no .csv name.
+gait_csv=$(python3 - "$(dirname "$0")/../data/normative_gait_young.json" <<'PY'
+import json, sys
+g = json.load(open(sys.argv[1]))
+rows = zip(g["hip_flexion_deg"]["mean"], g["hip_flexion_deg"]["sd"], g["knee_flexion_deg"]["mean"], g["knee_flexion_deg"]["sd"])
+print("hip_mean_deg,hip_sd_deg,knee_mean_deg,knee_sd_deg\\r\\n" + "".join(f"{a},{b},{c},{d}\\r\\n" for a, b, c, d in rows), end="")
+PY
+)
+printf '\xef\xbb\xbf%b' "$gait_csv" > "$dir/bom.csv"
+printf '%b' "$gait_csv" > "$dir/gait.txt"
+printf '\xef\xbb\xbfx_m,y_m\r\n' > "$dir/bompts.csv"; tr -d '\r' < "$dir/closed.csv" | sed 's/$/\r/' >> "$dir/bompts.csv"
+head -c 3 "$dir/bom.csv" | od -An -tx1 | grep -q "ef bb bf" || { echo "FAIL: fixture has no BOM"; fail=$((fail+1)); }
+for g in bom.csv gait.txt; do
+  if "$synth" linkage -q --starts 3 --refine 1 --gait "$dir/$g" -o "$dir/lg.json" > /dev/null 2> "$dir/stderr" || [ $? -eq 3 ]; then pass=$((pass+1))
+  else echo "FAIL (gait table $g refused)"; cat "$dir/stderr"; fail=$((fail+1)); fi
+done
+if "$synth" linkage -q --starts 3 --refine 1 --points "$dir/bompts.csv" -o "$dir/lp.json" > /dev/null 2> "$dir/stderr" || [ $? -eq 3 ]; then pass=$((pass+1))
+else echo "FAIL (points with BOM and CRLF refused)"; cat "$dir/stderr"; fail=$((fail+1)); fi
+{ printf '\xef\xbb\xbf'; sed 's/$/\r/' "$dir/rec.csv"; } > "$dir/bomrec.csv"
+if "$synth" kinematics -q --recording "$dir/bomrec.csv" -o "$dir/k.csv" > /dev/null 2> "$dir/stderr"; then pass=$((pass+1))
+else echo "FAIL (recording with BOM and CRLF refused)"; cat "$dir/stderr"; fail=$((fail+1)); fi
+
+expect_error "^synth: command = frobnicate: unknown: expected one of linkage" frobnicate
+expect_error "^synth: sweep subcommand = nothing: unknown: expected one of heights, merge, pressure" sweep nothing
+expect_error "^synth: accel subcommand = sideways: unknown" accel sideways
+
+# A sweep in which every design fails: its table is written, exit 3.
+rm -f "$dir/failsweep.json"
+"$synth" sweep heights -q --from 1.75 --to 1.75 --set linkage.starts=5 --set linkage.refine=1 --set cam.alpha_max_deg=45 \
+  -o "$dir/failsweep.json" > /dev/null 2> "$dir/stderr"
+rc=$?
+if [ $rc -eq 3 ] && [ -s "$dir/failsweep.json" ] && grep -q "none of the 1 designs passed" "$dir/stderr"; then pass=$((pass+1))
+else echo "FAIL (sweep heights where every design fails): exit $rc"; cat "$dir/stderr"; fail=$((fail+1)); fi
 
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]
