@@ -178,7 +178,7 @@ if [ $rc -ne 3 ] || ! grep -q "stage cam: cw: the permissible region is empty" "
 else pass=$((pass+1)); fi
 # A staging folder left by a killed run goes also when this run exits 3.
 mkdir -p "$dir/stale/.synth-staging-2147483646"
-"$synth" design -q --set linkage.starts=20 --set cam.alpha_max_deg=45 -o "$dir/stale" > /dev/null 2>&1
+"$synth" design -q --set linkage.starts=20 --set linkage.cam_aware=false --set cam.alpha_max_deg=45 -o "$dir/stale" > /dev/null 2>&1
 rc=$?
 if [ $rc -eq 3 ] && [ ! -e "$dir/stale/.synth-staging-2147483646" ]; then pass=$((pass+1))
 else echo "FAIL (stale staging after an exit-3 run): exit $rc"; ls -a "$dir/stale"; fail=$((fail+1)); fi
