@@ -504,26 +504,24 @@ bool walk_cam(const SynthesisSpec& spec, int cam_direction, Refined* r, SearchRe
     }
     LinkageState next = r->state;
     const solvers::SolveResult sr = solve_local(s, Objective::kDistance, ConstraintSet::kAll, Backend::kIpopt, &next);
-    auto arrive = [&](const std::string& status) {
+    std::string status = sr.status;
+    bool ok = evaluate_linkage(s, next).feasible();
+    // The points that carry conditions were chosen at the step's start: a
+    // step that fails is solved again from its result, whose near-active
+    // points are chosen anew.
+    if (!ok && rescreens < kCamRescreens) {
+      ++rescreens;
+      status = solve_local(s, Objective::kDistance, ConstraintSet::kAll, Backend::kIpopt, &next).status;
+      ok = evaluate_linkage(s, next).feasible();
+    }
+    if (ok) {
       r->state = next;
       r->status = status;
       t = next_t;
       const bool nearer = !reach->any || c.alpha_max < reach->alpha_max ||
                           (c.alpha_max == reach->alpha_max && c.max_pivot_distance < reach->max_pivot_distance);
       if (nearer) *reach = {true, c.alpha_max, c.max_pivot_distance, c.max_prime_radius};
-    };
-    if (evaluate_linkage(s, next).feasible()) {
-      arrive(sr.status);
       continue;
-    }
-    // The points that carry conditions were chosen at the step's start:
-    // solve again from the result, whose near-active points are chosen anew.
-    if (evaluate_linkage(s, next).violations.size() > 0 && ++rescreens <= kCamRescreens) {
-      const solvers::SolveResult again = solve_local(s, Objective::kDistance, ConstraintSet::kAll, Backend::kIpopt, &next);
-      if (evaluate_linkage(s, next).feasible()) {
-        arrive(again.status);
-        continue;
-      }
     }
     if (++halvings > kCamHalvings) return false;
     step *= 0.5;
