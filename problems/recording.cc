@@ -7,6 +7,7 @@
 #include <random>
 
 #include "common/input_error.h"
+#include "common/number_text.h"
 #include "common/units.h"
 #include "problems/pedalling_motion.h"
 
@@ -105,6 +106,20 @@ std::vector<RecordingSample> fill_gaps(const std::vector<RecordingSample>& s, co
       const RecordingSample mid = lerp(in[k - 1], in[k + 1], (in[k].time - in[k - 1].time) / (in[k + 1].time - in[k - 1].time));
       in[k].crank = mid.crank;
       in[k].pedal = mid.pedal;
+    }
+  }
+  // Gaps are filled, not invented: all of them together may hold at most
+  // as many samples as the recording itself (and at least kMinFillAllowance).
+  const double allowance = std::max(static_cast<double>(in.size()), kMinFillAllowance);
+  double inserted = 0;
+  for (size_t i = 1; i < in.size(); ++i) {
+    const double missing = std::round((in[i].time - in[i - 1].time) / period) - 1;
+    if (missing > 0) inserted += missing;
+    if (!(inserted <= allowance)) {
+      throw InputError("sample " + std::to_string(i + 1), number_text(in[i].time - in[i - 1].time) + " s gap",
+                       "filling the gaps up to here would insert " + number_text(inserted) + " samples at the median period " +
+                           number_text(period) + " s, more than the " + number_text(allowance) +
+                           " allowed (the recording's own length, at least " + number_text(kMinFillAllowance) + "): not a recording with gaps");
     }
   }
   std::vector<RecordingSample> out{in.front()};

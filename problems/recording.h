@@ -43,7 +43,10 @@ std::vector<IntegrityIssue> check_integrity(const std::vector<RecordingSample>& 
 
 // Inserts samples at the median period into every time gap, interpolating
 // linearly (angles and readings), and replaces encoder jumps by the linear
-// interpolation of their neighbours.
+// interpolation of their neighbours. Throws InputError naming the row when
+// the gaps would hold more samples than the recording (at least
+// kMinFillAllowance are allowed).
+constexpr double kMinFillAllowance = 1e4;
 std::vector<RecordingSample> fill_gaps(const std::vector<RecordingSample>& samples, const std::vector<IntegrityIssue>& issues,
                                        const IntegrityOptions& o);
 

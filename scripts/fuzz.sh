@@ -64,6 +64,9 @@ if [ -x build/synth ]; then
   seed fuzz_recording "$corpus/recording.csv"
   awk -F, 'BEGIN { OFS = "," } NR > 1 { $1 = $1 * 1e9 } { print }' "$corpus/recording.csv" > "$corpus/recording-ns.csv"
   seed fuzz_recording "$corpus/recording-ns.csv"
+  # A gap of a million periods (filling it once asked for 2 GB).
+  awk -F, 'BEGIN { OFS = "," } NR > 20 { $1 = $1 + 5000 } { print }' "$corpus/recording.csv" > "$corpus/recording-gap.csv"
+  seed fuzz_recording "$corpus/recording-gap.csv"
   build/synth sweep heights -q --from 1.75 --to 1.75 --set linkage.starts=5 --set linkage.refine=1 --shard 1/1 \
     -o "$corpus/shard.json" > /dev/null || true
   if [ -s "$corpus/shard.json" ]; then seed fuzz_sweep_shard "$corpus/shard.json"; fi

@@ -52,6 +52,27 @@ TEST(Recording, GapsAndEncoderJumpsAreFoundAndFilled) {
   EXPECT_TRUE(check_integrity(filled, o).empty());
 }
 
+TEST(Recording, AGapLongerThanTheRecordingIsRefusedNotFilled) {
+  // Found by fuzz_recording: one gap of a million periods asked for 2 GB.
+  std::vector<RecordingSample> s = recording(0.0);
+  const double period = s[1].time - s[0].time;
+  for (size_t i = 200; i < s.size(); ++i) s[i].time += 1e6 * period;
+  IntegrityOptions o;
+  const std::vector<IntegrityIssue> issues = check_integrity(s, o);
+  ASSERT_FALSE(issues.empty());
+  try {
+    fill_gaps(s, issues, o);
+    FAIL() << "a gap of a million periods was filled";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("sample 201"), std::string::npos) << e.what();
+  }
+  // A gap the allowance covers is still filled.
+  std::vector<RecordingSample> t = recording(0.0);
+  const size_t n = t.size();
+  t.erase(t.begin() + 100, t.begin() + 150);
+  EXPECT_EQ(fill_gaps(t, check_integrity(t, o), o).size(), n);
+}
+
 TEST(Recording, NonMonotoneTimeIsAnError) {
   std::vector<RecordingSample> s = recording(0.0);
   s[10].time = s[9].time;
