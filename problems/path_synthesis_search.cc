@@ -560,8 +560,9 @@ void synthesize_with_cam(const SynthesisSpec& spec, const SearchOptions& options
   SearchOptions o = options;
   o.objective = Objective::kDistance;
   SearchResult side;
-  std::vector<Refined> starts =
-      distinct_feasible(plain, refine(plain, o, explore(plain, o, "without the cam: ", &side), "without the cam: ", &side, nullptr));
+  const std::vector<Refined> found =
+      refine(plain, o, explore(plain, o, "without the cam: ", &side), "without the cam: ", &side, nullptr);
+  std::vector<Refined> starts = distinct_feasible(plain, found);
   result->local_solves += side.local_solves;
   const size_t walk_starts = static_cast<size_t>(std::max(1, options.refine / 2));
   if (starts.size() > walk_starts) starts.resize(walk_starts);
@@ -582,6 +583,10 @@ void synthesize_with_cam(const SynthesisSpec& spec, const SearchOptions& options
         options.progress(m.str());
       }
     }
+  }
+  // Nothing arrived: the closest design (for the report) is the search's own.
+  if (arrived.empty()) {
+    for (const Refined& r : found) best->consider(r);
   }
   std::stable_sort(arrived.begin(), arrived.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   for (size_t k = 0; k < arrived.size(); ++k) {

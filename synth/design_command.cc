@@ -377,7 +377,8 @@ std::string cam_unreached(const problems::CamProxy& want, const problems::Search
     if (std::isfinite(reach.max_prime_radius)) m << " and prime radius <= " << number_text(reach.max_prime_radius) << " m";
     m << " (raise cam.alpha_max_deg, cam.max_pivot_distance_m or cam.max_base_radius_m towards it)";
   } else {
-    m << "; no walk from the search's designs met any cam condition (no permissible region below 89 deg)";
+    m << "; no walk from the search's designs met any cam condition (no search design met every other "
+         "condition, or no permissible region exists below 89 deg for their timing)";
   }
   return m.str();
 }
