@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "geometry/rotate.h"
+
 namespace synth::geometry {
 namespace {
 
@@ -10,10 +12,6 @@ Point2 add(Point2 a, Point2 b) { return {a.x + b.x, a.y + b.y}; }
 Point2 sub(Point2 a, Point2 b) { return {a.x - b.x, a.y - b.y}; }
 Point2 scale(double s, Point2 a) { return {s * a.x, s * a.y}; }
 Point2 perp(Point2 a) { return {-a.y, a.x}; }  // J a: rotation by +90 deg
-Point2 rotate(double t, Point2 a) {
-  const double c = std::cos(t), s = std::sin(t);
-  return {c * a.x - s * a.y, s * a.x + c * a.y};
-}
 double dot(Point2 a, Point2 b) { return a.x * b.x + a.y * b.y; }
 Point2 unit(double psi) { return {std::cos(psi), std::sin(psi)}; }
 

@@ -5,20 +5,17 @@
 
 #include "common/input_error.h"
 #include "common/units.h"
+#include "geometry/rotate.h"
 
 namespace synth::problems {
 namespace {
 
 using geometry::Point2;
+using geometry::rotate;
 
 constexpr int kPitchPoints = 36000;  // dense pitch polyline of the designed cam
 constexpr int kWindow = 400;         // segments searched either side of the last contact
 constexpr double kMaxStepDeg = 0.5;  // largest cam step between contact solves
-
-Point2 rotate(double t, Point2 a) {
-  const double c = std::cos(t), s = std::sin(t);
-  return {c * a.x - s * a.y, s * a.x + c * a.y};
-}
 
 double wrap_pi(double a) { return std::remainder(a, kTwoPi); }
 double wrap_360(double x) { return std::fmod(std::fmod(x, 360.0) + 360.0, 360.0); }
@@ -35,11 +32,11 @@ class Mechanism {
     }
   }
 
-  // Arm angle relative to the carrier (rad) with the cam turned by x_c
+  // Arm angle relative to the carrier (rad) with the cam turned by `turn`
   // (rad) relative to the carrier: where the arm circle meets the pitch
   // polyline, the meeting nearest `previous`.
-  double arm_angle(double x_c, double previous) {
-    const double L = spec_.follower_length, turn = spec_.cam_direction * x_c;
+  double arm_angle(double turn, double previous) {
+    const double L = spec_.follower_length;
     const int m = static_cast<int>(pitch_.size());
     const bool full = last_segment_ < 0;
     const int lo = full ? 0 : last_segment_ - kWindow, hi = full ? m : last_segment_ + kWindow;
@@ -85,18 +82,18 @@ class Mechanism {
 std::vector<double> run(const TimingDocument& t, const CamSpec& spec, const CamDesign& d, double x0,
                         const std::vector<double>& times) {
   Mechanism m(spec, d);
+  const CarrierMotion motion = carrier_motion(t, spec);
   // Assembly: the arm put where the profile says at x0; contact from then on.
   double arm = -spec.crank_direction * deg_to_rad(spec.follower(wrap_360(x0 - t.rotation_deg)));
-  arm = m.arm_angle(deg_to_rad(x0 - t.rotation_deg), arm);
+  arm = m.arm_angle(motion.cam_turn(x0), arm);
   std::vector<double> out;
   double at = x0;
   for (double x : times) {
     // Sub-steps keep the contact within the search window of the last one.
     const int sub = std::max(1, static_cast<int>(std::ceil((x - at) / kMaxStepDeg)));
-    for (int k = 1; k <= sub; ++k) arm = m.arm_angle(deg_to_rad(at + (x - at) * k / sub - t.rotation_deg), arm);
+    for (int k = 1; k <= sub; ++k) arm = m.arm_angle(motion.cam_turn(at + (x - at) * k / sub), arm);
     at = x;
-    const double carrier = t.theta_ref + t.direction * deg_to_rad(x + t.shift_deg);
-    out.push_back(carrier + arm);
+    out.push_back(motion.carrier(x) + arm);
   }
   return out;
 }
@@ -147,6 +144,19 @@ double passing_time(const TimingContext& ctx, const std::vector<double>& times, 
 }
 
 }  // namespace
+
+double CarrierMotion::carrier(double x_deg) const { return theta_ref + direction * deg_to_rad(x_deg + shift_deg); }
+double CarrierMotion::cam_turn(double x_deg) const { return cam_direction * deg_to_rad(x_deg - rotation_deg); }
+
+CarrierMotion carrier_motion(const TimingDocument& t, const CamSpec& spec) {
+  CarrierMotion m;
+  m.direction = t.direction;
+  m.cam_direction = spec.cam_direction;
+  m.theta_ref = t.theta_ref;
+  m.shift_deg = t.shift_deg;
+  m.rotation_deg = t.rotation_deg;
+  return m;
+}
 
 CamSimulation simulate_cam(const TimingDocument& t, const CamSpec& spec, const CamDesign& d, double shaft_radius,
                            int steps) {

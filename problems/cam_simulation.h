@@ -14,6 +14,20 @@
 
 namespace synth::problems {
 
+// How a leg's carrier and cam turn with gait time x (deg): the carrier about
+// the crank pivot, at theta_ref + d (x + shift) in the hip frame; the cam
+// about its centre on the carrier, by cam_direction (x - rotation) relative
+// to it (one turn per cycle, starting on the base circle at x = rotation).
+struct CarrierMotion {
+  int direction = 1;      // d, the crank's direction
+  int cam_direction = -1;  // relative to the carrier, physical
+  double theta_ref = 0;   // rad
+  double shift_deg = 0, rotation_deg = 0;
+  double carrier(double x_deg) const;   // rad, hip frame
+  double cam_turn(double x_deg) const;  // rad, relative to the carrier
+};
+CarrierMotion carrier_motion(const TimingDocument& timing, const CamSpec& spec);
+
 struct LegTrace {
   std::vector<double> hip_deg, knee_deg;  // at each gait sample time (NaN where IK fails)
   std::vector<geometry::Point2> ankle;

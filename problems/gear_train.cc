@@ -1,5 +1,7 @@
 #include "problems/gear_train.h"
 
+#include <cmath>
+
 namespace synth::problems {
 
 std::vector<GearOption> gear_options(int crank_direction) {
@@ -18,6 +20,18 @@ std::vector<GearOption> gear_options(int crank_direction) {
     out.push_back(g);
   }
   return out;
+}
+
+std::vector<GearPitch> gear_layout(const GearOption& g, double pivot_distance) {
+  const double ratio = std::abs(g.ns_over_np);  // r_sun / r_planet
+  if (g.ns_over_np < 0) {
+    // sun + planet = the pivot distance
+    const double planet = pivot_distance / (ratio + 1);
+    return {{"sun", 0.0, ratio * planet}, {"planet", pivot_distance, planet}};
+  }
+  // sun + 2 idler + planet, the idler as large as the planet
+  const double planet = pivot_distance / (ratio + 3);
+  return {{"sun", 0.0, ratio * planet}, {"idler", (ratio + 1) * planet, planet}, {"planet", pivot_distance, planet}};
 }
 
 }  // namespace synth::problems

@@ -23,4 +23,18 @@ struct GearOption {
 // Both cam directions for a crank turning in `crank_direction` (+1 CCW, -1 CW).
 std::vector<GearOption> gear_options(int crank_direction);
 
+// One gear's pitch circle, its centre on the carrier line at `from_pivot`
+// from the crank pivot (the carrier's axis) towards the cam centre.
+struct GearPitch {
+  std::string name;  // "sun" (fixed, on the input shaft), "idler", "planet" (carries the cam)
+  double from_pivot = 0;    // m
+  double pitch_radius = 0;  // m
+};
+
+// A layout of the train on a carrier with the cam centre at
+// `pivot_distance` from the crank pivot: sun and planet with radii in the
+// ratio |N_S/N_P|, in direct mesh, or with one idler (as large as the
+// planet) between them, every centre on the carrier line; neighbours touch.
+std::vector<GearPitch> gear_layout(const GearOption& g, double pivot_distance);
+
 }  // namespace synth::problems

@@ -1,7 +1,7 @@
 #pragma once
-// How much room one leg's mechanism takes: the bounding box, in the hip
+// How much room one leg's machine takes: the bounding box, in the hip
 // frame, of every moving part over the cycle, and the cam's size next to it.
-#include "geometry/fourbar.h"
+#include "problems/machine_layout.h"
 
 namespace synth::problems {
 
@@ -13,12 +13,12 @@ struct MachineExtent {
   double height() const { return y_max - y_min; }
 };
 
-// Both fixed pivots, the crank and rocker joints and the coupler point at
-// `samples` crank angles over the turn, and the disc the cam sweeps: the
-// carrier turns about the crank pivot with the cam centre at
-// cam_pivot_distance from it, so the cam stays within cam_pivot_distance +
-// cam_max_radius of the crank pivot. False if the loop fails to close.
-bool machine_extent(const geometry::FourBar& fb, double cam_pivot_distance, double cam_max_radius, int samples,
-                    MachineExtent* out);
+// Both fixed pivots, the input shaft, and at `samples` crank angles over the
+// turn the crank and rocker joints, the coupler point and the roller (a disc
+// at the follower length along the crank; the arm runs from the pivot to
+// it), and at `samples` gait times over the cycle the cam profile where the
+// carrier has it and the gears' pitch circles. The cam stays within
+// cam_swept_radius of the crank pivot. False if the loop fails to close.
+bool machine_extent(const MachineLayout& m, int samples, MachineExtent* out);
 
 }  // namespace synth::problems

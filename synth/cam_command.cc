@@ -148,6 +148,7 @@ CamStage cam_stage(const CamCommandOptions& o, const json& timing_doc, const std
                          {"cams_designed", choice.designs}};
   doc["region"] = problems::region_to_json(spec, d);
   stage.simulation = problems::simulate_cam(t, spec, d, o.shaft_radius_m);
+  stage.machine = problems::machine_layout(t, spec, d, o.shaft_radius_m);
   doc["simulation"] = problems::simulation_to_json(stage.simulation);
   return stage;
 }

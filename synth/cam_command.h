@@ -9,6 +9,7 @@
 
 #include "problems/cam_design.h"
 #include "problems/cam_simulation.h"
+#include "problems/machine_layout.h"
 
 namespace synth {
 
@@ -43,6 +44,7 @@ struct CamStage {
   problems::CamSpec spec;
   problems::CamDesign design;
   problems::CamSimulation simulation;
+  problems::MachineLayout machine;  // the whole mechanism, for its footprint and drawing
 };
 CamStage cam_stage(const CamCommandOptions& o, const nlohmann::json& timing_doc, const std::string& origin,
                    std::ostream& err);

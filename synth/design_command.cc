@@ -383,19 +383,21 @@ std::string cam_unreached(const problems::CamProxy& want, const problems::Search
   return m.str();
 }
 
+constexpr int kMachineSamples = 3600;  // crank angles and gait times for the footprint
+
 // The room one leg's mechanism takes, with the cam's size next to it.
-json machine_json(const geometry::FourBar& fb, const problems::CamDesign& d, const problems::CamSimulation& sim) {
-  constexpr int kSamples = 3600;
-  problems::MachineExtent e;
-  if (!problems::machine_extent(fb, d.pivot_distance, d.max_profile_radius, kSamples, &e)) {
-    throw InfeasibleError("machine: the linkage does not close over the turn");
+json machine_json(const problems::MachineLayout& m, const problems::MachineExtent& e, const problems::CamSimulation& sim) {
+  json gears = json::array();
+  for (const problems::GearPitch& g : m.gears) {
+    gears.push_back({{"gear", g.name}, {"from_pivot_m", g.from_pivot}, {"pitch_radius_m", g.pitch_radius}});
   }
   return {{"footprint_m", {{"x_min", e.x_min}, {"x_max", e.x_max}, {"y_min", e.y_min}, {"y_max", e.y_max}}},
           {"width_m", e.width()},
           {"height_m", e.height()},
           {"cam_max_radius_m", e.cam_max_radius},
           {"cam_swept_radius_m", e.cam_swept_radius},
-          {"shaft_clearance_m", sim.shaft_clearance_m}};
+          {"shaft_clearance_m", sim.shaft_clearance_m},
+          {"gears", gears}};
 }
 
 // The cam-aware search ranks its designs; the exact stages judge them in
@@ -476,7 +478,11 @@ int run_design(const DesignCommandOptions& o, std::ostream& out, std::ostream& e
     cj.push_back({{"stage", c.stage}, {"check", c.check}, {"value", c.value}, {"bound", c.bound}, {"pass", c.pass}});
   }
   doc["checks"] = cj;
-  doc["machine"] = machine_json(linkage.result.design.linkage, d, sim);
+  problems::MachineExtent extent;
+  if (!problems::machine_extent(cam.machine, kMachineSamples, &extent)) {
+    throw InfeasibleError("machine: the linkage does not close over the turn");
+  }
+  doc["machine"] = machine_json(cam.machine, extent, sim);
   doc["passed"] = true;
   // All or nothing: every file is written into a private staging folder
   // inside DIR and moved into place only when all of them are complete, so
@@ -501,7 +507,7 @@ int run_design(const DesignCommandOptions& o, std::ostream& out, std::ostream& e
     for (const char* f : files) guards.push_back(std::make_unique<RemoveOnInterrupt>((staging / f).string(), false));
     write_file_atomically((staging / files[0]).string(), text);
     write_cam_dxf((staging / files[1]).string(), d);
-    write_file_atomically((staging / files[2]).string(), report_html(doc, report_figures(linkage, timing, cam)));
+    write_file_atomically((staging / files[2]).string(), report_html(doc, report_figures(linkage, timing, cam, extent)));
     for (const char* f : files) {
       if (fs::is_directory(fs::path(o.output_dir) / f)) {
         throw InputError("-o", (fs::path(o.output_dir) / f).string(), "is a directory: cannot write the design there");

@@ -8,6 +8,7 @@
 #include "geometry/cam_region.h"
 #include "geometry/fourbar.h"
 #include "geometry/leg.h"
+#include "synth/machine_figure.h"
 
 namespace synth {
 namespace {
@@ -17,11 +18,9 @@ using nlohmann::json;
 json xy(double x, double y) { return {{"x", x}, {"y", y}}; }
 json xy_or_null(double x, double y) { return std::isfinite(x) && std::isfinite(y) ? xy(x, y) : json(nullptr); }
 
-constexpr int kFrames = 100;
-
 }  // namespace
 
-json report_figures(const LinkageStage& L, const TimingStage& T, const CamStage& C) {
+json report_figures(const LinkageStage& L, const TimingStage& T, const CamStage& C, const problems::MachineExtent& E) {
   json f;
   const geometry::FourBar& fb = L.result.design.linkage;
   const problems::SynthesisSpec& spec = L.spec;
@@ -121,10 +120,11 @@ json report_figures(const LinkageStage& L, const TimingStage& T, const CamStage&
   const std::vector<double>& crank = C.simulation.crank_deg;  // right, at steps over one cycle
   const size_t steps = crank.size() - 1;
   json frames = json::array();
-  for (int fr = 0; fr < kFrames; ++fr) {
+  std::vector<geometry::Point2> leg_points{{0.0, 0.0}};  // the hip
+  for (int fr = 0; fr < kAnimationFrames; ++fr) {
     json frame;
     for (int side = 0; side < 2; ++side) {
-      const size_t k = (static_cast<size_t>(fr) * steps / kFrames + (side ? steps / 2 : 0)) % steps;
+      const size_t k = animation_step(fr, side, steps);
       geometry::FourBarPose<double> pose;
       if (!geometry::fourbar_pose(fb.p.data(), fb.branch, deg_to_rad(crank[k]), &pose)) continue;
       double hip = 0, knee = 0;
@@ -132,6 +132,7 @@ json report_figures(const LinkageStage& L, const TimingStage& T, const CamStage&
       if (geometry::leg_inverse(leg.leg, pose.px, pose.py, &hip, &knee)) {
         const double kx = leg.leg.thigh * std::sin(hip), ky = -leg.leg.thigh * std::cos(hip);
         legs = {xy(0, 0), xy(kx, ky), xy(pose.px, pose.py)};
+        leg_points.push_back({kx, ky});
       }
       frame[side ? "left" : "right"] = {
           {"linkage",
@@ -141,7 +142,9 @@ json report_figures(const LinkageStage& L, const TimingStage& T, const CamStage&
     }
     frames.push_back(frame);
   }
-  f["animation"] = {{"frames", frames}, {"cycle_percent_per_frame", 100.0 / kFrames}};
+  f["animation"] = {{"frames", frames}, {"cycle_percent_per_frame", 100.0 / kAnimationFrames}};
+  // The whole machine to scale, frame by frame with the animation.
+  f["machine"] = machine_figure(C.machine, C.simulation, E, leg_points);
   return f;
 }
 

@@ -3,12 +3,14 @@
 // design (everything the page plots is here; the page computes nothing).
 #include <nlohmann/json.hpp>
 
+#include "problems/machine_extent.h"
 #include "synth/cam_command.h"
 #include "synth/linkage_command.h"
 #include "synth/timing_command.h"
 
 namespace synth {
 
-nlohmann::json report_figures(const LinkageStage& linkage, const TimingStage& timing, const CamStage& cam);
+nlohmann::json report_figures(const LinkageStage& linkage, const TimingStage& timing, const CamStage& cam,
+                              const problems::MachineExtent& machine);
 
 }  // namespace synth

@@ -21,6 +21,7 @@
 #include "problems/timing_map.h"
 #include "synth/cam_drawing.h"
 #include "synth/timing_command.h"
+#include "tests/timing_fixture.h"
 
 namespace synth {
 namespace {
@@ -253,25 +254,6 @@ TEST(CamAlphaChoice, SmallestLimitWhoseCamFitsTheBound) {
 }
 
 // --- the stage on the shipped linkage ---------------------------------------
-
-problems::TimingDocument fixture_timing() {
-  const std::string path = std::string(SYNTH_TEST_DATA) + "/linkage-H1.75.json";
-  const std::string text = read_text_file(path, "fixture");
-  const problems::TimingContext ctx = timing_context_from_linkage(text, path, "", nullptr);
-  const problems::TimingMap map = problems::timing_map(ctx.linkage, ctx.targets);
-  const problems::TimingResult t = problems::fit_timing(ctx, map, problems::TimingOptions{});
-  const problems::FollowerResult f = problems::fit_follower(ctx, t, problems::FollowerOptions{});
-  problems::TimingDocument doc;
-  doc.context = ctx;
-  doc.direction = map.direction;
-  doc.theta_ref = map.theta_ref;
-  doc.map_theta = map.theta;
-  doc.timing = t.fit.function;
-  doc.follower = f.fit.fit.function;
-  doc.shift_deg = f.shift_deg;
-  doc.rotation_deg = f.rotation_deg;
-  return doc;
-}
 
 TEST(CamSimulation, TheCamMakesTheTimingItWasDesignedFor) {
   const problems::TimingDocument t = fixture_timing();
