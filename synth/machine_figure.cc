@@ -86,6 +86,7 @@ json machine_figure(const problems::MachineLayout& m, const problems::CamSimulat
       for (const Point2& q : outline) cam.push_back(problems::cam_point(p, q));
       frame[side ? "left" : "right"] = {{"cam", polyline(cam)},
                                         {"cam_centre", xy(p.cam_centre)},
+                                        {"cam_mark", polyline({p.cam_centre, cam[0]})},
                                         {"carrier", polyline({p.pivot, p.cam_centre})},
                                         {"arm", polyline({p.pivot, p.roller})},
                                         {"roller_centre", xy(p.roller)},

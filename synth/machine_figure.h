@@ -23,7 +23,8 @@ size_t animation_step(int frame, int side, size_t steps);
 std::vector<geometry::Point2> circle_points(const problems::Circle& c);
 std::vector<geometry::Point2> cam_outline(const std::vector<geometry::Point2>& profile);
 
-// {"frames": [{"right"|"left": {"cam", "cam_centre", "carrier", "arm",
+// {"frames": [{"right"|"left": {"cam", "cam_centre", "cam_mark" (centre to
+// the profile at zero cam angle, to show the cam's turn), "carrier", "arm",
 // "roller", "roller_centre", "gears"}}], "shaft", "footprint", "view"}:
 // `view` holds the footprint and `also_shown` (the legs). The gears' circles
 // are one polyline, a point of null coordinates between them.

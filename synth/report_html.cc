@@ -13,7 +13,7 @@ const char* kScript = R"JS(
   const D = window.SYNTH_DESIGN, F = window.SYNTH_FIGURES;
   const colors = { target: '#d62728', curve: '#1f77b4', matched: '#ff7f0e', timed: '#2ca02c', mean: '#444',
                    band: 'rgba(120,120,120,0.18)', right: '#1f77b4', left: '#d62728', fit: '#9467bd' };
-  const { equalBounds, chart, line, dots, axes, table, fmt } = window.SynthReport;
+  const { equalBounds, equalScale, chart, line, dots, axes, table, fmt } = window.SynthReport;
   // Path (Fig. 2.21 / 3.1).
   const P = F.path;
   chart('fig-path', { type: 'scatter', data: { datasets: [
@@ -88,19 +88,58 @@ const char* kScript = R"JS(
       line('left coupler', [], colors.left, { borderWidth: 1 }),
       line('left leg', [], '#777', { pointRadius: 4, borderWidth: 4 })] },
     options: Object.assign({ aspectRatio: 1 }, axes('x (m)', 'y (m)', equalBounds([all, P.coupler_curve]))) });
+  // The whole machine to scale (Fig. 3.39 / 3.50): the same frames, every part placed in C++.
+  const M = F.machine;
+  const side = (name, c, fill) => [
+    line(name + ' cam', [], c, { borderWidth: 2, fill: 'shape', backgroundColor: fill }),
+    line(name + ' cam mark (its zero angle)', [], c, { borderWidth: 1 }),
+    line(name + ' gear pitch circles', [], c, { borderWidth: 1, borderDash: [3, 3], spanGaps: false }),
+    line(name + ' carrier', [], c, { borderWidth: 5, pointRadius: 3 }),
+    line(name + ' follower arm', [], '#555', { borderWidth: 3 }),
+    line(name + ' roller', [], '#555', { borderWidth: 1.5, fill: 'shape', backgroundColor: 'rgba(80,80,80,0.35)' }),
+    line(name + ' linkage', [], c, { pointRadius: 3, borderWidth: 2 }),
+    line(name + ' coupler', [], c, { borderWidth: 1 }),
+    line(name + ' leg', [], name === 'right' ? '#111' : '#777', { pointRadius: 4, borderWidth: 4 })];
+  const machine = chart('fig-machine', { type: 'scatter', data: { datasets: [
+      line('footprint of one leg\'s machine', M.footprint, '#999', { borderDash: [6, 4], borderWidth: 1 }),
+      line('coupler curve', P.coupler_curve, 'rgba(31,119,180,0.35)'),
+      line('input shaft', M.shaft, '#000', { fill: 'shape', backgroundColor: '#000' }),
+      ...side('right', colors.right, 'rgba(31,119,180,0.12)'), ...side('left', colors.left, 'rgba(214,39,40,0.12)')] },
+    options: Object.assign({ aspectRatio: 1, plugins: { title: { display: true, text: ' ' }, legend: { labels: { boxWidth: 12, font: { size: 10 },
+      filter: (item) => !item.text.startsWith('left') } } } },
+      axes('x (m, forward, hip at 0)', 'y (m)', { x: { min: M.view.x_min, max: M.view.x_max }, y: { min: M.view.y_min, max: M.view.y_max } })) });
+  equalScale(machine, M.view, 'fig-machine');
   let frame = 0;
   function show() {
-    const f = A[frame % A.length];
+    const i = frame % A.length, f = A[i], m = M.frames[i];
     const ds = anim.data.datasets;
     ds[1].data = f.right ? f.right.linkage : []; ds[2].data = f.right ? f.right.coupler : []; ds[3].data = f.right ? f.right.leg : [];
     ds[4].data = f.left ? f.left.linkage : []; ds[5].data = f.left ? f.left.coupler : []; ds[6].data = f.left ? f.left.leg : [];
-    document.getElementById('frame-label').textContent = (frame % A.length * F.animation.cycle_percent_per_frame).toFixed(0) + ' % of the cycle';
+    const label = (i * F.animation.cycle_percent_per_frame).toFixed(0) + ' % of the cycle';
+    document.getElementById('frame-label').textContent = label;
+    ['right', 'left'].forEach((s, j) => {
+      const md = machine.data.datasets.slice(3 + 9 * j, 12 + 9 * j), ms = m[s], ls = f[s] || { linkage: [], coupler: [], leg: [] };
+      [ms.cam, ms.cam_mark, ms.gears, ms.carrier, ms.arm, ms.roller, ls.linkage, ls.coupler, ls.leg].forEach((d, n) => { md[n].data = d; });
+    });
+    machine.options.plugins.title.text = label + ' (right leg blue, left red: half a cycle apart)';
     anim.update('none');
+    machine.update('none');
+    document.getElementById('fig-machine').setAttribute('data-frame', String(frame));
     frame++;
   }
   show();
   setInterval(show, 80);
   document.getElementById('fig-animation').setAttribute('data-rendered', '1');
+  document.getElementById('fig-machine').setAttribute('data-rendered', '1');
+  const Mj = D.machine;
+  table('machine-table', ['quantity', 'value'], [
+    ['footprint of one leg\'s machine, w x h (m)', fmt(Mj.width_m, 3) + ' x ' + fmt(Mj.height_m, 3)],
+    ['footprint x / y (m, hip frame)', fmt(Mj.footprint_m.x_min, 3) + ' .. ' + fmt(Mj.footprint_m.x_max, 3) + ' / ' +
+      fmt(Mj.footprint_m.y_min, 3) + ' .. ' + fmt(Mj.footprint_m.y_max, 3)],
+    ['cam largest radius / swept about the crank pivot (m)', fmt(Mj.cam_max_radius_m, 3) + ' / ' + fmt(Mj.cam_swept_radius_m, 3)],
+    ['follower arm / roller radius (m)', fmt(D.cam.cam.follower_length_m, 3) + ' / ' + fmt(D.cam.cam.roller_radius_m, 3)],
+    ['shaft clearance (m)', fmt(Mj.shaft_clearance_m, 4)],
+    ...Mj.gears.map(g => [g.gear + ' gear: pitch radius, centre from the crank pivot (m)', fmt(g.pitch_radius_m, 4) + ', ' + fmt(g.from_pivot_m, 4)])]);
   // Tables.
   table('checks', ['stage', 'check', 'value', 'bound', 'result'],
         D.checks.map(c => [c.stage, c.check, fmt(c.value, 6), fmt(c.bound, 6), c.pass ? '<span class="pass">pass</span>' : '<span class="fail">FAIL</span>']));
@@ -140,6 +179,14 @@ std::string report_html(const nlohmann::json& design, const nlohmann::json& figu
   fig("fig-hip", "Hip against the normative mean and 1 SD (Fig. 2.22 / 3.51)");
   fig("fig-knee", "Knee against the normative mean and 1 SD (Fig. 2.22 / 3.51)");
   h += "</div><p id=\"frame-label\"></p>\n";
+  h += "<h2>The machine to scale</h2><div class=\"grid wide-first\">";
+  fig("fig-machine", "The whole machine through one cycle, 1 m the same length across and up (Fig. 3.39 / 3.50)");
+  h += "<div><table id=\"machine-table\"></table><p>Both legs' mechanisms in one side view (they turn in parallel "
+       "planes), the right half a cycle ahead of the left. The carrier turns about the crank pivot with the input "
+       "shaft and carries the cam, on the planet gear; the fixed sun gear sits on the shaft. The cam turns once per "
+       "cycle about its centre relative to the carrier (the line from its centre marks its zero angle): with the "
+       "carrier it turns twice as fast, or keeps its orientation (Table 3.4). The roller rides on the follower arm, "
+       "which is the crank itself. The dashed box is design.json's machine footprint.</p></div></div>\n";
   h += "<h2>Timing</h2><div class=\"grid\">";
   fig("fig-timing", "Timing function (Fig. 3.4 - 3.7)");
   fig("fig-follower", "Follower displacement profile, raw and fitted (Fig. 3.19 / 3.30)");

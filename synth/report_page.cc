@@ -27,6 +27,7 @@ const char* kStyle = R"CSS(
 body { font-family: system-ui, sans-serif; margin: 24px; color: #222; max-width: 1280px; }
 h1 { font-size: 22px; } h2 { font-size: 17px; margin-top: 28px; }
 .grid { display: grid; grid-template-columns: repeat(2, minmax(0, 1fr)); gap: 18px; }
+.grid.wide-first { grid-template-columns: minmax(0, 2fr) minmax(0, 1fr); }
 .figure { border: 1px solid #ddd; border-radius: 6px; padding: 10px; }
 .figure h3 { font-size: 14px; margin: 0 0 6px 0; }
 .figure p { font-size: 12px; color: #555; margin: 4px 0 0 0; }
@@ -47,6 +48,27 @@ window.SynthReport = (function () {
     const x0 = Math.min(...xs), x1 = Math.max(...xs), y0 = Math.min(...ys), y1 = Math.max(...ys);
     const half = Math.max(x1 - x0, y1 - y0) / 2 * (1 + (pad || 0.08)), cx = (x0 + x1) / 2, cy = (y0 + y1) / 2;
     return { x: { min: cx - half, max: cx + half }, y: { min: cy - half, max: cy + half } };
+  }
+  // Widen one axis of a chart whose box must show `view` so that a unit is
+  // as long across as up; marks the box with data-equal-scale when it holds.
+  function equalScale(c, view, id) {
+    const fit = () => {
+      for (let pass = 0; pass < 3; pass++) {
+        const a = c.chartArea, w = a.right - a.left, h = a.bottom - a.top;
+        const per = Math.max((view.x_max - view.x_min) / w, (view.y_max - view.y_min) / h);
+        const cx = (view.x_min + view.x_max) / 2, cy = (view.y_min + view.y_max) / 2;
+        Object.assign(c.options.scales.x, { min: cx - per * w / 2, max: cx + per * w / 2 });
+        Object.assign(c.options.scales.y, { min: cy - per * h / 2, max: cy + per * h / 2 });
+        c.options.scales.x.ticks = { includeBounds: false };
+        c.options.scales.y.ticks = { includeBounds: false };
+        c.update('none');
+      }
+      const sx = c.scales.x, sy = c.scales.y;
+      const ratio = Math.abs(sx.getPixelForValue(1) - sx.getPixelForValue(0)) / Math.abs(sy.getPixelForValue(1) - sy.getPixelForValue(0));
+      document.getElementById(id).setAttribute('data-equal-scale', Math.abs(ratio - 1) < 0.005 ? '1' : 'no: ' + ratio.toFixed(4));
+    };
+    fit();
+    c.options.onResize = () => setTimeout(fit, 0);
   }
   function chart(id, config) {
     const box = document.getElementById(id);
@@ -76,7 +98,7 @@ window.SynthReport = (function () {
       rows.map(r => '<tr>' + r.map((c, i) => '<td' + (i === 0 ? ' class="l"' : '') + '>' + c + '</td>').join('') + '</tr>').join('');
   }
   const fmt = (v, d) => (v === null || v === undefined) ? '-' : (typeof v === 'number' ? v.toFixed(d === undefined ? 3 : d) : v);
-  return { equalBounds: equalBounds, chart: chart, line: line, dots: dots, axes: axes, table: table, fmt: fmt };
+  return { equalBounds: equalBounds, equalScale: equalScale, chart: chart, line: line, dots: dots, axes: axes, table: table, fmt: fmt };
 })();
 )JS";
 

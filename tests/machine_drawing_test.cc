@@ -147,7 +147,7 @@ TEST_P(MachineDrawing, TheFootprintHoldsEveryDrawnPointAndNoMore) {
   for (const auto& frame : fig.at("frames")) {
     for (const char* side : {"right", "left"}) {
       const nlohmann::json& s = frame.at(side);
-      for (const char* part : {"cam", "carrier", "arm", "roller", "gears"}) {
+      for (const char* part : {"cam", "cam_mark", "carrier", "arm", "roller", "gears"}) {
         for (const auto& q : s.at(part)) {
           if (!q.at("x").is_null()) inside(point(q), std::string(side) + " " + part);
         }

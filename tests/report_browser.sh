@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The report pages in headless Chromium: the design's report.html and a
 # sweep's --report page each load with no errors (uncaught or
-# console.error, both shown in the page's #errors), render every figure,
-# show their passes in the rendered table, and give a screenshot
+# console.error, both shown in the page's #errors), render every figure
+# (the design's machine drawing at equal scale, animating), show their
+# passes in the rendered table, and give a screenshot
 # (argument 2, and the same name with -sweep) for a person to look at.
 set -u
 synth=$1
@@ -31,7 +32,16 @@ check_page() {  # check_page NAME HTML TABLE_ID PASSES SCREENSHOT HEIGHT MIN_FIG
   echo "$name: $rendered of $figures figures rendered, $passes passes shown; screenshot $png"
 }
 "$synth" design -q --set linkage.starts=30 --set linkage.refine=2 -o "$dir/design" > /dev/null || { echo "FAIL: synth design"; exit 1; }
-check_page "design report" "$dir/design/report.html" checks 13 "$shot" 4600 10
+check_page "design report" "$dir/design/report.html" checks 13 "$shot" 5400 11
+# The machine drawn to scale: a metre as long across as up, and the frames advancing.
+machine=$(grep -o '<div class="figure" id="fig-machine"[^>]*>' "$dir/design report-dom.html")
+case $machine in
+  *'data-equal-scale="1"'*) ;;
+  *) echo "FAIL: design report: fig-machine is not drawn to equal scale: $machine"; fail=1 ;;
+esac
+frame=$(sed -n 's/.*data-frame="\([0-9]*\)".*/\1/p' <<< "$machine")
+[ "${frame:-0}" -gt 0 ] || { echo "FAIL: design report: fig-machine does not animate ($machine)"; fail=1; }
+echo "design report: fig-machine $machine"
 "$synth" sweep heights -q --from 1.37 --to 2.13 --step 0.38 --set linkage.starts=30 --set linkage.refine=2 --jobs 2 \
   --report "$dir/sweep.html" > /dev/null || { echo "FAIL: synth sweep heights --report"; exit 1; }
 check_page "sweep report" "$dir/sweep.html" rows 3 "${shot%.png}-sweep.png" 2300 10
