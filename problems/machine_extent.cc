@@ -35,6 +35,7 @@ bool machine_extent(const MachineLayout& m, int samples, MachineExtent* out) {
     }
     for (const Circle& g : pose.gears) include(g.centre.x, g.centre.y, g.radius);
   }
+  e.cam_max_radius = m.cam_max_radius;
   for (const geometry::Point2& q : m.cam_profile) e.cam_max_radius = std::max(e.cam_max_radius, std::hypot(q.x, q.y));
   e.cam_swept_radius = std::hypot(m.cam_centre.x, m.cam_centre.y) + e.cam_max_radius;
   *out = e;

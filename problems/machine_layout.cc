@@ -19,6 +19,7 @@ MachineLayout machine_layout(const TimingDocument& timing, const CamSpec& spec, 
   m.roller_radius = design.roller_radius;
   m.shaft_radius = shaft_radius;
   m.cam_profile = design.profile;
+  m.cam_max_radius = design.max_profile_radius;
   for (const GearOption& g : gear_options(spec.crank_direction)) {
     if (g.cam_relative == spec.cam_direction) m.gears = gear_layout(g, design.pivot_distance);
   }

@@ -21,6 +21,7 @@ struct MachineLayout {
   geometry::Point2 cam_centre;  // carrier frame (physical)
   double follower_length = 0, roller_radius = 0, shaft_radius = 0;  // m
   std::vector<geometry::Point2> cam_profile;  // cam body about its centre, zero turn
+  double cam_max_radius = 0;                  // m: the profile's largest radius, on the design's fine sampling
   std::vector<GearPitch> gears;               // along the carrier line from the crank pivot to the cam centre
 };
 

@@ -30,7 +30,16 @@ want(d["config"]["linkage"]["max_lag_range_deg"] <= 0, "no lag limit: the cam's 
 want(d["timing"]["timing"]["degree"] == d["linkage"]["input"]["cam_aware"]["harmonics"], "the timing is the fit the proxy assumed")
 m = d["machine"]
 want(m["cam_max_radius_m"] == cam["max_profile_radius_m"], "design.json gives the cam's largest radius")
-want(m["width_m"] > 2 * m["cam_swept_radius_m"] - 1e-9, "the footprint holds the disc the cam sweeps")
+# The planet gear's centre circles the crank pivot at the pivot distance: the footprint holds its sweep.
+ax, ay = d["linkage"]["linkage"]["crank_pivot_m"]
+planet = [g for g in m["gears"] if g["gear"] == "planet"][0]
+reach = planet["from_pivot_m"] + planet["pitch_radius_m"]
+f = m["footprint_m"]
+want(abs(planet["from_pivot_m"] - cam["pivot_distance_m"]) < 1e-12, "the planet gear carries the cam")
+want(f["x_min"] <= ax - reach + 1e-6 and f["x_max"] >= ax + reach - 1e-6 and f["y_min"] <= ay - reach + 1e-6
+     and f["y_max"] >= ay + reach - 1e-6, "the footprint holds the planet gear's sweep")
+want(min(m["width_m"], m["height_m"]) >= 2 * m["cam_max_radius_m"], "the footprint holds the cam")
+want(abs(m["cam_swept_radius_m"] - cam["pivot_distance_m"] - cam["max_profile_radius_m"]) < 1e-12, "the cam stays within pivot distance + largest radius")
 print(f"J {fit['sum_distance_m']:.4f} m, cam {cam['direction']}: pivot {cam['pivot_distance_m']:.4f} m, "
       f"base {cam['base_radius_m']:.4f} m, max pressure angle {cam['max_pressure_angle_deg']:.3f} deg")
 if failures:

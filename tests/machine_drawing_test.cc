@@ -130,7 +130,7 @@ TEST_P(MachineDrawing, EveryFrameIsTheMechanismTheSimulationRan) {
 TEST_P(MachineDrawing, TheFootprintHoldsEveryDrawnPointAndNoMore) {
   problems::MachineExtent e;
   ASSERT_TRUE(problems::machine_extent(m, 3600, &e));
-  EXPECT_NEAR(e.cam_max_radius, d.max_profile_radius, 1e-4);
+  EXPECT_DOUBLE_EQ(e.cam_max_radius, d.max_profile_radius);
   // The drawn outline keeps every profile point within 0.1 mm, with far fewer points.
   const std::vector<Point2> outline = cam_outline(d.profile);
   EXPECT_LT(outline.size(), d.profile.size() / 4);
