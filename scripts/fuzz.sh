@@ -16,7 +16,7 @@ seconds=${FUZZ_SECONDS:-20}
 CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g" \
   -DSYNTH_FUZZ=ON -DSYNTH_BUILD_TESTS=OFF -DSYNTH_BUILD_BENCHMARKS=OFF > /dev/null
 targets=(fuzz_gait_json fuzz_gait_csv fuzz_points_csv fuzz_csv_table fuzz_linkage_json fuzz_timing_json fuzz_design_config
-         fuzz_sweep_shard fuzz_cam_timing fuzz_accel_params fuzz_recording)
+         fuzz_sweep_shard fuzz_tradeoff_shard fuzz_cam_timing fuzz_accel_params fuzz_recording)
 cmake --build build-fuzz -j"$jobs" --target "${targets[@]}"
 corpus=build-fuzz/corpus
 mkdir -p "$corpus"
@@ -44,6 +44,14 @@ json.dump({"input": {"config": {}, "shard": "1/2"}, "rows": [row]}, open(f"{c}/s
 ok = dict(row, passed=False, crank_m=0.12, failure="stage cam")
 json.dump([{"input": {"config": {}, "shard": "1/3"}, "rows": [ok]},
            {"input": {"config": {}, "shard": "2/2"}, "rows": [dict(ok, height_m=1.8)]}], open(f"{c}/shards-mixed.json", "w"))
+cell = {"alpha_max_deg": 50.0, "max_pivot_distance_m": 0.5, "max_base_radius_m": 0.15, "passed": True, "sum_distance_m": 0.05,
+        "max_pressure_angle_deg": 49.9, "pivot_distance_m": 0.3, "base_radius_m": 0.1, "cam_direction": "ccw"}
+def grid(k, n, cells):
+    return {"kind": "tradeoff", "cells": cells, "input": {"alpha_deg": [50.0], "size_bounds": [[0.5, 0.15], [0.6, 0.2]],
+            "config": {"linkage": {"height_m": 1.75}, "cam": {"follower_length_m": 0.2, "roller_ratio": 0.2}}, "shard": f"{k}/{n}"}}
+json.dump([grid(1, 2, [cell]), grid(2, 2, [dict(cell, max_pivot_distance_m=0.6, max_base_radius_m=0.2, passed=False, failure="x")])],
+          open(f"{c}/tradeoff-shards.json", "w"))
+json.dump(grid(1, 1, [cell, dict(cell, max_pivot_distance_m=0.6, sum_distance_m="0.05")]), open(f"{c}/tradeoff-types.json", "w"))
 json.dump({"crank": 35, "pedal": 15, "calf": 40, "thigh": 40, "rc1": [-10, -5], "rc2": [-30, -5],
            "rt1": [-10, -5], "rt2": [-30, -5], "g": 980}, open(f"{c}/params.json", "w"))
 json.dump({"crank": "35", "pedal": -15, "calf": 40, "thigh": 40, "rc1": [-10], "rc2": [-30, -5],
@@ -52,6 +60,8 @@ PY
 seed fuzz_linkage_json "$corpus/negcrank.json"
 seed fuzz_sweep_shard "$corpus/shard-types.json"
 seed fuzz_sweep_shard "$corpus/shards-mixed.json"
+seed fuzz_tradeoff_shard "$corpus/tradeoff-shards.json"
+seed fuzz_tradeoff_shard "$corpus/tradeoff-types.json"
 seed fuzz_accel_params "$corpus/params.json"
 seed fuzz_accel_params "$corpus/params-bad.json"
 if [ -x build/synth ]; then

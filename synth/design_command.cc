@@ -436,6 +436,20 @@ DesignRun run_pipeline(const DesignConfig& config, std::ostream& err) {
   }
 }
 
+std::vector<std::string> shortcut_settings(const DesignShortcuts& s) {
+  std::vector<std::string> out;
+  const auto length = [&out](const char* flag, const char* key, const std::optional<double>& v) {
+    if (!v) return;
+    if (!std::isfinite(*v)) throw InputError(flag, number_text(*v), "must be a finite number");
+    out.push_back(std::string(key) + "=" + json(*v).dump());
+  };
+  length("--height", "linkage.height_m", s.height);
+  length("--thigh", "linkage.thigh_m", s.thigh);
+  length("--shank", "linkage.shank_m", s.shank);
+  if (!s.gait.empty()) out.push_back("linkage.gait_file=" + json(s.gait).dump());
+  return out;
+}
+
 void load_design_config(const std::string& config_file, const std::vector<std::string>& settings, DesignConfig* c) {
   if (!config_file.empty()) {
     apply_config_json(read_json_file(config_file, "--config"), config_file, c);

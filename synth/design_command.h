@@ -63,6 +63,8 @@ struct DesignShortcuts {
   std::optional<double> height, thigh, shank;
   std::string gait;
 };
+// The --set lines of the shortcuts given (applied after the config file, before explicit --set).
+std::vector<std::string> shortcut_settings(const DesignShortcuts& s);
 
 // Exit status: 0 design written; 3 a stage or check failed (nothing written).
 int run_design(const DesignCommandOptions& o, std::ostream& out, std::ostream& err);

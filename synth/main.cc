@@ -13,6 +13,7 @@
 #include "synth/kinematics_command.h"
 #include "synth/design_command.h"
 #include "synth/sweep_command.h"
+#include "synth/tradeoff_command.h"
 
 namespace {
 
@@ -283,6 +284,35 @@ void add_design_command(CLI::App& app, synth::DesignCommandOptions& o, synth::De
   c->add_flag("-q,--quiet", o.quiet, "No progress on stderr");
 }
 
+void add_tradeoff_command(CLI::App& app, synth::TradeoffOptions& o, synth::TradeoffMergeOptions& m) {
+  CLI::App* c = app.add_subcommand("tradeoff", "Path fit against the cam: whole designs over pressure-angle limits and cam size bounds");
+  c->require_subcommand(0, 1);
+  c->add_option("--height", o.patient.height, "Patient height, m (as synth design)");
+  c->add_option("--thigh", o.patient.thigh, "Measured thigh, m (with --shank)");
+  c->add_option("--shank", o.patient.shank, "Measured shank, m (with --thigh)");
+  c->add_option("--config", o.config_file, "Design configuration JSON (as synth design)");
+  c->add_option("--set", o.settings, "Override one design option: section.key=value (repeatable)");
+  c->add_option("--alpha", o.alphas, "Pressure-angle limits, deg, comma-separated")->capture_default_str();
+  c->add_option("--size-bounds", o.size_bounds,
+                "Cam size bounds PIVOT[/BASE], m, comma-separated (no BASE: PIVOT x 0.086/0.291, the built cam's)")
+      ->capture_default_str();
+  c->add_option("--jobs", o.jobs, "Designs run in parallel (OpenMP threads)")->capture_default_str();
+  c->add_option("--shard", o.shard, "Run the K-th of N interleaved slices of the grid: K/N (join them with synth tradeoff merge)")
+      ->capture_default_str();
+  c->add_option("-o,--output", o.output_file, "Write the table (cells, front, published designs) as JSON");
+  c->add_option("--csv", o.csv_file, "Write the front (a shard: its cells) as CSV");
+  c->add_option("--report", o.report_file, "Write a self-contained HTML page plotting the front");
+  c->add_flag("--json", o.json_stdout, "Print the JSON on stdout instead of the table");
+  c->add_flag("-q,--quiet", o.quiet, "No progress on stderr");
+  CLI::App* mg = c->add_subcommand("merge", "Join the JSON tables of tradeoff shards and make their front");
+  mg->add_option("FILES", m.inputs, "Shard tables (JSON)")->required();
+  mg->add_option("-o,--output", m.output_file, "Write the merged table as JSON");
+  mg->add_option("--csv", m.csv_file, "Write the front as CSV");
+  mg->add_option("--report", m.report_file, "Write the front's HTML report");
+  mg->add_flag("--json", m.json_stdout, "Print the JSON on stdout instead of the table");
+  mg->add_flag("-q,--quiet", m.quiet, "No progress on stderr (merge prints none)");
+}
+
 // An option given with an empty value (-o '') is an error, not "not given".
 void refuse_empty_values(const CLI::App* app) {
   for (const CLI::Option* opt : app->get_options()) {
@@ -347,6 +377,9 @@ int main(int argc, char** argv) {
   synth::DesignCommandOptions design;
   synth::DesignShortcuts design_shortcuts;
   add_design_command(app, design, design_shortcuts);
+  synth::TradeoffOptions tradeoff;
+  synth::TradeoffMergeOptions tradeoff_merge;
+  add_tradeoff_command(app, tradeoff, tradeoff_merge);
   synth::install_interrupt_cleanup();
   synth::solvers::quiet_solver_logging(argv[0]);
   try {
@@ -388,14 +421,17 @@ int main(int argc, char** argv) {
     }
     if (app.got_subcommand("sensors")) return synth::run_sensors(sensors, std::cout, std::cerr);
     if (app.got_subcommand("design")) {
-      // The shortcuts are --set lines, applied after the config file and before explicit --set.
-      std::vector<std::string> pre;
-      if (design_shortcuts.height) pre.push_back("linkage.height_m=" + std::to_string(*design_shortcuts.height));
-      if (design_shortcuts.thigh) pre.push_back("linkage.thigh_m=" + std::to_string(*design_shortcuts.thigh));
-      if (design_shortcuts.shank) pre.push_back("linkage.shank_m=" + std::to_string(*design_shortcuts.shank));
-      if (!design_shortcuts.gait.empty()) pre.push_back("linkage.gait_file=" + nlohmann::json(design_shortcuts.gait).dump());
+      const std::vector<std::string> pre = synth::shortcut_settings(design_shortcuts);
       design.settings.insert(design.settings.begin(), pre.begin(), pre.end());
       return synth::run_design(design, std::cout, std::cerr);
+    }
+    if (app.got_subcommand("tradeoff")) {
+      CLI::App* t = app.get_subcommand("tradeoff");
+      if (!t->got_subcommand("merge")) return synth::run_tradeoff(tradeoff, std::cout, std::cerr);
+      for (const CLI::Option* opt : t->get_options()) {
+        if (opt->count() > 0) throw synth::InputError(opt->get_name(), "", "is an option of synth tradeoff, not of tradeoff merge: give it after merge or drop it");
+      }
+      return synth::run_tradeoff_merge(tradeoff_merge, std::cout, std::cerr);
     }
     if (app.got_subcommand("kinematics")) return synth::run_kinematics(kinematics, std::cout, std::cerr);
     if (app.got_subcommand("simulate-recording")) return synth::run_simulate_recording(simulate, std::cout, std::cerr);

@@ -17,6 +17,7 @@
 #include "synth/atomic_file.h"
 #include "synth/json_csv.h"
 #include "synth/number_list.h"
+#include "synth/shard.h"
 #include "synth/sweep_report.h"
 
 namespace synth {
@@ -96,24 +97,13 @@ void check_shard_row(const json& r, const std::string& where) {
   }
 }
 
-// "K/N" of a shard file's input.shard.
-std::pair<int, int> shard_label(const json& doc, const std::string& file) {
-  const std::string at = file + ": input.shard";
+// The "K/N" label of a shard file's input.shard.
+std::string shard_label(const json& doc, const std::string& file) {
   const json input = doc.value("input", json());
   if (!input.is_object() || !input.contains("shard") || !input.at("shard").is_string()) {
-    throw InputError(at, "", "missing: not a shard written by synth sweep heights");
+    throw InputError(file + ": input.shard", "", "missing: not a shard written by synth sweep heights");
   }
-  const std::string label = input.at("shard").get<std::string>();
-  std::vector<double> v;
-  try {
-    v = parse_number_list(label, '/', 2, at, "K/N");
-  } catch (const InputError&) {
-    throw InputError(at, label, "expected K/N (a file merged before cannot be merged again)");
-  }
-  if (v[0] != std::floor(v[0]) || v[1] != std::floor(v[1]) || !(v[0] >= 1) || v[0] > v[1] || v[1] > 1e5) {
-    throw InputError(at, label, "expected K/N with whole numbers 1 <= K <= N <= 100000");
-  }
-  return {static_cast<int>(v[0]), static_cast<int>(v[1])};
+  return input.at("shard").get<std::string>();
 }
 
 int write_table(json rows, const json& input, const std::string& output_file, const std::string& csv_file,
@@ -201,10 +191,7 @@ json sweep_row(double height, double thigh, double shank, const DesignRun* run, 
 int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostream& err) {
   check_outputs({{"-o", o.output_file, ""}, {"--csv", o.csv_file, ""}, {"--report", o.report_file, ""}}, {o.config_file});
   if (o.jobs < 1) throw InputError("--jobs", std::to_string(o.jobs), "must be >= 1");
-  const std::vector<double> shard = parse_number_list(o.shard, '/', 2, "--shard", "K/N with 1 <= K <= N");
-  if (shard[0] != std::floor(shard[0]) || shard[1] != std::floor(shard[1]) || !(shard[0] >= 1) || shard[0] > shard[1]) {
-    throw InputError("--shard", o.shard, "expected K/N with whole numbers 1 <= K <= N");
-  }
+  const Shard shard = parse_shard(o.shard, "--shard");
   require_in_range("--from", o.from, 0.5, 2.5, "m (heights within 0.5-2.5 m)");
   require_in_range("--to", o.to, 0.5, 2.5, "m (heights within 0.5-2.5 m)");
   require_in_range("--step", o.step, 0.0, 2.0, "m");
@@ -237,9 +224,7 @@ int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostr
       for (double s : shank) cases.push_back({h, t * h, s * h});
     }
   }
-  const size_t k = static_cast<size_t>(shard[0]) - 1, n = static_cast<size_t>(shard[1]);
-  std::vector<Case> mine;
-  for (size_t i = k; i < cases.size(); i += n) mine.push_back(cases[i]);
+  const std::vector<Case> mine = shard.slice(cases);
   std::vector<json> rows(mine.size());
   int done = 0;
   const bool measured = !o.thigh_ratio.empty() || !o.shank_ratio.empty();
@@ -286,24 +271,13 @@ int run_sweep_merge(const SweepMergeOptions& o, std::ostream& out, std::ostream&
 MergedSweep merge_sweep_shards(const std::vector<std::pair<std::string, json>>& files) {
   if (files.empty()) throw InputError("FILES", "", "give the shard JSON files to merge");
   json rows = json::array(), input;
-  std::vector<std::string> shard_of;  // file of each K
-  int shards = 0;
+  ShardSet labels;
   for (const auto& [f, doc] : files) {
     if (!doc.is_object()) throw InputError(f, "", "must be a JSON object: not a sweep table");
     if (!doc.contains("rows")) throw InputError(f + ": rows", "", "missing: not a sweep table");
     if (!doc.at("rows").is_array()) throw InputError(f + ": rows", doc.at("rows").dump().substr(0, 40), "must be an array of rows");
     for (size_t i = 0; i < doc.at("rows").size(); ++i) check_shard_row(doc.at("rows")[i], f + ": rows[" + std::to_string(i) + "]");
-    const auto [k, n] = shard_label(doc, f);
-    if (shards == 0) {
-      shards = n;
-      shard_of.assign(static_cast<size_t>(n), "");
-    } else if (n != shards) {
-      throw InputError(f + ": input.shard", std::to_string(k) + "/" + std::to_string(n),
-                       "is of a sweep cut into " + std::to_string(n) + " shards, the first file's into " + std::to_string(shards));
-    }
-    std::string& seen = shard_of[static_cast<size_t>(k - 1)];
-    if (!seen.empty()) throw InputError(f + ": input.shard", std::to_string(k) + "/" + std::to_string(n), "is also the shard of " + seen);
-    seen = f;
+    labels.add(f, shard_label(doc, f), "synth sweep heights");
     if (input.is_null()) {
       input = doc.value("input", json());
     } else if (doc.value("input", json()).value("config", json()) != input.value("config", json())) {
@@ -311,12 +285,7 @@ MergedSweep merge_sweep_shards(const std::vector<std::pair<std::string, json>>& 
     }
     for (const json& r : doc.at("rows")) rows.push_back(r);
   }
-  for (size_t k = 0; k < shard_of.size(); ++k) {
-    if (shard_of[k].empty()) {
-      throw InputError("FILES", "", "shard " + std::to_string(k + 1) + "/" + std::to_string(shards) +
-                                         " is missing: merge every shard of the sweep");
-    }
-  }
+  labels.require_complete();
   sort_rows(&rows);
   for (size_t i = 1; i < rows.size(); ++i) {
     if (rows[i].at("height_m") == rows[i - 1].at("height_m") && rows[i].at("thigh_m") == rows[i - 1].at("thigh_m") &&

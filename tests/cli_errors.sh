@@ -9,6 +9,7 @@ expect_error() {  # expect_error NEEDLE SUBCOMMAND ARGS...
   local needle=$1; shift
   local cmd=("$1"); shift
   if [ "${cmd[0]}" = sweep ] || [ "${cmd[0]}" = accel ]; then cmd+=("$1"); shift; fi
+  if [ "${cmd[0]}" = tradeoff ] && [ -n "${1:-}" ] && [ "${1#-}" = "$1" ]; then cmd+=("$1"); shift; fi  # merge (or a misspelling)
   local out="$dir/out.json" a
   rm -f "$out"
   for a in "$@"; do [ "$a" = -o ] && out=""; done  # the case gives its own -o
@@ -290,7 +291,7 @@ expect_error "rowsobj.json: rows = {\"a\":1}: must be an array" sweep merge "$di
 expect_error "nolabel.json: input.shard: missing" sweep merge "$dir/nolabel.json"
 expect_error "merged.json: input.shard = merged from 2 files" sweep merge "$dir/merged.json"
 expect_error "shard 2/2 is missing" sweep merge "$dir/sh1.json"
-expect_error "sh2of3.json: input.shard = 2/3: is of a sweep cut into 3 shards" sweep merge "$dir/sh1.json" "$dir/sh2of3.json"
+expect_error "sh2of3.json: input.shard = 2/3: is of a run cut into 3 shards" sweep merge "$dir/sh1.json" "$dir/sh2of3.json"
 expect_error "sh1b.json: input.shard = 1/2: is also the shard of $dir/sh1.json" sweep merge "$dir/sh1.json" "$dir/sh1b.json"
 "$synth" sweep merge "$dir/sh2.json" "$dir/sh1.json" -o "$dir/merged-ok.json" > /dev/null 2>&1 && pass=$((pass+1)) || { echo "FAIL (merge of a complete set)"; fail=$((fail+1)); }
 # Every design failed: the table is written, the exit status is 3.
@@ -399,6 +400,57 @@ else echo "FAIL (recording with BOM and CRLF refused)"; cat "$dir/stderr"; fail=
 expect_error "^synth: command = frobnicate: unknown: expected one of linkage" frobnicate
 expect_error "^synth: sweep subcommand = nothing: unknown: expected one of heights, merge, pressure" sweep nothing
 expect_error "^synth: accel subcommand = sideways: unknown" accel sideways
+
+# synth tradeoff: the grid and the shards, refused by option before any design runs.
+expect_error "^synth: --alpha = 35,90: every limit must be in (0, 90) deg, got 90" tradeoff --alpha 35,90
+expect_error "^synth: --alpha = 35,,40: expected degrees" tradeoff --alpha 35,,40
+expect_error "^synth: --alpha = 40,: expected degrees" tradeoff --alpha 40,
+expect_error "^synth: --alpha = nan: expected degrees" tradeoff --alpha nan
+expect_error "^synth: --size-bounds = 0.3/0.4: a base radius bound must be in (0, the pivot bound 0.3) m" tradeoff --size-bounds 0.3/0.4
+expect_error "^synth: --size-bounds = 0.3/0.1/0.2: expected PIVOT\[/BASE\]" tradeoff --size-bounds 0.3/0.1/0.2
+expect_error "^synth: --size-bounds = -1: a pivot distance bound must be in (0, 10\] m" tradeoff --size-bounds -1
+expect_error "^synth: --shard = 0/2: expected K/N" tradeoff --shard 0/2
+expect_error "^synth: --jobs = 0: must be in \[1, 1024\]" tradeoff --jobs 0
+expect_error "^synth: --report = $dir/r.html: needs the whole grid" tradeoff --shard 1/2 --report "$dir/r.html"
+expect_error "^synth: --alpha = 1:2: expected degrees" tradeoff --alpha 1:2
+expect_error "^synth: --alpha = $(seq -s, 1 1 80): with --size-bounds gives 1040 designs: at most 1000" tradeoff --alpha "$(seq -s, 1 1 80)" \
+  --size-bounds 0.1,0.2,0.3,0.4,0.5,0.6,0.7,0.8,0.9,1,1.1,1.2,1.3
+expect_error "^synth: cam.direction = sideways: must be cw, ccw or either" tradeoff --alpha 50 --size-bounds 0.5 --set cam.direction=sideways
+expect_error "^synth: --alpha: is an option of synth tradeoff, not of tradeoff merge" tradeoff --alpha 50 merge "$dir/sh1.json"
+expect_error "^synth: tradeoff subcommand = mrege: unknown: expected one of merge" tradeoff mrege
+python3 - "$dir" <<'PY'
+import json, sys
+d = sys.argv[1]
+cell = {"alpha_max_deg": 50.0, "max_pivot_distance_m": 0.5, "max_base_radius_m": 0.15, "passed": True, "sum_distance_m": 0.05,
+        "max_pressure_angle_deg": 49.9, "pivot_distance_m": 0.3, "base_radius_m": 0.1, "cam_direction": "ccw"}
+def doc(k, n, cells, **input):
+    i = dict({"alpha_deg": [50.0], "size_bounds": [[0.5, 0.15], [0.6, 0.2]], "config": {"linkage": {}, "cam": {}}, "shard": f"{k}/{n}"}, **input)
+    return {"kind": "tradeoff", "input": i, "cells": cells}
+def dump(name, d_):
+    json.dump(d_, open(f"{d}/{name}.json", "w"))
+c2 = dict(cell, max_pivot_distance_m=0.6, max_base_radius_m=0.2, sum_distance_m=0.06)
+dump("t1", doc(1, 2, [cell])); dump("t2", doc(2, 2, [c2]))
+dump("tstr", doc(2, 2, [dict(c2, sum_distance_m="0.05")]))
+dump("tdir", doc(2, 2, [dict(c2, cam_direction="up")]))
+dump("tnan", doc(2, 2, [dict(c2, crank_m=None, gamma_deg="x")]))
+dump("tother", doc(2, 2, [c2], alpha_deg=[45.0]))
+dump("tdup", doc(2, 2, [cell]))
+dump("tgrid", doc(2, 2, [c2], size_bounds="0.5"))
+dump("tconfig", doc(2, 2, [c2], config={"cam": {}}))
+PY
+expect_error "sh1.json: kind = null: must be \"tradeoff\"" tradeoff merge "$dir/sh1.json"
+expect_error "tstr.json: cells\[0\].sum_distance_m = \"0.05\": must be a finite number" tradeoff merge "$dir/t1.json" "$dir/tstr.json"
+expect_error "tdir.json: cells\[0\].cam_direction = \"up\": must be \"cw\" or \"ccw\"" tradeoff merge "$dir/t1.json" "$dir/tdir.json"
+expect_error "tnan.json: cells\[0\].gamma_deg = \"x\": must be a finite number" tradeoff merge "$dir/t1.json" "$dir/tnan.json"
+expect_error "tother.json: input: differs from the first shard's" tradeoff merge "$dir/t1.json" "$dir/tother.json"
+expect_error "the cell alpha_max 50 deg, pivot <= 0.5 m is in two shards" tradeoff merge "$dir/t1.json" "$dir/tdup.json"
+expect_error "tgrid.json: input.size_bounds: must be an array" tradeoff merge "$dir/tgrid.json"
+expect_error "tconfig.json: input.config: missing" tradeoff merge "$dir/tconfig.json"
+expect_error "shard 2/2 is missing" tradeoff merge "$dir/t1.json"
+if "$synth" tradeoff merge "$dir/t2.json" "$dir/t1.json" -o "$dir/tm.json" > "$dir/stdout" 2> "$dir/stderr" &&
+   python3 -c "import json,sys; d=json.load(open(sys.argv[1])); f=d['front']; assert [r['carried'] for r in f]==[False,True] and f[1]['designed_max_pivot_distance_m']==0.5 and d['references']==[], f" "$dir/tm.json"; then
+  pass=$((pass+1))
+else echo "FAIL (tradeoff merge of a complete set)"; cat "$dir/stderr"; fail=$((fail+1)); fi
 
 # A sweep in which every design fails: its table is written, exit 3.
 rm -f "$dir/failsweep.json"

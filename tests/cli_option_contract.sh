@@ -77,6 +77,12 @@ done
 contract simulate-recording --noise "0 1e-308"  # noise-free or nearly
 contract simulate-recording --seed "0"
 contract simulate-recording --crank-speed "-1"
+# synth tradeoff (refused before any design runs; the patient in the first one's linkage stage)
+for o in --jobs --shard --height --thigh --shank; do
+  contract tradeoff $o ""
+done
+contract tradeoff --alpha "1e-308 1,2"        # a tiny limit is a request to run (infeasible); 1,2: two limits
+contract tradeoff --size-bounds "1e-308 1,2"  # a tiny cam likewise; 1,2: two bounds
 # synth kinematics
 for o in --counts-per-rev --window; do
   contract kinematics $o "" --recording "$dir/rec.csv"

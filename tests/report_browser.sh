@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The report pages in headless Chromium: the design's report.html and a
-# sweep's --report page each load with no errors (uncaught or
+# sweep's, the pressure sweep's and the trade-off front's --report pages each load with no errors (uncaught or
 # console.error, both shown in the page's #errors), render every figure,
 # show their passes in the rendered table, and give a screenshot
-# (argument 2, and the same name with -sweep) for a person to look at.
+# (argument 2, and the same name with -sweep, -pressure, -tradeoff) for a person to look at.
 set -u
 synth=$1
 shot=$2
@@ -39,4 +39,8 @@ check_page "sweep report" "$dir/sweep.html" rows 3 "${shot%.png}-sweep.png" 2300
 "$synth" sweep pressure -q --timing "$dir/design/design.json" --alpha 48:60:4 --report "$dir/pressure.html" > /dev/null ||
   { echo "FAIL: synth sweep pressure --report"; exit 1; }
 check_page "pressure report" "$dir/pressure.html" rows 6 "${shot%.png}-pressure.png" 1500 3
+# The trade-off front's page: two cells at 50 deg.
+"$synth" tradeoff -q --alpha 50 --size-bounds 0.291/0.086,0.5 --set linkage.starts=30 --set linkage.refine=2 --jobs 2 \
+  --report "$dir/tradeoff.html" > /dev/null || { echo "FAIL: synth tradeoff --report"; exit 1; }
+check_page "tradeoff report" "$dir/tradeoff.html" cells 1 "${shot%.png}-tradeoff.png" 2000 3
 exit $fail

@@ -1,0 +1,20 @@
+// `synth tradeoff merge` shards: one document, or an array of documents
+// (the shards of one merge), through the merge, the front and its report.
+#include <nlohmann/json.hpp>
+
+#include "fuzz_common.h"
+#include "synth/tradeoff_command.h"
+#include "synth/tradeoff_report.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const nlohmann::json j = nlohmann::json::parse(synth::fuzz::text(data, size), nullptr, false);
+  if (j.is_discarded()) return 0;
+  std::vector<std::pair<std::string, nlohmann::json>> shards;
+  if (j.is_array() && !j.empty() && j.size() <= 16) {
+    for (size_t i = 0; i < j.size(); ++i) shards.emplace_back("fuzz" + std::to_string(i), j[i]);
+  } else {
+    shards.emplace_back("fuzz", j);
+  }
+  return synth::fuzz::expect_input_errors_only(
+      [&] { synth::tradeoff_report_html(synth::with_tradeoff_front(synth::merge_tradeoff_shards(shards))); });
+}
