@@ -135,6 +135,17 @@ void add_cam_command(CLI::App& app, synth::CamCommandOptions& o) {
   c->add_flag("-q,--quiet", o.quiet, "No progress on stderr");
 }
 
+// `merge` under a shardable command: FILES, -o, --csv, --report, --json, -q.
+void add_merge_subcommand(CLI::App* parent, const std::string& help, const std::string& table, synth::MergeOptions& m) {
+  CLI::App* mg = parent->add_subcommand("merge", help);
+  mg->add_option("FILES", m.inputs, "Shard tables (JSON)")->required();
+  mg->add_option("-o,--output", m.output_file, "Write the merged table as JSON");
+  mg->add_option("--csv", m.csv_file, "Write " + table + " as CSV");
+  mg->add_option("--report", m.report_file, "Write the HTML report of " + table);
+  mg->add_flag("--json", m.json_stdout, "Print the JSON on stdout instead of the table");
+  mg->add_flag("-q,--quiet", m.quiet, "No progress on stderr (merge prints none)");
+}
+
 void add_sweep_command(CLI::App& app, synth::SweepPressureOptions& o, synth::SweepHeightsOptions& h,
                        synth::SweepMergeOptions& m) {
   CLI::App* sweep = app.add_subcommand("sweep", "Sweeps of a design parameter");
@@ -155,12 +166,7 @@ void add_sweep_command(CLI::App& app, synth::SweepPressureOptions& o, synth::Swe
   hs->add_option("--report", h.report_file, "Write a self-contained HTML page plotting the key numbers against the swept variable");
   hs->add_flag("--json", h.json_stdout, "Print the JSON on stdout instead of the table");
   hs->add_flag("-q,--quiet", h.quiet, "No progress on stderr");
-  CLI::App* mg = sweep->add_subcommand("merge", "Join the JSON tables of sweep shards");
-  mg->add_option("FILES", m.inputs, "Shard tables (JSON)")->required();
-  mg->add_option("-o,--output", m.output_file, "Write the merged table as JSON");
-  mg->add_option("--csv", m.csv_file, "Write the merged table as CSV");
-  mg->add_option("--report", m.report_file, "Write the merged sweep's HTML report");
-  mg->add_flag("-q,--quiet", m.quiet, "No progress on stderr (merge prints none)");
+  add_merge_subcommand(sweep, "Join the JSON tables of sweep shards", "the merged table", m);
   CLI::App* c = sweep->add_subcommand("pressure", "Smallest cam against the pressure-angle limit (Table 3.6)");
   c->add_option("--timing", o.timing_file, "JSON written by synth timing")->required();
   c->add_option("--alpha", o.alpha, "alpha_max values A:B:STEP, degrees")->capture_default_str();
@@ -304,13 +310,7 @@ void add_tradeoff_command(CLI::App& app, synth::TradeoffOptions& o, synth::Trade
   c->add_option("--report", o.report_file, "Write a self-contained HTML page plotting the front");
   c->add_flag("--json", o.json_stdout, "Print the JSON on stdout instead of the table");
   c->add_flag("-q,--quiet", o.quiet, "No progress on stderr");
-  CLI::App* mg = c->add_subcommand("merge", "Join the JSON tables of tradeoff shards and make their front");
-  mg->add_option("FILES", m.inputs, "Shard tables (JSON)")->required();
-  mg->add_option("-o,--output", m.output_file, "Write the merged table as JSON");
-  mg->add_option("--csv", m.csv_file, "Write the front as CSV");
-  mg->add_option("--report", m.report_file, "Write the front's HTML report");
-  mg->add_flag("--json", m.json_stdout, "Print the JSON on stdout instead of the table");
-  mg->add_flag("-q,--quiet", m.quiet, "No progress on stderr (merge prints none)");
+  add_merge_subcommand(c, "Join the JSON tables of tradeoff shards and make their front", "the front", m);
 }
 
 // An option given with an empty value (-o '') is an error, not "not given".

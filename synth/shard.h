@@ -22,6 +22,14 @@ struct Shard {
 Shard parse_shard(const std::string& text, const std::string& where);
 
 // Collects the labels of shard files: each K of one N exactly once.
+// `merge` of shard tables (sweep merge, tradeoff merge).
+struct MergeOptions {
+  std::vector<std::string> inputs;
+  std::string output_file, csv_file, report_file;
+  bool json_stdout = false;
+  bool quiet = false;  // merge prints no progress; accepted like every command's -q
+};
+
 class ShardSet {
  public:
   // InputError naming "file: input.shard" if the label is of another N or seen before.

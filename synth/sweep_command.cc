@@ -265,7 +265,7 @@ int run_sweep_merge(const SweepMergeOptions& o, std::ostream& out, std::ostream&
   std::vector<std::pair<std::string, json>> shards;
   for (const std::string& f : o.inputs) shards.emplace_back(f, read_json_file(f, "FILES"));
   const MergedSweep merged = merge_sweep_shards(shards);
-  return write_table(merged.rows, merged.input, o.output_file, o.csv_file, o.report_file, false, o.inputs, out, err);
+  return write_table(merged.rows, merged.input, o.output_file, o.csv_file, o.report_file, o.json_stdout, o.inputs, out, err);
 }
 
 MergedSweep merge_sweep_shards(const std::vector<std::pair<std::string, json>>& files) {

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "synth/design_command.h"
+#include "synth/shard.h"
 
 namespace synth {
 
@@ -28,11 +29,7 @@ nlohmann::json sweep_row(double height, double thigh, double shank, const Design
 
 int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostream& err);
 
-struct SweepMergeOptions {
-  std::vector<std::string> inputs;
-  std::string output_file, csv_file, report_file;
-  bool quiet = false;  // merge prints no progress; accepted like every command's -q
-};
+using SweepMergeOptions = MergeOptions;
 
 int run_sweep_merge(const SweepMergeOptions& o, std::ostream& out, std::ostream& err);
 

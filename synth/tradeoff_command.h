@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "synth/design_command.h"
+#include "synth/shard.h"
 
 namespace synth {
 
@@ -32,12 +33,7 @@ struct TradeoffOptions {
 
 int run_tradeoff(const TradeoffOptions& o, std::ostream& out, std::ostream& err);
 
-struct TradeoffMergeOptions {
-  std::vector<std::string> inputs;
-  std::string output_file, csv_file, report_file;
-  bool json_stdout = false;
-  bool quiet = false;  // merge prints no progress; accepted like every command's -q
-};
+using TradeoffMergeOptions = MergeOptions;
 
 int run_tradeoff_merge(const TradeoffMergeOptions& o, std::ostream& out, std::ostream& err);
 

@@ -5,12 +5,27 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "common/input_error.h"
 
 namespace synth::fuzz {
 
 inline std::string text(const uint8_t* data, size_t size) { return std::string(reinterpret_cast<const char*>(data), size); }
+
+// A JSON input as shard files: an array of up to 16 documents, or one.
+inline std::vector<std::pair<std::string, nlohmann::json>> shard_files(const nlohmann::json& j) {
+  std::vector<std::pair<std::string, nlohmann::json>> files;
+  if (j.is_array() && !j.empty() && j.size() <= 16) {
+    for (size_t i = 0; i < j.size(); ++i) files.emplace_back("fuzz" + std::to_string(i), j[i]);
+  } else {
+    files.emplace_back("fuzz", j);
+  }
+  return files;
+}
 
 template <typename F>
 int expect_input_errors_only(F&& f) {

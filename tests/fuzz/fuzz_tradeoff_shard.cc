@@ -9,12 +9,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const nlohmann::json j = nlohmann::json::parse(synth::fuzz::text(data, size), nullptr, false);
   if (j.is_discarded()) return 0;
-  std::vector<std::pair<std::string, nlohmann::json>> shards;
-  if (j.is_array() && !j.empty() && j.size() <= 16) {
-    for (size_t i = 0; i < j.size(); ++i) shards.emplace_back("fuzz" + std::to_string(i), j[i]);
-  } else {
-    shards.emplace_back("fuzz", j);
-  }
-  return synth::fuzz::expect_input_errors_only(
-      [&] { synth::tradeoff_report_html(synth::with_tradeoff_front(synth::merge_tradeoff_shards(shards))); });
+  return synth::fuzz::expect_input_errors_only([&] {
+    synth::tradeoff_report_html(synth::with_tradeoff_front(synth::merge_tradeoff_shards(synth::fuzz::shard_files(j))));
+  });
 }
