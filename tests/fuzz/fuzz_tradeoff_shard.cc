@@ -1,0 +1,15 @@
+// `synth tradeoff merge` shards: one document, or an array of documents
+// (the shards of one merge), through the merge, the front and its report.
+#include <nlohmann/json.hpp>
+
+#include "fuzz_common.h"
+#include "synth/tradeoff_command.h"
+#include "synth/tradeoff_report.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const nlohmann::json j = nlohmann::json::parse(synth::fuzz::text(data, size), nullptr, false);
+  if (j.is_discarded()) return 0;
+  return synth::fuzz::expect_input_errors_only([&] {
+    synth::tradeoff_report_html(synth::with_tradeoff_front(synth::merge_tradeoff_shards(synth::fuzz::shard_files(j))));
+  });
+}
