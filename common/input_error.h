@@ -11,13 +11,16 @@ class InputError : public std::runtime_error {
   InputError(std::string field, std::string value, const std::string& why)
       : std::runtime_error(field + (value.empty() ? "" : " = " + value) + ": " + why),
         field_(std::move(field)),
-        value_(std::move(value)) {}
+        value_(std::move(value)),
+        why_(why) {}
   const std::string& field() const { return field_; }
   const std::string& value() const { return value_; }
+  const std::string& why() const { return why_; }
 
  private:
   std::string field_;
   std::string value_;
+  std::string why_;
 };
 
 // A request that is well formed but has no solution (a bound that was missed).

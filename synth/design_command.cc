@@ -96,13 +96,14 @@ void read(const json& j, const std::string& key, const std::string& where, std::
 
 struct Field {
   const char* name;
+  const char* flag;  // the stage command's option for it ("" if none), as its errors name it
   std::function<json(const DesignConfig&)> get;
   std::function<void(const json&, const std::string&, DesignConfig*)> set;
 };
 
-#define SYNTH_FIELD(section, key, member)                                                              \
+#define SYNTH_FIELD(section, key, member, flag)                                                        \
   Field {                                                                                              \
-    key, [](const DesignConfig& c) { return json_of(c.section.member); },                              \
+    key, flag, [](const DesignConfig& c) { return json_of(c.section.member); },                        \
         [](const json& j, const std::string& where, DesignConfig* c) { read(j, key, where, &c->section.member); } \
   }
 
@@ -139,30 +140,30 @@ void read(const json& j, const std::string& key, const std::string& where, probl
 const std::vector<std::pair<std::string, std::vector<Field>>>& sections() {
   static const std::vector<std::pair<std::string, std::vector<Field>>> s = {
       {"linkage",
-       {SYNTH_FIELD(linkage, "height_m", height_m), SYNTH_FIELD(linkage, "thigh_m", thigh_m),
-        SYNTH_FIELD(linkage, "shank_m", shank_m), SYNTH_FIELD(linkage, "gait_file", gait_file),
-        SYNTH_FIELD(linkage, "seed", seed), SYNTH_FIELD(linkage, "starts", starts), SYNTH_FIELD(linkage, "refine", refine),
-        SYNTH_FIELD(linkage, "min_transmission_deg", min_transmission_deg), SYNTH_FIELD(linkage, "band_sd", band_sd),
-        SYNTH_FIELD(linkage, "knee_margin_deg", knee_margin_deg), SYNTH_FIELD(linkage, "pivot_region", pivot_region),
-        SYNTH_FIELD(linkage, "max_lag_range_deg", max_lag_range_deg),
-        SYNTH_FIELD(linkage, "max_size_m", max_size_m), SYNTH_FIELD(linkage, "objective", objective),
-        SYNTH_FIELD(linkage, "backend", backend), SYNTH_FIELD(linkage, "cam_aware", cam_aware),
-        SYNTH_FIELD(linkage, "cam_harmonics", cam_harmonics)}},
+       {SYNTH_FIELD(linkage, "height_m", height_m, "--height"), SYNTH_FIELD(linkage, "thigh_m", thigh_m, "--thigh"),
+        SYNTH_FIELD(linkage, "shank_m", shank_m, "--shank"), SYNTH_FIELD(linkage, "gait_file", gait_file, "--gait"),
+        SYNTH_FIELD(linkage, "seed", seed, "--seed"), SYNTH_FIELD(linkage, "starts", starts, "--starts"), SYNTH_FIELD(linkage, "refine", refine, "--refine"),
+        SYNTH_FIELD(linkage, "min_transmission_deg", min_transmission_deg, "--min-transmission"), SYNTH_FIELD(linkage, "band_sd", band_sd, "--band-sd"),
+        SYNTH_FIELD(linkage, "knee_margin_deg", knee_margin_deg, "--knee-margin"), SYNTH_FIELD(linkage, "pivot_region", pivot_region, "--pivot-region"),
+        SYNTH_FIELD(linkage, "max_lag_range_deg", max_lag_range_deg, "--max-lag-range"),
+        SYNTH_FIELD(linkage, "max_size_m", max_size_m, "--max-size"), SYNTH_FIELD(linkage, "objective", objective, "--objective"),
+        SYNTH_FIELD(linkage, "backend", backend, "--backend"), SYNTH_FIELD(linkage, "cam_aware", cam_aware, ""),
+        SYNTH_FIELD(linkage, "cam_harmonics", cam_harmonics, "")}},
       {"timing",
-       {SYNTH_FIELD(timing, "crank_angles", crank_angles), SYNTH_FIELD(timing, "degree", degree),
-        SYNTH_FIELD(timing, "degree_range", degree_range), SYNTH_FIELD(timing, "follower_degree", follower_degree),
-        SYNTH_FIELD(timing, "follower_degree_range", follower_degree_range), SYNTH_FIELD(timing, "continuity", continuity),
-        SYNTH_FIELD(timing, "basis", basis), SYNTH_FIELD(timing, "p0_slope", p0_slope),
-        SYNTH_FIELD(timing, "pin_start_weight", pin_start_weight)}},
+       {SYNTH_FIELD(timing, "crank_angles", crank_angles, "--crank-angles"), SYNTH_FIELD(timing, "degree", degree, "--degree"),
+        SYNTH_FIELD(timing, "degree_range", degree_range, "--degree-range"), SYNTH_FIELD(timing, "follower_degree", follower_degree, "--follower-degree"),
+        SYNTH_FIELD(timing, "follower_degree_range", follower_degree_range, "--follower-degree-range"), SYNTH_FIELD(timing, "continuity", continuity, "--continuity"),
+        SYNTH_FIELD(timing, "basis", basis, "--basis"), SYNTH_FIELD(timing, "p0_slope", p0_slope, "--p0-slope"),
+        SYNTH_FIELD(timing, "pin_start_weight", pin_start_weight, "--pin-start-weight")}},
       {"cam",
-       {SYNTH_FIELD(cam, "alpha_max_deg", alpha_max_deg),
-        SYNTH_FIELD(cam, "max_pivot_distance_m", max_pivot_distance_m),
-        SYNTH_FIELD(cam, "max_base_radius_m", max_base_radius_m), SYNTH_FIELD(cam, "direction", direction),
-        SYNTH_FIELD(cam, "follower_length_m", follower_length_m), SYNTH_FIELD(cam, "roller_ratio", roller_ratio),
-        SYNTH_FIELD(cam, "objective", objective), SYNTH_FIELD(cam, "profile", profile),
-        SYNTH_FIELD(cam, "allow_undercut", allow_undercut), SYNTH_FIELD(cam, "shaft_radius_m", shaft_radius_m),
-        SYNTH_FIELD(cam, "min_shaft_clearance_m", min_shaft_clearance_m),
-        SYNTH_FIELD(cam, "samples", samples), SYNTH_FIELD(cam, "cross_check", cross_check)}}};
+       {SYNTH_FIELD(cam, "alpha_max_deg", alpha_max_deg, "--alpha-max"),
+        SYNTH_FIELD(cam, "max_pivot_distance_m", max_pivot_distance_m, "--max-pivot-distance"),
+        SYNTH_FIELD(cam, "max_base_radius_m", max_base_radius_m, ""), SYNTH_FIELD(cam, "direction", direction, "--direction"),
+        SYNTH_FIELD(cam, "follower_length_m", follower_length_m, "--follower-length"), SYNTH_FIELD(cam, "roller_ratio", roller_ratio, "--roller-ratio"),
+        SYNTH_FIELD(cam, "objective", objective, "--objective"), SYNTH_FIELD(cam, "profile", profile, "--profile"),
+        SYNTH_FIELD(cam, "allow_undercut", allow_undercut, "--allow-undercut"), SYNTH_FIELD(cam, "shaft_radius_m", shaft_radius_m, "--shaft-radius"),
+        SYNTH_FIELD(cam, "min_shaft_clearance_m", min_shaft_clearance_m, ""),
+        SYNTH_FIELD(cam, "samples", samples, "--samples"), SYNTH_FIELD(cam, "cross_check", cross_check, "--no-cross-check")}}};
   return s;
 }
 
@@ -207,11 +208,12 @@ void apply_config_json(const json& j, const std::string& origin, DesignConfig* c
       const auto f = std::find_if(s->second.begin(), s->second.end(), [&](const Field& x) { return key == x.name; });
       if (f == s->second.end()) throw InputError(origin + ": " + section + "." + key, "", "unknown option");
       f->set(v, origin + ": " + section, c);
+      c->origin[section + "." + key] = origin;
     }
   }
 }
 
-void apply_config_setting(const std::string& setting, DesignConfig* c) {
+void apply_config_setting(const std::string& setting, DesignConfig* c, const std::string& origin) {
   const size_t eq = setting.find('='), dot = setting.find('.');
   if (eq == std::string::npos || dot == std::string::npos || dot > eq) {
     throw InputError("--set", setting, "expected section.key=value, e.g. cam.alpha_max_deg=55");
@@ -224,7 +226,22 @@ void apply_config_setting(const std::string& setting, DesignConfig* c) {
   } catch (const json::exception&) {
     value = text;  // a bare word: a string
   }
-  apply_config_json(json{{section, {{key, value}}}}, "--set", c);
+  apply_config_json(json{{section, {{key, value}}}}, origin, c);
+}
+
+InputError named_by_origin(const InputError& e, const std::string& section, const DesignConfig& c) {
+  for (const auto& [name, fields] : sections()) {
+    for (const Field& f : fields) {
+      const std::string key = name + "." + f.name;
+      const bool flag = name == section && *f.flag != '\0' && e.field() == f.flag;
+      if (!flag && e.field() != key) continue;
+      const auto o = c.origin.find(key);
+      std::string label = key;
+      if (o != c.origin.end()) label = o->second != "--set" && o->second.rfind("--", 0) == 0 ? o->second : o->second + ": " + key;
+      return InputError(label, e.value(), e.why());
+    }
+  }
+  return e;
 }
 
 namespace {
@@ -288,13 +305,16 @@ struct CheckList {
   }
 };
 
-// Each stage's own infeasibility is reported with the stage's name.
+// Each stage's own infeasibility is reported with the stage's name, and
+// its bad input by where the value came from.
 template <typename Body>
-auto in_stage(const char* name, Body&& body) {
+auto in_stage(const char* name, const DesignConfig& config, Body&& body) {
   try {
     return body();
   } catch (const InfeasibleError& e) {
     throw InfeasibleError(std::string("stage ") + name + ": " + e.what());
+  } catch (const InputError& e) {
+    throw named_by_origin(e, name, config);
   }
 }
 
@@ -332,11 +352,11 @@ void run_timing_and_cam(const DesignConfig& config, TimingCommandOptions timing_
     timing_options.degree = linkage.spec.cam->interpolation->harmonics;
     cam_options.direction = linkage.result.design.cam.cam_direction > 0 ? "ccw" : "cw";
   }
-  run->timing = in_stage("timing", [&] { return timing_stage(timing_options, linkage.doc, "linkage stage", err); });
+  run->timing = in_stage("timing", config, [&] { return timing_stage(timing_options, linkage.doc, "linkage stage", err); });
   const TimingStage& timing = run->timing;
   c->require("timing", "seam_residual", timing.timing.fit.seam_residual, 1e-9, timing.timing.fit.seam_residual <= 1e-9);
   c->require("timing", "ik_failures", timing.timing.joints.ik_failures, 0, timing.timing.joints.ik_failures == 0);
-  run->cam = in_stage("cam", [&] { return smaller_cam(cam_options, timing.doc, err); });
+  run->cam = in_stage("cam", config, [&] { return smaller_cam(cam_options, timing.doc, err); });
   const problems::CamDesign& d = run->cam.design;
   const problems::CamSimulation& sim = run->cam.simulation;
   const double alpha = run->cam.spec.alpha_max;
@@ -412,10 +432,10 @@ DesignRun run_pipeline(const DesignConfig& config, std::ostream& err) {
   // 1. Linkage (designed for its cam when linkage.cam_aware).
   LinkageCommandOptions linkage_options = config.linkage;
   if (config.linkage.cam_aware) {
-    linkage_options.cam = cam_proxy_of(config);
+    linkage_options.cam = in_stage("linkage", config, [&] { return cam_proxy_of(config); });
     if (!linkage_options.cam_harmonics) linkage_options.cam_harmonics = config.timing.degree;
   }
-  run.linkage = in_stage("linkage", [&] { return linkage_stage(linkage_options, err); });
+  run.linkage = in_stage("linkage", config, [&] { return linkage_stage(linkage_options, err); });
   const problems::SearchResult& result = run.linkage.result;
   if (!result.found) {
     if (run.linkage.spec.cam) throw InfeasibleError(cam_unreached(*run.linkage.spec.cam, result.cam_reach));
@@ -438,30 +458,32 @@ DesignRun run_pipeline(const DesignConfig& config, std::ostream& err) {
   }
 }
 
-std::vector<std::string> shortcut_settings(const DesignShortcuts& s) {
-  std::vector<std::string> out;
+std::vector<std::pair<std::string, std::string>> shortcut_settings(const DesignShortcuts& s) {
+  std::vector<std::pair<std::string, std::string>> out;
   const auto length = [&out](const char* flag, const char* key, const std::optional<double>& v) {
     if (!v) return;
     if (!std::isfinite(*v)) throw InputError(flag, number_text(*v), "must be a finite number");
-    out.push_back(std::string(key) + "=" + json(*v).dump());
+    out.emplace_back(flag, std::string(key) + "=" + json(*v).dump());
   };
   length("--height", "linkage.height_m", s.height);
   length("--thigh", "linkage.thigh_m", s.thigh);
   length("--shank", "linkage.shank_m", s.shank);
-  if (!s.gait.empty()) out.push_back("linkage.gait_file=" + json(s.gait).dump());
+  if (!s.gait.empty()) out.emplace_back("--gait", "linkage.gait_file=" + json(s.gait).dump());
   return out;
 }
 
-void load_design_config(const std::string& config_file, const std::vector<std::string>& settings, DesignConfig* c) {
+void load_design_config(const std::string& config_file, const std::vector<std::string>& settings, DesignConfig* c,
+                        const std::vector<std::pair<std::string, std::string>>& shortcuts) {
   if (!config_file.empty()) {
     apply_config_json(read_json_file(config_file, "--config"), config_file, c);
   }
+  for (const auto& [flag, setting] : shortcuts) apply_config_setting(setting, c, flag);
   for (const std::string& s : settings) apply_config_setting(s, c);
 }
 
 int run_design(const DesignCommandOptions& o, std::ostream& out, std::ostream& err) {
   DesignConfig config;
-  load_design_config(o.config_file, o.settings, &config);
+  load_design_config(o.config_file, o.settings, &config, o.shortcuts);
   if (o.print_config) {
     out << config_to_json(config).dump(1) << "\n";
     return 0;

@@ -5,11 +5,15 @@
 // stage's document, the configuration and the version, so the design can
 // be reproduced from its file alone.
 #include <iosfwd>
+#include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "common/input_error.h"
 
 #include "synth/cam_command.h"
 #include "synth/linkage_command.h"
@@ -23,19 +27,30 @@ struct DesignConfig {
   LinkageCommandOptions linkage;
   TimingCommandOptions timing;
   CamCommandOptions cam;
+  // Where each value that is not a default came from, by "section.key": a
+  // configuration file's name, "--set", or a patient shortcut's flag.
+  std::map<std::string, std::string> origin;
 };
 
 nlohmann::json config_to_json(const DesignConfig& c);
 // Overlays the fields present in j (unknown fields are an InputError naming them).
 void apply_config_json(const nlohmann::json& j, const std::string& origin, DesignConfig* c);
-// "section.key=value": the value is parsed as JSON, or taken as a string.
-void apply_config_setting(const std::string& setting, DesignConfig* c);
-// A config file (if given) and then the settings, over `c`.
-void load_design_config(const std::string& config_file, const std::vector<std::string>& settings, DesignConfig* c);
+// "section.key=value": the value is parsed as JSON, or taken as a string;
+// `origin` names it in errors and in DesignConfig::origin.
+void apply_config_setting(const std::string& setting, DesignConfig* c, const std::string& origin = "--set");
+// A config file (if given), the patient shortcuts (flag, setting) and then the settings, over `c`.
+void load_design_config(const std::string& config_file, const std::vector<std::string>& settings, DesignConfig* c,
+                        const std::vector<std::pair<std::string, std::string>>& shortcuts = {});
+// An error about an option of one stage (`section`: linkage, timing, cam),
+// named as the stage's flag or as "section.key", renamed to where the value
+// came from: "FILE: section.key", "--set: section.key", the shortcut's flag,
+// or "section.key" for a default. Any other error as it is.
+InputError named_by_origin(const InputError& e, const std::string& section, const DesignConfig& c);
 
 struct DesignCommandOptions {
   std::string config_file;
-  std::vector<std::string> settings;  // --set, applied after the config file
+  std::vector<std::pair<std::string, std::string>> shortcuts;  // (flag, setting): --height and the like
+  std::vector<std::string> settings;  // --set, applied after the config file and the shortcuts
   bool print_config = false;
   std::string output_dir = "design";
   bool json_stdout = false;
@@ -63,8 +78,8 @@ struct DesignShortcuts {
   std::optional<double> height, thigh, shank;
   std::string gait;
 };
-// The --set lines of the shortcuts given (applied after the config file, before explicit --set).
-std::vector<std::string> shortcut_settings(const DesignShortcuts& s);
+// The (flag, --set line) of each shortcut given (applied after the config file, before explicit --set).
+std::vector<std::pair<std::string, std::string>> shortcut_settings(const DesignShortcuts& s);
 
 // Exit status: 0 design written; 3 a stage or check failed (nothing written).
 int run_design(const DesignCommandOptions& o, std::ostream& out, std::ostream& err);

@@ -421,8 +421,7 @@ int main(int argc, char** argv) {
     }
     if (app.got_subcommand("sensors")) return synth::run_sensors(sensors, std::cout, std::cerr);
     if (app.got_subcommand("design")) {
-      const std::vector<std::string> pre = synth::shortcut_settings(design_shortcuts);
-      design.settings.insert(design.settings.begin(), pre.begin(), pre.end());
+      design.shortcuts = synth::shortcut_settings(design_shortcuts);
       return synth::run_design(design, std::cout, std::cerr);
     }
     if (app.got_subcommand("tradeoff")) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "common/input_error.h"
@@ -226,6 +227,7 @@ int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostr
   }
   const std::vector<Case> mine = shard.slice(cases);
   std::vector<json> rows(mine.size());
+  std::vector<std::optional<InputError>> bad_input(mine.size());  // the configuration's fault, not the patient's
   int done = 0;
   const bool measured = !o.thigh_ratio.empty() || !o.shank_ratio.empty();
 #pragma omp parallel for schedule(dynamic) num_threads(o.jobs)
@@ -236,8 +238,11 @@ int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostr
       config.linkage.height_m.reset();
       config.linkage.thigh_m = c.thigh;
       config.linkage.shank_m = c.shank;
+      config.origin["linkage.thigh_m"] = "--thigh-ratio";
+      config.origin["linkage.shank_m"] = "--shank-ratio";
     } else {
       config.linkage.height_m = c.height;
+      config.origin["linkage.height_m"] = "--from/--to/--step";
     }
     std::ostringstream quiet;
     try {
@@ -246,6 +251,9 @@ int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostr
     } catch (const InfeasibleError& e) {
       rows[static_cast<size_t>(i)] = sweep_row(c.height, c.thigh, c.shank, nullptr, e.what());
     } catch (const InputError& e) {
+      // A patient the linkage stage refuses is this row's failure; any other bad value is the sweep's.
+      const bool patient = e.field() == "--from/--to/--step" || e.field() == "--thigh-ratio" || e.field() == "--shank-ratio";
+      if (!patient) bad_input[static_cast<size_t>(i)] = e;
       rows[static_cast<size_t>(i)] = sweep_row(c.height, c.thigh, c.shank, nullptr, std::string("input: ") + e.what());
     }
 #pragma omp critical
@@ -253,6 +261,9 @@ int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostr
       ++done;
       if (!o.quiet) err << "  " << done << "/" << mine.size() << " H = " << c.height << " m\n";
     }
+  }
+  for (const std::optional<InputError>& e : bad_input) {
+    if (e) throw *e;
   }
   json input = {{"from", o.from}, {"to", o.to}, {"step", o.step}, {"thigh_ratio", o.thigh_ratio},
                 {"shank_ratio", o.shank_ratio}, {"config", config_to_json(base)}, {"shard", o.shard}};

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "common/input_error.h"
@@ -308,9 +309,7 @@ int run_tradeoff(const TradeoffOptions& o, std::ostream& out, std::ostream& err)
                                               " designs: at most " + std::to_string(kMaxCells));
   }
   DesignConfig base;
-  std::vector<std::string> settings = shortcut_settings(o.patient);
-  settings.insert(settings.end(), o.settings.begin(), o.settings.end());
-  load_design_config(o.config_file, settings, &base);
+  load_design_config(o.config_file, o.settings, &base, shortcut_settings(o.patient));
   base.linkage.quiet = base.timing.quiet = base.cam.quiet = true;
   json input = {{"alpha_deg", alphas}, {"size_bounds", json::array()}, {"config", config_to_json(base)}, {"shard", o.shard}};
   for (const auto& [p, b] : sizes) input["size_bounds"].push_back({p, b});
@@ -321,6 +320,8 @@ int run_tradeoff(const TradeoffOptions& o, std::ostream& out, std::ostream& err)
     c.cam.alpha_max_deg = b.alpha_deg;
     c.cam.max_pivot_distance_m = b.pivot;
     c.cam.max_base_radius_m = b.base;
+    c.origin["cam.alpha_max_deg"] = "--alpha";
+    c.origin["cam.max_pivot_distance_m"] = c.origin["cam.max_base_radius_m"] = "--size-bounds";
     configs.push_back(c);
   }
   std::vector<json> rows(mine.size());

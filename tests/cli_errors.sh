@@ -401,6 +401,17 @@ expect_error "^synth: command = frobnicate: unknown: expected one of linkage" fr
 expect_error "^synth: sweep subcommand = nothing: unknown: expected one of heights, merge, pressure" sweep nothing
 expect_error "^synth: accel subcommand = sideways: unknown" accel sideways
 
+# A stage's bad value is named by where it came from (the file and key, --set and key, or the flag).
+printf '{"cam": {"samples": 3}}' > "$dir/samples.json"
+expect_error "^synth: $dir/samples.json: cam.samples = 3: must be in \[36, 36000\]" design --config "$dir/samples.json"
+expect_error "^synth: --set: cam.alpha_max_deg = 95: must be between 0 and 90 deg" design --set linkage.cam_aware=false --set cam.alpha_max_deg=95
+expect_error "^synth: --set: cam.follower_length_m = -1: must be in \[0.001, 10\] m" design --set linkage.cam_aware=false --set cam.follower_length_m=-1
+expect_error "^synth: --set: timing.continuity = 7: must be 1, 2 or 3" design --set timing.continuity=7
+expect_error "^synth: --set: linkage.height_m = 3: must be between 0.5 and 2.5 m" design --set linkage.height_m=3
+expect_error "^synth: --height = 3: must be between 0.5 and 2.5 m" design --height 3
+expect_error "^synth: --set: cam.alpha_max_deg = 95: must be in (0, 90) deg" design --set cam.alpha_max_deg=95
+expect_error "^synth: --set: linkage.starts = 0" sweep heights --from 1.75 --to 1.75 --set linkage.starts=0
+
 # synth tradeoff: the grid and the shards, refused by option before any design runs.
 expect_error "^synth: --alpha = 35,90: every limit must be in (0, 90) deg, got 90" tradeoff --alpha 35,90
 expect_error "^synth: --alpha = 35,,40: expected degrees" tradeoff --alpha 35,,40
@@ -415,7 +426,7 @@ expect_error "^synth: --report = $dir/r.html: needs the whole grid" tradeoff --s
 expect_error "^synth: --alpha = 1:2: expected degrees" tradeoff --alpha 1:2
 expect_error "^synth: --alpha = $(seq -s, 1 1 80): with --size-bounds gives 1040 designs: at most 1000" tradeoff --alpha "$(seq -s, 1 1 80)" \
   --size-bounds 0.1,0.2,0.3,0.4,0.5,0.6,0.7,0.8,0.9,1,1.1,1.2,1.3
-expect_error "^synth: cam.direction = sideways: must be cw, ccw or either" tradeoff --alpha 50 --size-bounds 0.5 --set cam.direction=sideways
+expect_error "^synth: --set: cam.direction = sideways: must be cw, ccw or either" tradeoff --alpha 50 --size-bounds 0.5 --set cam.direction=sideways
 expect_error "^synth: --alpha: is an option of synth tradeoff, not of tradeoff merge" tradeoff --alpha 50 merge "$dir/sh1.json"
 expect_error "^synth: tradeoff subcommand = mrege: unknown: expected one of merge" tradeoff mrege
 python3 - "$dir" <<'PY'
