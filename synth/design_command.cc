@@ -392,10 +392,11 @@ std::string cam_unreached(const problems::CamProxy& want, const problems::Search
   if (std::isfinite(want.max_prime_radius)) m << ", prime radius <= " << number_text(want.max_prime_radius) << " m";
   m << ")";
   if (reach.any) {
-    m << "; the nearest it came: alpha_max " << number_text(rad_to_deg(reach.alpha_max)) << " deg with pivot distance <= "
+    m << "; its cam model came nearest at alpha_max " << number_text(rad_to_deg(reach.alpha_max)) << " deg with pivot distance <= "
       << number_text(reach.max_pivot_distance) << " m";
     if (std::isfinite(reach.max_prime_radius)) m << " and prime radius <= " << number_text(reach.max_prime_radius) << " m";
-    m << " (raise cam.alpha_max_deg, cam.max_pivot_distance_m or cam.max_base_radius_m towards it)";
+    m << " (a model's figure, not judged by the exact stages: raise cam.alpha_max_deg, cam.max_pivot_distance_m or "
+         "cam.max_base_radius_m towards it, or run synth tradeoff over such bounds)";
   } else {
     m << "; no walk from the search's designs met any cam condition (no search design met every other "
          "condition, or no permissible region exists below 89 deg for their timing)";
