@@ -32,24 +32,25 @@ double row_dot(const std::vector<double>& m, int row, int cols, const std::vecto
   return s;
 }
 
-// aux_j - (value, slope, curvature)_j . psi(theta): zero when the auxiliary
-// follower state of point j is the fit's. Affine in theta and aux, so the
-// Jacobian is constant; parameter blocks: theta_0 .. theta_{n-1}, aux_j.
+// aux_j - (value, slope, curvature)_j . psi(theta), the first `orders` of
+// them: zero when the auxiliary follower state of point j is the fit's.
+// Affine in theta and aux, so the Jacobian is constant; parameter blocks:
+// theta_0 .. theta_{n-1}, aux_j (size `orders`).
 class FollowerDefinition : public ceres::CostFunction {
  public:
-  FollowerDefinition(std::shared_ptr<const FollowerInterpolation> f, int point, int crank_direction)
-      : f_(std::move(f)), j_(point), d_(crank_direction) {
-    set_num_residuals(3);
+  FollowerDefinition(std::shared_ptr<const FollowerInterpolation> f, int point, int crank_direction, int orders)
+      : f_(std::move(f)), j_(point), d_(crank_direction), orders_(orders) {
+    set_num_residuals(orders);
     std::vector<int32_t>& sizes = *mutable_parameter_block_sizes();
     sizes.assign(static_cast<size_t>(f_->samples), 1);
-    sizes.push_back(3);
+    sizes.push_back(orders);
   }
   bool Evaluate(double const* const* p, double* r, double** jac) const override {
     const int n = f_->samples;
     const std::vector<double>* rows[3] = {&f_->value, &f_->slope, &f_->curvature};
     const double* aux = p[n];
     const double theta0 = p[0][0];
-    for (int q = 0; q < 3; ++q) {
+    for (int q = 0; q < orders_; ++q) {
       double v = 0;
       for (int i = 1; i < n; ++i) {
         const double psi = kTwoPi * i / n - d_ * (p[i][0] - theta0);
@@ -58,7 +59,7 @@ class FollowerDefinition : public ceres::CostFunction {
       r[q] = aux[q] - v;
     }
     if (jac == nullptr) return true;
-    for (int q = 0; q < 3; ++q) {
+    for (int q = 0; q < orders_; ++q) {
       double sum = 0;
       for (int i = 1; i < n; ++i) {
         const double a = (*rows[q])[static_cast<size_t>(j_ * n + i)];
@@ -67,7 +68,7 @@ class FollowerDefinition : public ceres::CostFunction {
       }
       if (jac[0]) jac[0][q] = -d_ * sum;
       if (jac[n]) {
-        for (int c = 0; c < 3; ++c) jac[n][q * 3 + c] = q == c ? 1.0 : 0.0;
+        for (int c = 0; c < orders_; ++c) jac[n][q * orders_ + c] = q == c ? 1.0 : 0.0;
       }
     }
     return true;
@@ -75,8 +76,18 @@ class FollowerDefinition : public ceres::CostFunction {
 
  private:
   std::shared_ptr<const FollowerInterpolation> f_;
-  int j_, d_;
+  int j_, d_, orders_;
 };
+
+// A condition on (aux_j, C) with aux_j of `orders` entries (the functor
+// reads only the ones it needs).
+template <int kResiduals, typename F>
+ceres::CostFunction* on_follower(int orders, const F& f) {
+  using ceres::AutoDiffCostFunction;
+  if (orders == 1) return new AutoDiffCostFunction<F, kResiduals, 1, 2>(new F(f));
+  if (orders == 2) return new AutoDiffCostFunction<F, kResiduals, 2, 2>(new F(f));
+  return new AutoDiffCostFunction<F, kResiduals, 3, 2>(new F(f));
+}
 
 // off_span . psi(theta) = 0: the fit passes through every sample.
 class Interpolates : public ceres::CostFunction {
@@ -287,38 +298,46 @@ void add_cam_conditions(const CamProxy& proxy, const std::vector<int>& theta_blo
   for (const std::vector<int>* v : {&pressure, &curvature, &prime, &shaft}) used.insert(used.end(), v->begin(), v->end());
   std::sort(used.begin(), used.end());
   used.erase(std::unique(used.begin(), used.end()), used.end());
-  state->follower.assign(3 * used.size(), 0.0);
-  const int cb = problem->add_block(state->center, 2);
+  // Each point's auxiliary state holds only the derivatives its conditions
+  // read (psi; dpsi for the pressure angle; ddpsi for the curvature): every
+  // entry is a dense row over all crank angles, and those rows make up the
+  // largest front of the factorization.
   auto has = [](const std::vector<int>& v, int j) { return std::binary_search(v.begin(), v.end(), j); };
+  std::vector<int> orders(used.size());
+  size_t aux_size = 0;
   for (size_t u = 0; u < used.size(); ++u) {
-    const int j = used[u];
+    orders[u] = has(curvature, used[u]) ? 3 : has(pressure, used[u]) ? 2 : 1;
+    aux_size += static_cast<size_t>(orders[u]);
+  }
+  state->follower.assign(aux_size, 0.0);
+  const int cb = problem->add_block(state->center, 2);
+  size_t offset = 0;
+  for (size_t u = 0; u < used.size(); ++u) {
+    const int j = used[u], k = orders[u];
     const geometry::FollowerState& s = start[static_cast<size_t>(j)];
-    double* aux = &state->follower[3 * u];
-    aux[0] = s.psi;
-    aux[1] = s.dpsi;
-    aux[2] = s.ddpsi;
-    const int ab = problem->add_block(aux, 3);
+    double* aux = &state->follower[offset];
+    offset += static_cast<size_t>(k);
+    const double values[3] = {s.psi, s.dpsi, s.ddpsi};
+    std::copy(values, values + k, aux);
+    const int ab = problem->add_block(aux, k);
     std::vector<int> blocks = theta_blocks;
     blocks.push_back(ab);
-    problem->add_constraint(new FollowerDefinition(proxy.interpolation, j, crank_direction), blocks, {0, 0, 0},
-                            {0, 0, 0}, true);
+    problem->add_constraint(new FollowerDefinition(proxy.interpolation, j, crank_direction, k), blocks,
+                            std::vector<double>(static_cast<size_t>(k), 0.0), std::vector<double>(static_cast<size_t>(k), 0.0),
+                            true);
     if (has(pressure, j)) {
-      problem->add_constraint(new AutoDiffCostFunction<PressureCondition, 2, 3, 2>(new PressureCondition{sigma, alpha}),
-                              {ab, cb}, {-inf, 0.0}, {0.0, inf});
+      problem->add_constraint(on_follower<2>(k, PressureCondition{sigma, alpha}), {ab, cb}, {-inf, 0.0}, {0.0, inf});
     }
     if (has(curvature, j)) {
-      problem->add_constraint(new AutoDiffCostFunction<CurvatureCondition, 1, 3, 2>(new CurvatureCondition{sigma}),
-                              {ab, cb}, {-inf}, {kappa});
+      problem->add_constraint(on_follower<1>(k, CurvatureCondition{sigma}), {ab, cb}, {-inf}, {kappa});
     }
     if (has(shaft, j)) {
       const double need = (proxy.min_shaft_clearance + proxy.shaft_radius - proxy.roller_ratio * L) / L;
-      problem->add_constraint(new AutoDiffCostFunction<ShaftClearance, 1, 3, 2>(new ShaftClearance{}), {ab, cb},
-                              {need + kShaftMargin}, {inf});
+      problem->add_constraint(on_follower<1>(k, ShaftClearance{}), {ab, cb}, {need + kShaftMargin}, {inf});
     }
     if (has(prime, j)) {
       const double r = kSizeMargin * proxy.max_prime_radius / L;
-      problem->add_constraint(new AutoDiffCostFunction<PrimeRadius, 1, 3, 2>(new PrimeRadius{}), {ab, cb}, {-inf},
-                              {r * r});
+      problem->add_constraint(on_follower<1>(k, PrimeRadius{}), {ab, cb}, {-inf}, {r * r});
     }
   }
   if (f.off_span_rows > 0) {

@@ -74,8 +74,9 @@ struct CamProxy {
 struct CamProxyState {
   int cam_direction = 0;     // the direction this state's cam is designed for (+1 / -1)
   double center[2] = {0, 0};  // C / L, design frame of the unshifted lag
-  // psi, dpsi, ddpsi (auxiliary variables) at each point that carries a
-  // condition in the problem last built (see add_cam_conditions)
+  // psi and, where its conditions read them, dpsi and ddpsi (auxiliary
+  // variables) at each point that carries a condition in the problem last
+  // built (see add_cam_conditions)
   std::vector<double> follower;
 };
 
