@@ -306,7 +306,7 @@ void add_cam_conditions(const CamProxy& proxy, const std::vector<int>& theta_blo
   std::vector<int> orders(used.size());
   size_t aux_size = 0;
   for (size_t u = 0; u < used.size(); ++u) {
-    orders[u] = has(curvature, used[u]) ? 3 : has(pressure, used[u]) ? 2 : 1;
+    orders[u] = proxy.full_follower_state || has(curvature, used[u]) ? 3 : has(pressure, used[u]) ? 2 : 1;
     aux_size += static_cast<size_t>(orders[u]);
   }
   state->follower.assign(aux_size, 0.0);

@@ -67,6 +67,11 @@ struct CamProxy {
   // (the cam then sweeps over the shaft in a plane of its own).
   double min_shaft_clearance = std::numeric_limits<double>::quiet_NaN();  // m
   double shaft_radius = 0.015;  // m
+  // Every point's auxiliary state holds psi, dpsi and ddpsi whatever its
+  // conditions read (false: only what they read, a smaller factorization;
+  // the full state regularizes the crank angles more where Ipopt corrects
+  // the inertia, and walks some steps the compact one does not).
+  bool full_follower_state = false;
   std::shared_ptr<const FollowerInterpolation> interpolation;
 };
 

@@ -569,12 +569,20 @@ void synthesize_with_cam(const SynthesisSpec& spec, const SearchOptions& options
   std::vector<int> directions{spec.cam->cam_direction};
   if (spec.cam->cam_direction == 0) directions = {-1, 1};
   std::vector<std::pair<double, Refined>> arrived;
+  // A walk that does not arrive with the compact follower state is walked
+  // again with the full one (slower, and it arrives where the compact one
+  // stops at some heights).
+  SynthesisSpec full = spec;
+  full.cam->full_follower_state = true;
   int walked = 0;
   for (const Refined& design : starts) {
     for (int dir : directions) {
       Refined r = design;
       ++walked;
-      if (!walk_cam(spec, dir, &r, &result->cam_reach)) continue;
+      if (!walk_cam(spec, dir, &r, &result->cam_reach)) {
+        r = design;
+        if (!walk_cam(full, dir, &r, &result->cam_reach)) continue;
+      }
       arrived.emplace_back(evaluate_linkage(spec, r.state).sum_distance, std::move(r));
       if (options.progress) {
         std::ostringstream m;
