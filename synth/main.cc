@@ -146,6 +146,28 @@ void add_merge_subcommand(CLI::App* parent, const std::string& help, const std::
   mg->add_flag("-q,--quiet", m.quiet, "No progress on stderr (merge prints none)");
 }
 
+// What a grid run's options say of it: its merge command, what -o and
+// --csv write, what --report plots.
+struct GridRunHelp {
+  std::string merge, json_table, csv_table, report_plots;
+};
+
+// The options every grid of whole designs shares (sweep heights, tradeoff):
+// the configuration, the parallel and sharded run, the outputs.
+template <typename Options>
+void add_grid_run_options(CLI::App* c, Options& o, const GridRunHelp& help) {
+  c->add_option("--config", o.config_file, "Design configuration JSON (as synth design)");
+  c->add_option("--set", o.settings, "Override one design option: section.key=value (repeatable)");
+  c->add_option("--jobs", o.jobs, "Designs run in parallel (OpenMP threads)")->capture_default_str();
+  c->add_option("--shard", o.shard, "Run the K-th of N interleaved slices: K/N (join them with " + help.merge + ")")
+      ->capture_default_str();
+  c->add_option("-o,--output", o.output_file, "Write " + help.json_table + " as JSON");
+  c->add_option("--csv", o.csv_file, "Write " + help.csv_table + " as CSV");
+  c->add_option("--report", o.report_file, "Write a self-contained HTML page plotting " + help.report_plots);
+  c->add_flag("--json", o.json_stdout, "Print the JSON on stdout instead of the table");
+  c->add_flag("-q,--quiet", o.quiet, "No progress on stderr");
+}
+
 void add_sweep_command(CLI::App& app, synth::SweepPressureOptions& o, synth::SweepHeightsOptions& h,
                        synth::SweepMergeOptions& m) {
   CLI::App* sweep = app.add_subcommand("sweep", "Sweeps of a design parameter");
@@ -156,16 +178,8 @@ void add_sweep_command(CLI::App& app, synth::SweepPressureOptions& o, synth::Swe
   hs->add_option("--step", h.step, "Height step, m")->capture_default_str();
   hs->add_option("--thigh-ratio", h.thigh_ratio, "Thigh / H values A:B:STEP (default Winter's 0.245)");
   hs->add_option("--shank-ratio", h.shank_ratio, "Shank / H values A:B:STEP (default Winter's 0.246)");
-  hs->add_option("--config", h.config_file, "Design configuration JSON (as synth design)");
-  hs->add_option("--set", h.settings, "Override one design option: section.key=value (repeatable)");
-  hs->add_option("--jobs", h.jobs, "Designs run in parallel (OpenMP threads)")->capture_default_str();
-  hs->add_option("--shard", h.shard, "Run the K-th of N interleaved slices: K/N (join them with synth sweep merge)")
-      ->capture_default_str();
-  hs->add_option("-o,--output", h.output_file, "Write the table as JSON");
-  hs->add_option("--csv", h.csv_file, "Write the table as CSV");
-  hs->add_option("--report", h.report_file, "Write a self-contained HTML page plotting the key numbers against the swept variable");
-  hs->add_flag("--json", h.json_stdout, "Print the JSON on stdout instead of the table");
-  hs->add_flag("-q,--quiet", h.quiet, "No progress on stderr");
+  add_grid_run_options(hs, h, {"synth sweep merge", "the table", "the table",
+                               "the key numbers against the swept variable"});
   add_merge_subcommand(sweep, "Join the JSON tables of sweep shards", "the merged table", m);
   CLI::App* c = sweep->add_subcommand("pressure", "Smallest cam against the pressure-angle limit (Table 3.6)");
   c->add_option("--timing", o.timing_file, "JSON written by synth timing")->required();
@@ -296,20 +310,12 @@ void add_tradeoff_command(CLI::App& app, synth::TradeoffOptions& o, synth::Trade
   c->add_option("--height", o.patient.height, "Patient height, m (as synth design)");
   c->add_option("--thigh", o.patient.thigh, "Measured thigh, m (with --shank)");
   c->add_option("--shank", o.patient.shank, "Measured shank, m (with --thigh)");
-  c->add_option("--config", o.config_file, "Design configuration JSON (as synth design)");
-  c->add_option("--set", o.settings, "Override one design option: section.key=value (repeatable)");
   c->add_option("--alpha", o.alphas, "Pressure-angle limits, deg, comma-separated")->capture_default_str();
   c->add_option("--size-bounds", o.size_bounds,
                 "Cam size bounds PIVOT[/BASE], m, comma-separated (no BASE: PIVOT x 0.086/0.291, the built cam's)")
       ->capture_default_str();
-  c->add_option("--jobs", o.jobs, "Designs run in parallel (OpenMP threads)")->capture_default_str();
-  c->add_option("--shard", o.shard, "Run the K-th of N interleaved slices of the grid: K/N (join them with synth tradeoff merge)")
-      ->capture_default_str();
-  c->add_option("-o,--output", o.output_file, "Write the table (cells, front, published designs) as JSON");
-  c->add_option("--csv", o.csv_file, "Write the front (a shard: its cells) as CSV");
-  c->add_option("--report", o.report_file, "Write a self-contained HTML page plotting the front");
-  c->add_flag("--json", o.json_stdout, "Print the JSON on stdout instead of the table");
-  c->add_flag("-q,--quiet", o.quiet, "No progress on stderr");
+  add_grid_run_options(c, o, {"synth tradeoff merge", "the table (cells, front, published designs)",
+                              "the front (a shard: its cells)", "the front"});
   add_merge_subcommand(c, "Join the JSON tables of tradeoff shards and make their front", "the front", m);
 }
 
