@@ -11,6 +11,8 @@ namespace synth::problems {
 
 // Winter's segment ratios: thigh 0.245 H, shank 0.246 H.
 geometry::LegLengths leg_from_height(double height_m);
+// The thigh and shank lengths a design accepts, m.
+constexpr double kMinSegmentLength = 0.1, kMaxSegmentLength = 1.0;
 
 struct GaitSample {
   geometry::Point2 ankle;            // m, hip at the origin

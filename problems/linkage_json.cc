@@ -19,6 +19,9 @@ double clean(double v) {
 }
 json num_or_null(double v) { return std::isfinite(v) ? json(clean(v)) : json(nullptr); }
 
+// No gait trainer is this large: a bound that keeps every figure derived from a document finite.
+constexpr double kMaxDocumentLength = 100.0;
+
 double wrap_deg(double rad) { return rad_to_deg(std::remainder(rad, kTwoPi)); }
 
 json transmission_json(const geometry::FourBar& fb) {
@@ -86,15 +89,19 @@ geometry::FourBar linkage_from_json(const json& j, const std::string& where) {
   // Link lengths are lengths: a negative crank would turn the design by 180 deg unnoticed.
   auto length = [&](const char* key, bool zero_allowed) {
     const double v = get(key);
-    if (v < 0 || (v == 0 && !zero_allowed)) {
-      throw InputError(where + "." + key, number_text(v), zero_allowed ? "must be a length >= 0 m" : "must be a length > 0 m");
+    if (v < 0 || (v == 0 && !zero_allowed) || v > kMaxDocumentLength) {
+      throw InputError(where + "." + key, number_text(v),
+                       std::string(zero_allowed ? "must be a length >= 0 m" : "must be a length > 0 m") + " and at most " +
+                           number_text(kMaxDocumentLength) + " m");
     }
     return v;
   };
   geometry::FourBar fb;
+  const auto coordinate = [](const json& v) { return v.is_number() && std::abs(v.get<double>()) <= kMaxDocumentLength; };
   if (!j.contains("crank_pivot_m") || !j.at("crank_pivot_m").is_array() || j.at("crank_pivot_m").size() != 2 ||
-      !j.at("crank_pivot_m")[0].is_number() || !j.at("crank_pivot_m")[1].is_number()) {
-    throw InputError(where + ".crank_pivot_m", "", "must be [x, y] in metres");
+      !coordinate(j.at("crank_pivot_m")[0]) || !coordinate(j.at("crank_pivot_m")[1])) {
+    throw InputError(where + ".crank_pivot_m", j.value("crank_pivot_m", json()).dump().substr(0, 60),
+                     "must be [x, y] in metres, each within +-" + number_text(kMaxDocumentLength) + " m");
   }
   fb.p[geometry::kPivotX] = j.at("crank_pivot_m")[0].get<double>();
   fb.p[geometry::kPivotY] = j.at("crank_pivot_m")[1].get<double>();

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/input_error.h"
+#include "common/number_text.h"
 #include "common/units.h"
 #include "problems/ankle_trajectory.h"
 #include "problems/gait_data.h"
@@ -80,10 +81,24 @@ const json& field(const json& j, const std::string& key, const std::string& wher
   return j.at(key);
 }
 
+constexpr double kMaxCrankDeg = 3600.0;
+constexpr double kMaxSlope = 1000.0;           // deg per deg
+constexpr double kMaxCoefficientDeg = 1e6;
+
 double number(const json& j, const std::string& key, const std::string& where) {
   const json& v = field(j, key, where);
   if (!v.is_number() || !std::isfinite(v.get<double>())) throw InputError(where + "." + key, v.dump(), "must be a finite number");
   return v.get<double>();
+}
+
+// A crank angle of a design (deg in the document, rad returned): the angles
+// go once round from within a turn of zero, so a bound far beyond that.
+double crank_angle(const json& j, const std::string& key, const std::string& where) {
+  const double deg = number(j, key, where);
+  if (std::abs(deg) > kMaxCrankDeg) {
+    throw InputError(where + "." + key, number_text(deg), "must be within +-" + number_text(kMaxCrankDeg) + " deg");
+  }
+  return deg_to_rad(deg);
 }
 
 }  // namespace
@@ -113,7 +128,12 @@ TimingContext timing_context_from_json(const json& doc, const std::string& origi
   const json& leg = field(input, "leg", where + ": input");
   ctx.leg.thigh = number(leg, "thigh_m", where + ": input.leg");
   ctx.leg.shank = number(leg, "shank_m", where + ": input.leg");
-  if (!(ctx.leg.thigh > 0) || !(ctx.leg.shank > 0)) throw InputError(where + ": input.leg", leg.dump(), "lengths must be > 0");
+  for (auto [key, v] : {std::pair{"thigh_m", ctx.leg.thigh}, std::pair{"shank_m", ctx.leg.shank}}) {
+    if (v < kMinSegmentLength || v > kMaxSegmentLength) {
+      throw InputError(where + ": input.leg." + key, number_text(v),
+                       "must be between " + number_text(kMinSegmentLength) + " and " + number_text(kMaxSegmentLength) + " m");
+    }
+  }
   std::string gait_file = gait_override;
   if (gait_file.empty()) {
     const json& gf = field(input, "gait_file", where + ": input");
@@ -145,18 +165,22 @@ TimingContext timing_context_from_json(const json& doc, const std::string& origi
     ctx.targets.push_back(q);
     ctx.hip_mean.push_back(path.samples[i].hip_mean);
     ctx.knee_mean.push_back(path.samples[i].knee_mean);
-    if (targets[i].contains("crank_deg") && targets[i].at("crank_deg").is_number()) {
-      ctx.design_theta.push_back(deg_to_rad(targets[i].at("crank_deg").get<double>()));
+    // The design's own crank angles are optional, but all or none.
+    const bool has_angle = targets[i].contains("crank_deg");
+    if (i > 0 && has_angle != !ctx.design_theta.empty()) {
+      throw InputError(where + ": targets[" + std::to_string(i) + "].crank_deg", "", has_angle ? "given, but not for targets[0]" : "missing (targets[0] has one)");
     }
+    if (has_angle) ctx.design_theta.push_back(crank_angle(targets[i], "crank_deg", where + ": targets[" + std::to_string(i) + "]"));
     ctx.hip_sd.push_back(path.samples[i].hip_sd);
     ctx.knee_sd.push_back(path.samples[i].knee_sd);
   }
-  if (ctx.design_theta.size() != ctx.targets.size()) ctx.design_theta.clear();
   if (doc.contains("feasible") && !doc.at("feasible").is_boolean()) {
     throw InputError(where + ": feasible", doc.at("feasible").dump().substr(0, 40), "must be true or false");
   }
-  if (doc.contains("crank_direction") && doc.at("crank_direction").is_string()) {
-    ctx.design_direction = doc.at("crank_direction") == "ccw" ? 1 : doc.at("crank_direction") == "cw" ? -1 : 0;
+  if (doc.contains("crank_direction")) {
+    const json& dir = doc.at("crank_direction");
+    if (dir != "ccw" && dir != "cw") throw InputError(where + ": crank_direction", dir.dump().substr(0, 40), "must be ccw or cw");
+    ctx.design_direction = dir == "ccw" ? 1 : -1;
   }
   return ctx;
 }
@@ -180,12 +204,17 @@ geometry::FittedFunction function_from_json(const json& j, const std::string& wh
   if (!need("degree").is_number_integer() || j.at("degree").get<int>() < 0) {
     throw InputError(where + ".degree", need("degree").dump(), "must be a whole number >= 0");
   }
+  // Bounds far beyond any fit of a gait cycle, so that evaluating the function stays finite.
+  const auto within = [](const json& v, double bound) { return v.is_number() && std::abs(v.get<double>()) <= bound; };
   const json& dom = need("domain_deg");
-  if (!dom.is_array() || dom.size() != 2 || !dom[0].is_number() || !dom[1].is_number() ||
+  if (!dom.is_array() || dom.size() != 2 || !within(dom[0], kMaxCrankDeg) || !within(dom[1], kMaxCrankDeg) ||
       !(dom[1].get<double>() > dom[0].get<double>())) {
-    throw InputError(where + ".domain_deg", dom.dump(), "must be [x0, x1] with x0 < x1");
+    throw InputError(where + ".domain_deg", dom.dump().substr(0, 60),
+                     "must be [x0, x1] with x0 < x1, within +-" + number_text(kMaxCrankDeg) + " deg");
   }
-  if (!need("slope").is_number()) throw InputError(where + ".slope", need("slope").dump(), "must be a number");
+  if (!within(need("slope"), kMaxSlope)) {
+    throw InputError(where + ".slope", need("slope").dump().substr(0, 40), "must be a number within +-" + number_text(kMaxSlope));
+  }
   geometry::FittedFunction f;
   f.basis = geometry::FunctionBasis(kind, j.at("degree").get<int>(), dom[0].get<double>(), dom[1].get<double>());
   f.slope = j.at("slope").get<double>();
@@ -194,8 +223,9 @@ geometry::FittedFunction function_from_json(const json& j, const std::string& wh
     throw InputError(where + ".coefficients", "", "must be an array of " + std::to_string(f.basis.size()) + " numbers");
   }
   for (size_t k = 0; k < c.size(); ++k) {
-    if (!c[k].is_number() || !std::isfinite(c[k].get<double>())) {
-      throw InputError(where + ".coefficients[" + std::to_string(k) + "]", c[k].dump(), "must be a finite number");
+    if (!within(c[k], kMaxCoefficientDeg)) {
+      throw InputError(where + ".coefficients[" + std::to_string(k) + "]", c[k].dump().substr(0, 40),
+                       "must be a number within +-" + number_text(kMaxCoefficientDeg) + " deg");
     }
     f.coefficients.push_back(c[k].get<double>());
   }
@@ -227,7 +257,7 @@ TimingDocument timing_document_from_json(const json& doc, const std::string& ori
     throw InputError(origin + ": timing.samples", "", "must hold one entry per gait sample of the closed cycle");
   }
   for (size_t i = 0; i < d.context.targets.size(); ++i) {
-    d.map_theta.push_back(deg_to_rad(number(samples[i], "crank_absolute_deg", origin + ": timing.samples[" + std::to_string(i) + "]")));
+    d.map_theta.push_back(crank_angle(samples[i], "crank_absolute_deg", origin + ": timing.samples[" + std::to_string(i) + "]"));
   }
   const json& f = field(doc, "follower", origin);
   d.follower = function_from_json(field(f, "function", origin + ": follower"), origin + ": follower.function");

@@ -33,7 +33,8 @@ double positive(const json& j, const char* key, const std::string& where) {
   if (!j.contains(key)) throw InputError(where + "." + key, "", "missing");
   if (!j.at(key).is_number()) throw InputError(where + "." + key, j.at(key).dump().substr(0, 40), "must be a number");
   const double v = j.at(key).get<double>();
-  if (!(v > 0) || !std::isfinite(v)) throw InputError(where + "." + key, number_text(v), "must be > 0");
+  // In the document's own unit (m or cm): no ergometer is a thousand kilometres.
+  if (!(v > 0) || !(v <= 1e8)) throw InputError(where + "." + key, number_text(v), "must be > 0 and at most 1e8");
   return v;
 }
 

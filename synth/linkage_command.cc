@@ -108,7 +108,10 @@ problems::SynthesisSpec linkage_spec(const LinkageCommandOptions& o, std::string
       if (!o.thigh_m || !o.shank_m) throw InputError(o.thigh_m ? "--shank" : "--thigh", "", "--thigh and --shank go together");
       for (auto [name, v] : {std::pair{"--thigh", *o.thigh_m}, std::pair{"--shank", *o.shank_m}}) {
         require_finite(name, v);
-        if (v < 0.1 || v > 1.0) throw InputError(name, number_text(v), "must be between 0.1 and 1.0 m");
+        if (v < problems::kMinSegmentLength || v > problems::kMaxSegmentLength) {
+          throw InputError(name, number_text(v), "must be between " + number_text(problems::kMinSegmentLength) + " and " +
+                                                     number_text(problems::kMaxSegmentLength) + " m");
+        }
       }
       leg = {*o.thigh_m, *o.shank_m};
       what << "thigh " << leg.thigh << " m, shank " << leg.shank << " m";

@@ -156,6 +156,8 @@ int write_table(json rows, const json& input, const std::string& output_file, co
 
 }  // namespace
 
+const std::vector<std::string>& sweep_columns() { return kColumns; }
+
 json sweep_row(double height, double thigh, double shank, const DesignRun* run, const std::string& failure) {
   json r = {{"height_m", height}, {"thigh_m", thigh}, {"shank_m", shank}, {"passed", run != nullptr && failure.empty()}};
   if (!failure.empty()) r["failure"] = failure;

@@ -24,6 +24,9 @@ struct SweepHeightsOptions {
   bool quiet = false;
 };
 
+// The table's columns, in order (CSV header and JSON keys of a row).
+const std::vector<std::string>& sweep_columns();
+
 // The table row of one design (or of its failure).
 nlohmann::json sweep_row(double height, double thigh, double shank, const DesignRun* run, const std::string& failure);
 

@@ -31,6 +31,7 @@ constexpr double kAlphaToleranceDeg = 0.01;
 // A size bound without a base radius bound takes the dissertation's built cam's proportion.
 constexpr double kBaseOverPivot = 0.086 / 0.291;
 constexpr int kMaxCells = 1000;
+constexpr double kMaxPivotBound = 10.0;  // m
 
 // The columns of the front (CSV header and JSON keys), in order.
 const std::vector<std::string> kColumns = {
@@ -78,7 +79,9 @@ std::vector<std::pair<double, double>> parse_size_bounds(const std::string& text
       throw InputError("--size-bounds", text, "expected " + expected);
     }
     const double pivot = v[0], base = base_given ? v[1] : kBaseOverPivot * v[0];
-    if (!(pivot > 0 && pivot <= 10)) throw InputError("--size-bounds", text, "a pivot distance bound must be in (0, 10] m, got " + number_text(pivot));
+    if (!(pivot > 0 && pivot <= kMaxPivotBound)) {
+      throw InputError("--size-bounds", text, "a pivot distance bound must be in (0, " + number_text(kMaxPivotBound) + "] m, got " + number_text(pivot));
+    }
     if (!(base > 0 && base < pivot)) {
       throw InputError("--size-bounds", text, "a base radius bound must be in (0, the pivot bound " + number_text(pivot) + ") m, got " + number_text(base));
     }
@@ -237,21 +240,29 @@ void check_grid(const json& input, const std::string& file) {
   if (!s.is_array() || s.empty() || a.size() * s.size() > kMaxCells) {
     throw InputError(file + ": input.size_bounds", "", "must be an array of [pivot, base] bounds (m)");
   }
+  const auto within = [](const json& v, double lo, double hi) { return v.is_number() && v.get<double>() > lo && v.get<double>() < hi; };
   for (const json& v : a) {
-    if (!v.is_number()) throw InputError(file + ": input.alpha_deg", v.dump().substr(0, 40), "must be a number");
+    if (!within(v, 0, 90)) throw InputError(file + ": input.alpha_deg", v.dump().substr(0, 40), "must be a limit in (0, 90) deg");
   }
   for (const json& v : s) {
-    if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) {
-      throw InputError(file + ": input.size_bounds", v.dump().substr(0, 40), "must be [pivot, base] in m");
+    if (!v.is_array() || v.size() != 2 || !within(v[0], 0, kMaxPivotBound * (1 + 1e-12)) || !within(v[1], 0, kMaxPivotBound)) {
+      throw InputError(file + ": input.size_bounds", v.dump().substr(0, 40),
+                       "must be [pivot, base], each in (0, " + number_text(kMaxPivotBound) + "] m");
     }
   }
-  if (!input.contains("config") || !input.at("config").is_object() || !input.at("config").contains("linkage") ||
-      !input.at("config").contains("cam") || !input.at("config").at("linkage").is_object() || !input.at("config").at("cam").is_object()) {
+  if (!input.contains("config") || !input.at("config").is_object()) {
     throw InputError(file + ": input.config", "", "missing: not a shard written by synth tradeoff");
+  }
+  for (const char* section : {"linkage", "cam"}) {
+    if (!input.at("config").contains(section) || !input.at("config").at(section).is_object()) {
+      throw InputError(file + ": input.config." + section, "", "missing: not a shard written by synth tradeoff");
+    }
   }
 }
 
 }  // namespace
+
+const std::vector<std::string>& tradeoff_columns() { return kColumns; }
 
 json with_tradeoff_front(json doc) {
   json& cells = doc.at("cells");
@@ -385,9 +396,18 @@ json merge_tradeoff_shards(const std::vector<std::pair<std::string, json>>& file
       throw InputError(f + ": input", "", "differs from the first shard's (grid or configuration): these shards are not one run");
     }
     if (!doc.contains("cells") || !doc.at("cells").is_array()) throw InputError(f + ": cells", "", "must be an array of cells");
+    const std::vector<Bounds> grid = grid_of(in);
     for (size_t i = 0; i < doc.at("cells").size(); ++i) {
-      check_cell_row(doc.at("cells")[i], f + ": cells[" + std::to_string(i) + "]");
-      cells.push_back(doc.at("cells")[i]);
+      const json& cell = doc.at("cells")[i];
+      const std::string where = f + ": cells[" + std::to_string(i) + "]";
+      check_cell_row(cell, where);
+      if (std::none_of(grid.begin(), grid.end(), [&](const Bounds& b) { return same_cell(cell, b); })) {
+        throw InputError(where, "alpha_max_deg " + number_text(cell.at("alpha_max_deg").get<double>()) + ", max_pivot_distance_m " +
+                                    number_text(cell.at("max_pivot_distance_m").get<double>()) + ", max_base_radius_m " +
+                                    number_text(cell.at("max_base_radius_m").get<double>()),
+                         "is not a cell of the shard's grid (input.alpha_deg x input.size_bounds)");
+      }
+      cells.push_back(cell);
     }
   }
   labels.require_complete();
@@ -400,7 +420,7 @@ json merge_tradeoff_shards(const std::vector<std::pair<std::string, json>>& file
       if (found) throw InputError("FILES", "", "the cell alpha_max " + number_text(b.alpha_deg) + " deg, pivot <= " + number_text(b.pivot) + " m is in two shards");
       found = &c;
     }
-    if (!found) throw InputError("FILES", "", "the cell alpha_max " + number_text(b.alpha_deg) + " deg, pivot <= " + number_text(b.pivot) + " m is in no shard");
+    if (!found) throw InputError("FILES", "", "the cell alpha_max " + number_text(b.alpha_deg) + " deg, pivot <= " + number_text(b.pivot) + " m is in no shard's cells");
     ordered.push_back(*found);
   }
   if (ordered.size() != cells.size()) throw InputError("FILES", "", "a shard holds a cell that is not of the grid");

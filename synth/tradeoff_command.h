@@ -37,6 +37,9 @@ using TradeoffMergeOptions = MergeOptions;
 
 int run_tradeoff_merge(const TradeoffMergeOptions& o, std::ostream& out, std::ostream& err);
 
+// A cell row's columns, in order (CSV header and JSON keys).
+const std::vector<std::string>& tradeoff_columns();
+
 // The shard documents (file name, parsed JSON) as one grid: the cells of
 // every shard, checked, each cell of the grid exactly once; InputError
 // naming file: field otherwise. Returns the whole grid's document (no front yet).

@@ -456,7 +456,7 @@ expect_error "tnan.json: cells\[0\].gamma_deg = \"x\": must be a finite number" 
 expect_error "tother.json: input: differs from the first shard's" tradeoff merge "$dir/t1.json" "$dir/tother.json"
 expect_error "the cell alpha_max 50 deg, pivot <= 0.5 m is in two shards" tradeoff merge "$dir/t1.json" "$dir/tdup.json"
 expect_error "tgrid.json: input.size_bounds: must be an array" tradeoff merge "$dir/tgrid.json"
-expect_error "tconfig.json: input.config: missing" tradeoff merge "$dir/tconfig.json"
+expect_error "tconfig.json: input.config.linkage: missing" tradeoff merge "$dir/tconfig.json"
 expect_error "shard 2/2 is missing" tradeoff merge "$dir/t1.json"
 if "$synth" tradeoff merge "$dir/t2.json" "$dir/t1.json" -o "$dir/tm.json" > "$dir/stdout" 2> "$dir/stderr" &&
    python3 -c "import json,sys; d=json.load(open(sys.argv[1])); f=d['front']; assert [r['carried'] for r in f]==[False,True] and f[1]['designed_max_pivot_distance_m']==0.5 and d['references']==[], f" "$dir/tm.json"; then
