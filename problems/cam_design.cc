@@ -118,16 +118,16 @@ Point2 to_physical(Point2 d, int crank_direction) { return crank_direction > 0 ?
 
 CamDesign design_cam(const CamSpec& spec) {
   if (!(spec.alpha_max > 0.0 && spec.alpha_max < kPi / 2)) {
-    throw InputError("--alpha-max", number_text(rad_to_deg(spec.alpha_max)), "must be between 0 and 90 deg (exclusive)");
+    throw InputError("alpha_max_deg", number_text(rad_to_deg(spec.alpha_max)), "must be between 0 and 90 deg (exclusive)");
   }
   if (!(spec.follower_length > 0.0) || !std::isfinite(spec.follower_length)) {
-    throw InputError("--follower-length", number_text(spec.follower_length), "must be a positive length in m");
+    throw InputError("follower_length_m", number_text(spec.follower_length), "must be a positive length in m");
   }
   if (!(spec.roller_ratio >= 0.0 && spec.roller_ratio < 1.0)) {
-    throw InputError("--roller-ratio", number_text(spec.roller_ratio), "must be in [0, 1): the roller radius over L");
+    throw InputError("roller_ratio", number_text(spec.roller_ratio), "must be in [0, 1): the roller radius over L");
   }
   if (spec.cam_direction != 1 && spec.cam_direction != -1) {
-    throw InputError("--direction", number_text(spec.cam_direction), "must be cw or ccw");
+    throw InputError("direction", number_text(spec.cam_direction), "must be cw or ccw");
   }
   if (spec.samples < 36 || spec.check_factor < 1) throw InputError("samples", number_text(spec.samples), "too few");
   const double L = spec.follower_length;

@@ -121,11 +121,11 @@ FollowerFitReport report_fit(const TimingContext& ctx, const TimingMap& map, con
 
 FollowerResult fit_follower(const TimingContext& ctx, const TimingResult& timing, const FollowerOptions& o) {
   if (o.continuity < 1 || o.continuity > 3) {
-    throw InputError("--follower-continuity", std::to_string(o.continuity), "must be 1, 2 or 3");
+    throw InputError("continuity", std::to_string(o.continuity), "must be 1, 2 or 3");
   }
-  if (!std::isfinite(o.p0_slope)) throw InputError("--p0-slope", std::to_string(o.p0_slope), "must be finite");
+  if (!std::isfinite(o.p0_slope)) throw InputError("p0_slope", std::to_string(o.p0_slope), "must be finite");
   if (!(o.pin_start_weight >= 0) || !std::isfinite(o.pin_start_weight)) {
-    throw InputError("--pin-start-weight", std::to_string(o.pin_start_weight), "must be a finite number >= 0");
+    throw InputError("pin_start_weight", std::to_string(o.pin_start_weight), "must be a finite number >= 0");
   }
   const TimingMap& map = timing.map;
   const geometry::FittedFunction& y = timing.fit.function;
@@ -149,7 +149,7 @@ FollowerResult fit_follower(const TimingContext& ctx, const TimingResult& timing
 
   std::vector<FollowerFitReport> reports;
   DegreeSweep sweep = sweep_degrees(
-      o.range, o.degree, "follower-", [&](int n) { return follower_fit_spec(r, o, n, 0.0); },
+      o.range, o.degree, "follower_", [&](int n) { return follower_fit_spec(r, o, n, 0.0); },
       [&](const geometry::FittedFunction& p) { return joint_fit(ctx, map, [&](double x) { return r.crank_out(p, x); }); },
       [&](const geometry::FittedFunction& p) {
         const double x = cycle_argmin([&](double v) { return p(v); });

@@ -65,7 +65,7 @@ std::vector<double> signed_omega(const std::vector<double>& t, const std::vector
 
 std::vector<IntegrityIssue> check_integrity(const std::vector<RecordingSample>& s, const IntegrityOptions& o) {
   std::vector<IntegrityIssue> out;
-  if (s.size() < 3) throw InputError("--recording", std::to_string(s.size()) + " samples", "needs at least 3 samples");
+  if (s.size() < 3) throw InputError("recording", std::to_string(s.size()) + " samples", "needs at least 3 samples");
   std::vector<double> dt, dc, dp;
   for (size_t i = 1; i < s.size(); ++i) {
     if (!(s[i].time > s[i - 1].time)) {

@@ -85,12 +85,12 @@ AngleUncertainty linear_uncertainty(const PedallingSetup& setup, double th1, con
 
 SensorError sensor_error(const PedallingSetup& setup, const SensorErrorOptions& o) {
   if (!(o.precision > 0) || !std::isfinite(o.precision)) {
-    throw InputError("--precision", std::to_string(o.precision * 100), "must be a percentage > 0");
+    throw InputError("precision", std::to_string(o.precision * 100), "must be a percentage > 0");
   }
   const geometry::AccelParams& p = setup.params;
   auto coincide = [](Vec2<double> a, Vec2<double> b) { return a.x == b.x && a.y == b.y; };
   if (coincide(p.rc1, p.rc2) || coincide(p.rt1, p.rt2)) {
-    throw InputError("--separation", "0",
+    throw InputError("accelerometer separation", "0",
                      "the two accelerometers of a segment coincide: the 2x2 system of Eq. 3.19 is singular");
   }
   SensorError out;

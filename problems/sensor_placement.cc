@@ -73,13 +73,13 @@ double worst_case(const PedallingSetup& s, const std::string& segment, const Sen
 }  // namespace
 
 Placement optimize_placement(const PedallingSetup& setup, const PlacementOptions& o) {
-  if (!is_calf(o.segment) && o.segment != "thigh") throw InputError("--segment", o.segment, "must be calf or thigh");
+  if (!is_calf(o.segment) && o.segment != "thigh") throw InputError("segment", o.segment, "must be calf or thigh");
   const double length = is_calf(o.segment) ? setup.params.calf : setup.params.thigh;
   const double x_lo = -length + o.joint_margin, x_hi = -o.joint_margin;
-  if (!(o.joint_margin >= 0) || !(x_lo < x_hi)) throw InputError("--joint-margin", std::to_string(o.joint_margin), "leaves no room on the segment");
-  if (!(o.y_min <= o.y_max)) throw InputError("--offset-band", std::to_string(o.y_min), "needs min <= max");
+  if (!(o.joint_margin >= 0) || !(x_lo < x_hi)) throw InputError("joint_margin", std::to_string(o.joint_margin), "leaves no room on the segment");
+  if (!(o.y_min <= o.y_max)) throw InputError("offset band (y_min, y_max)", std::to_string(o.y_min), "needs min <= max");
   if (!(o.min_separation > 0) || o.min_separation > x_hi - x_lo) {
-    throw InputError("--min-separation", std::to_string(o.min_separation), "must be > 0 and fit on the segment");
+    throw InputError("min_separation", std::to_string(o.min_separation), "must be > 0 and fit on the segment");
   }
   Placement best;
   best.segment = o.segment;

@@ -62,12 +62,12 @@ CycleFitSpec timing_fit_spec(const TimingMap& map, const TimingOptions& o, int d
   return s;
 }
 
-DegreeSweep sweep_degrees(const DegreeRange& asked, std::optional<int> degree, const std::string& option_prefix,
+DegreeSweep sweep_degrees(const DegreeRange& asked, std::optional<int> degree, const std::string& field_prefix,
                           const std::function<CycleFitSpec(int)>& spec,
                           const std::function<JointFit(const geometry::FittedFunction&)>& judge,
                           const std::function<bool(const geometry::FittedFunction&)>& reject) {
-  const std::string range_option = "--" + option_prefix + "degree-range";
-  const std::string degree_option = "--" + option_prefix + "degree";
+  const std::string range_option = field_prefix + "degree_range";
+  const std::string degree_option = field_prefix + "degree";
   DegreeRange range = asked;
   if (!range.given) range.lo = std::max(range.lo, min_cycle_degree(spec(range.lo)));
   if (range.lo > range.hi) {
@@ -108,7 +108,7 @@ DegreeSweep sweep_degrees(const DegreeRange& asked, std::optional<int> degree, c
                   (reject ? ", then profiles that never dip below zero" : "");
   }
   if (s.pick < 0 || !s.table[static_cast<size_t>(s.pick)].ok) {
-    throw InfeasibleError("no " + option_prefix + "fit succeeded over the degree range" +
+    throw InfeasibleError(std::string("no ") + (field_prefix.empty() ? "" : "follower ") + "fit succeeded over the degree range" +
                           (s.pick >= 0 ? ": " + s.table[static_cast<size_t>(s.pick)].message : std::string()));
   }
   return s;
@@ -116,7 +116,7 @@ DegreeSweep sweep_degrees(const DegreeRange& asked, std::optional<int> degree, c
 
 TimingResult fit_timing(const TimingContext& ctx, const TimingMap& map, const TimingOptions& o) {
   if (o.continuity < 1 || o.continuity > 3) {
-    throw InputError("--continuity", std::to_string(o.continuity), "must be 1, 2 or 3");
+    throw InputError("continuity", std::to_string(o.continuity), "must be 1, 2 or 3");
   }
   DegreeSweep sweep = sweep_degrees(
       o.range, o.degree, "", [&](int n) { return timing_fit_spec(map, o, n); },

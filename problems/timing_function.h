@@ -71,14 +71,15 @@ int select_by_joints(const std::vector<DegreeRow>& rows);
 // One fit per degree of the range (and of `degree` if outside it), each
 // judged by `judge`; the pick is `degree` or else select_by_joints. Checks
 // the degrees against what the spec supports (InputError naming the
-// option) and throws InfeasibleError if the picked fit failed.
+// option's key: `field_prefix` + "degree" or + "degree_range", the prefix
+// "" or "follower_") and throws InfeasibleError if the picked fit failed.
 struct DegreeSweep {
   std::vector<DegreeRow> table;
   std::vector<CycleFit> fits;
   int pick = -1;
   std::string selection;
 };
-DegreeSweep sweep_degrees(const DegreeRange& range, std::optional<int> degree, const std::string& option_prefix,
+DegreeSweep sweep_degrees(const DegreeRange& range, std::optional<int> degree, const std::string& field_prefix,
                           const std::function<CycleFitSpec(int)>& spec,
                           const std::function<JointFit(const geometry::FittedFunction&)>& judge,
                           const std::function<bool(const geometry::FittedFunction&)>& reject = nullptr);

@@ -142,7 +142,7 @@ TimingContext timing_context_from_json(const json& doc, const std::string& origi
   }
   // A recorded gait file is named by the field that records it, --gait by the option.
   GaitTable table = gait_file.empty() ? default_gait_table()
-                                      : load_gait_file(gait_file, gait_override.empty() ? where + ": input.gait_file" : "--gait");
+                                      : load_gait_file(gait_file, gait_override.empty() ? where + ": input.gait_file" : "gait_file");
   close_cycle(&table);
   if (gait_source) *gait_source = table.source;
   const AnklePath path = ankle_path(table, ctx.leg);

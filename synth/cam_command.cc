@@ -1,5 +1,7 @@
 #include "synth/cam_command.h"
 
+#include "synth/design_command.h"
+
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -85,9 +87,8 @@ std::optional<double> parse_alpha_max(const std::string& text) {
   return parse_number_list(text, ',', 1, "--alpha-max", "a number of degrees or auto")[0];
 }
 
-CamStage cam_stage(const CamCommandOptions& o, const json& timing_doc, const std::string& origin, std::ostream& err) {
-  CamStage stage;
-  problems::CamSpec& spec = stage.spec;
+problems::CamSpec cam_options_spec(const CamCommandOptions& o) {
+  problems::CamSpec spec;
   spec.cam_direction = direction_sign(o.direction);
   spec.objective = objective_of(o.objective);
   check_cam_geometry(o.follower_length_m, o.roller_ratio);
@@ -101,6 +102,14 @@ CamStage cam_stage(const CamCommandOptions& o, const json& timing_doc, const std
     throw InputError("--alpha-max", number_text(*o.alpha_max_deg), "must be between 0 and 90 deg (exclusive), or auto");
   }
   require_in_range("--max-pivot-distance", o.max_pivot_distance_m, 1e-3, 100.0, "m");
+  profile_source(o.profile);
+  return spec;
+}
+
+CamStage cam_stage(const CamCommandOptions& o, const json& timing_doc, const std::string& origin, std::ostream& err) {
+  CamStage stage;
+  problems::CamSpec& spec = stage.spec;
+  spec = cam_options_spec(o);
   const problems::TimingDocument t = problems::timing_document_from_json(timing_doc, origin);
   spec.follower = problems::cam_profile(t, profile_source(o.profile));
   spec.crank_direction = t.direction;
@@ -156,7 +165,13 @@ CamStage cam_stage(const CamCommandOptions& o, const json& timing_doc, const std
 int run_cam(const CamCommandOptions& o, std::ostream& out, std::ostream& err) {
   const std::vector<std::string> inputs{o.timing_file};
   check_outputs({{"-o", o.output_file, ""}, {"--dxf", o.dxf_file, ""}, {"--csv", o.csv_file, ""}}, inputs);
-  const CamStage stage = cam_stage(o, load_timing_json(o.timing_file), o.timing_file, err);
+  const CamStage stage = [&] {
+    try {
+      return cam_stage(o, load_timing_json(o.timing_file), o.timing_file, err);
+    } catch (const InputError& e) {
+      throw named_as_flag(e, "cam");
+    }
+  }();
   const problems::CamSpec& spec = stage.spec;
   const problems::CamDesign& d = stage.design;
   const problems::CamSimulation& sim = stage.simulation;

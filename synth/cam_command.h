@@ -37,6 +37,10 @@ struct CamCommandOptions {
   bool quiet = false;
 };
 
+// The cam's specification from the options alone, every value checked
+// (throws InputError naming the option); the follower motion is unset.
+problems::CamSpec cam_options_spec(const CamCommandOptions& o);
+
 // The cam stage on a `synth timing` document: design, drawing and
 // simulation. Throws InfeasibleError if no cam exists within the limits.
 struct CamStage {

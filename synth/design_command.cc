@@ -233,12 +233,23 @@ InputError named_by_origin(const InputError& e, const std::string& section, cons
   for (const auto& [name, fields] : sections()) {
     for (const Field& f : fields) {
       const std::string key = name + "." + f.name;
-      const bool flag = name == section && *f.flag != '\0' && e.field() == f.flag;
-      if (!flag && e.field() != key) continue;
+      // The stage's library names the key, its command the flag.
+      const bool own = name == section && (e.field() == f.name || (*f.flag != '\0' && e.field() == f.flag));
+      if (!own && e.field() != key) continue;
       const auto o = c.origin.find(key);
       std::string label = key;
       if (o != c.origin.end()) label = o->second != "--set" && o->second.rfind("--", 0) == 0 ? o->second : o->second + ": " + key;
       return InputError(label, e.value(), e.why());
+    }
+  }
+  return e;
+}
+
+InputError named_as_flag(const InputError& e, const std::string& section) {
+  for (const auto& [name, fields] : sections()) {
+    if (name != section) continue;
+    for (const Field& f : fields) {
+      if (*f.flag != '\0' && e.field() == f.name) return InputError(f.flag, e.value(), e.why());
     }
   }
   return e;
@@ -424,10 +435,34 @@ json machine_json(const problems::MachineLayout& m, const problems::MachineExten
 // The cam-aware search ranks its designs; the exact stages judge them in
 // that order, and the first that passes every check is the design.
 constexpr size_t kMaxJudgedDesigns = 4;
+constexpr double kMaxCamBound = 10.0;  // m: no trainer's cam is larger
 
 }  // namespace
 
+void validate_design_config(const DesignConfig& config) {
+  in_stage("linkage", config, [&] {
+    std::string description;
+    linkage_spec(config.linkage, &description);
+    if (config.linkage.cam_aware) cam_proxy_of(config);
+  });
+  in_stage("timing", config, [&] { timing_fit_options(config.timing); });
+  in_stage("cam", config, [&] {
+    CamCommandOptions cam = config.cam;
+    if (cam.direction == "either") cam.direction = "ccw";  // both are tried; each is a valid direction
+    cam_options_spec(cam);
+    const auto length = [&](const char* key, const std::optional<double>& v, double lo) {
+      if (v && !(*v >= lo && *v <= kMaxCamBound)) {
+        throw InputError(std::string("cam.") + key, number_text(*v),
+                         std::string("must be null or a length in ") + (lo > 0 ? "(0" : "[0") + ", " + number_text(kMaxCamBound) + "] m");
+      }
+    };
+    length("max_base_radius_m", config.cam.max_base_radius_m, std::numeric_limits<double>::min());
+    length("min_shaft_clearance_m", config.cam.min_shaft_clearance_m, 0.0);
+  });
+}
+
 DesignRun run_pipeline(const DesignConfig& config, std::ostream& err) {
+  validate_design_config(config);
   DesignRun run;
   CheckList checks{&run.checks};
   // 1. Linkage (designed for its cam when linkage.cam_aware).

@@ -47,6 +47,14 @@ void load_design_config(const std::string& config_file, const std::vector<std::s
 // or "section.key" for a default. Any other error as it is.
 InputError named_by_origin(const InputError& e, const std::string& section, const DesignConfig& c);
 
+// Every stage's options and the design's own bounds, checked before any
+// stage runs: InputError named by origin (see named_by_origin).
+void validate_design_config(const DesignConfig& c);
+
+// An error of a stage's library code, which names its option by key
+// ("degree"), renamed to the stage command's flag ("--degree"); any other as it is.
+InputError named_as_flag(const InputError& e, const std::string& section);
+
 struct DesignCommandOptions {
   std::string config_file;
   std::vector<std::pair<std::string, std::string>> shortcuts;  // (flag, setting): --height and the like

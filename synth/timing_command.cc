@@ -1,5 +1,7 @@
 #include "synth/timing_command.h"
 
+#include "synth/design_command.h"
+
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -46,9 +48,7 @@ problems::TimingContext timing_context_from_linkage(const std::string& text, con
   return problems::timing_context_from_json(parse_json_text(text, "--linkage", origin), origin, gait_override, gait_source);
 }
 
-TimingStage timing_stage(const TimingCommandOptions& o, const json& given, const std::string& origin, std::ostream& err) {
-  // A design.json is read for the linkage stage's document inside it.
-  const json& source = problems::is_design_document(given) ? given.at("linkage") : given;
+TimingFitOptions timing_fit_options(const TimingCommandOptions& o) {
   problems::TimingBasis basis;
   if (o.basis == "polynomial") {
     basis = problems::TimingBasis::kPolynomial;
@@ -57,12 +57,20 @@ TimingStage timing_stage(const TimingCommandOptions& o, const json& given, const
   } else {
     throw InputError("--basis", o.basis, "must be polynomial or fourier");
   }
-  problems::TimingOptions to;
+  if (o.crank_angles != "matched" && o.crank_angles != "design") {
+    throw InputError("--crank-angles", o.crank_angles, "must be matched or design");
+  }
+  if (o.continuity < 1 || o.continuity > 3) throw InputError("--continuity", std::to_string(o.continuity), "must be 1, 2 or 3");
+  for (auto [option, degree] : {std::pair{"--degree", o.degree}, std::pair{"--follower-degree", o.follower_degree}}) {
+    if (degree && *degree < 0) throw InputError(option, std::to_string(*degree), "must be a whole number >= 0");
+  }
+  TimingFitOptions fit;
+  problems::TimingOptions& to = fit.timing;
   to.basis = basis;
   if (!o.degree_range.empty()) to.range = parse_degree_range(o.degree_range, "--degree-range");
   to.degree = o.degree;
   to.continuity = o.continuity;
-  problems::FollowerOptions fo;
+  problems::FollowerOptions& fo = fit.follower;
   fo.basis = basis;
   if (!o.follower_degree_range.empty()) {
     fo.range = parse_degree_range(o.follower_degree_range, "--follower-degree-range");
@@ -71,6 +79,15 @@ TimingStage timing_stage(const TimingCommandOptions& o, const json& given, const
   fo.continuity = o.continuity;
   fo.p0_slope = require_in_range("--p0-slope", o.p0_slope, -100.0, 100.0, "deg/deg");
   fo.pin_start_weight = require_in_range("--pin-start-weight", o.pin_start_weight, 0.0, 1e6, "(0: off)");
+  return fit;
+}
+
+TimingStage timing_stage(const TimingCommandOptions& o, const json& given, const std::string& origin, std::ostream& err) {
+  // A design.json is read for the linkage stage's document inside it.
+  const json& source = problems::is_design_document(given) ? given.at("linkage") : given;
+  const TimingFitOptions fit = timing_fit_options(o);
+  const problems::TimingOptions& to = fit.timing;
+  const problems::FollowerOptions& fo = fit.follower;
 
   std::string gait_source;
   const problems::TimingContext ctx = problems::timing_context_from_json(source, origin, o.gait_file, &gait_source);
@@ -86,10 +103,8 @@ TimingStage timing_stage(const TimingCommandOptions& o, const json& given, const
       throw InputError("--crank-angles", "design", "the linkage file has no crank_deg per target or no crank_direction");
     }
     map = problems::timing_map_from_angles(ctx.linkage, ctx.targets, ctx.design_theta, ctx.design_direction);
-  } else if (o.crank_angles == "matched") {
-    map = problems::timing_map(ctx.linkage, ctx.targets);
   } else {
-    throw InputError("--crank-angles", o.crank_angles, "must be matched or design");
+    map = problems::timing_map(ctx.linkage, ctx.targets);
   }
   stage.timing = problems::fit_timing(ctx, map, to);
   stage.follower = problems::fit_follower(ctx, stage.timing, fo);
@@ -122,7 +137,14 @@ int run_timing(const TimingCommandOptions& o, std::ostream& out, std::ostream& e
   const std::vector<std::string> inputs{o.linkage_file, o.gait_file};
   check_outputs({{"-o", o.output_file, ""}}, inputs);
   const json source = read_json_file(o.linkage_file, "--linkage");
-  const TimingStage stage = timing_stage(o, source, o.linkage_file, err);
+  const TimingStage stage = [&] {
+    try {
+      return timing_stage(o, source, o.linkage_file, err);
+    } catch (const InputError& e) {
+      if (e.field() == "gait_file") throw InputError("--gait", e.value(), e.why());
+      throw named_as_flag(e, "timing");
+    }
+  }();
   const problems::TimingMap& map = stage.map;
   const problems::TimingResult& timing = stage.timing;
   const problems::FollowerResult& follower = stage.follower;

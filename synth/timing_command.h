@@ -33,6 +33,14 @@ struct TimingCommandOptions {
   bool quiet = false;
 };
 
+// The fit options of the stage, every value checked (throws InputError
+// naming the option): nothing here needs the linkage.
+struct TimingFitOptions {
+  problems::TimingOptions timing;
+  problems::FollowerOptions follower;
+};
+TimingFitOptions timing_fit_options(const TimingCommandOptions& o);
+
 // "A:B" -> range; throws InputError naming `option`.
 problems::DegreeRange parse_degree_range(const std::string& text, const std::string& option);
 

@@ -188,6 +188,12 @@ expect_error "--set: cam.alpha: unknown option" design --set cam.alpha=45
 expect_error "cam.alpha_max_deg = null: must be given when linkage.cam_aware is true" design --set cam.alpha_max_deg=null
 expect_error "timing.basis = polynomial: must be \"fourier\" when linkage.cam_aware is true" design --set timing.basis=polynomial
 expect_error "timing.crank_angles = matched" design --set timing.crank_angles=matched
+# The whole configuration is checked before the linkage search runs (each case exits at once).
+expect_error "--set: cam.max_base_radius_m = -1: must be null or a length in (0, 10] m" design --set cam.max_base_radius_m=-1
+expect_error "--set: cam.min_shaft_clearance_m = 1e+308: must be null or a length in \[0, 10\] m" design --set cam.min_shaft_clearance_m=1e308
+expect_error "--set: timing.continuity = 7: must be 1, 2 or 3" design --set timing.continuity=7
+expect_error "--set: timing.follower_degree = -2: must be a whole number >= 0" design --set timing.follower_degree=-2
+expect_error "--set: cam.profile = flat: must be timing or refit" design --set cam.profile=flat
 expect_error "timing.degree = 12: must be null or linkage.cam_harmonics (20)" design --set timing.degree=12 --set linkage.cam_harmonics=20
 expect_error "cam.direction = sideways: must be cw, ccw or either" design --set cam.direction=sideways
 # A design.json serves as the linkage file of synth timing and the timing file of synth cam.

@@ -331,5 +331,28 @@ TEST(DocumentContract, TradeoffShardReadByMerge) {
   expect_contract(c);
 }
 
+TEST(DocumentContract, DesignConfigurationValidatedBeforeAnyStage) {
+  Contract c;
+  c.document = "config";
+  c.valid = config_to_json(DesignConfig());
+  c.read = [](const json& d) {
+    DesignConfig config;
+    apply_config_json(d, "design.json", &config);
+    validate_design_config(config);
+  };
+  // A missing key keeps its default; null is "unset" where the option has no default.
+  for (const auto& [section, fields] : c.valid.items()) {
+    c.valid_values["/" + section] = {"missing"};
+    for (const auto& [key, value] : fields.items()) c.valid_values["/" + section + "/" + key] = {"missing"};
+  }
+  for (const char* p : {"/linkage/height_m", "/linkage/thigh_m", "/linkage/shank_m", "/linkage/max_size_m", "/linkage/cam_harmonics",
+                        "/timing/degree", "/timing/follower_degree", "/cam/max_base_radius_m", "/cam/min_shaft_clearance_m"}) {
+    c.valid_values[p].insert("null");
+  }
+  c.valid_values["/timing/p0_slope"].insert("-1");
+  c.valid_values["/linkage/max_lag_range_deg"].insert("-1");  // <= 0: no limit
+  expect_contract(c);
+}
+
 }  // namespace
 }  // namespace synth
