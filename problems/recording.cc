@@ -41,10 +41,15 @@ RecordingSample lerp(const RecordingSample& a, const RecordingSample& b, double 
 // sample by integrating alpha, from either starting sign; the series whose
 // d omega / dt agrees better with alpha wins (a wrong start leaves its
 // first stretch mirrored, which alpha contradicts).
+// No accelerometer on a pedalling limb reads more than this.
+constexpr double kMaxReadingG = 1000.0;
+
 std::vector<double> signed_omega(const std::vector<double>& t, const std::vector<double>& omega2,
                                  const std::vector<double>& alpha) {
   std::vector<double> best;
   double best_residual = INFINITY;
+  // A non-finite residual (a non-finite omega) loses to any finite one, and
+  // the first start is kept when neither is finite: the caller refuses it.
   for (int start : {1, -1}) {
     geometry::OmegaContinuity c(start);
     std::vector<double> w;
@@ -53,8 +58,8 @@ std::vector<double> signed_omega(const std::vector<double>& t, const std::vector
       w.push_back(c.next(omega2[i], alpha[i], i > 0 ? t[i] - t[i - 1] : 0.0));
       if (i > 0) residual += std::pow((w[i] - w[i - 1]) / (t[i] - t[i - 1]) - 0.5 * (alpha[i] + alpha[i - 1]), 2);
     }
-    if (residual < best_residual) {
-      best_residual = residual;
+    if (best.empty() || residual < best_residual) {
+      best_residual = std::isfinite(residual) ? residual : INFINITY;
       best = w;
     }
   }
@@ -179,7 +184,16 @@ std::vector<KinematicsSample> process_recording(const geometry::AccelParams& p, 
   smooth_derivatives(t, q, half_window, &w2, &a2);
   std::vector<KinematicsSample> out;
   std::vector<double> w3sq, w4sq, a3, a4;
+  const double most = kMaxReadingG * p.g;
   for (size_t i = 0; i < s.size(); ++i) {
+    const geometry::Readings<double>& r = s[i].readings;
+    for (double v : {r.c1.x, r.c1.y, r.c2.x, r.c2.y, r.t1.x, r.t1.y, r.t2.x, r.t2.y}) {
+      if (!(std::abs(v) <= most)) {
+        throw InputError("sample " + std::to_string(i + 1), number_text(v),
+                         "an accelerometer reading beyond +-" + number_text(kMaxReadingG) + " g (g = " + number_text(p.g) +
+                             " in the parameters' units)");
+      }
+    }
     geometry::LimbSolution<double> sol;
     if (!geometry::limb_inverse(p, c[i], w1[i], a1[i], q[i], w2[i], a2[i], s[i].readings, &sol)) {
       throw InputError("accelerometer positions", "", "singular placement (zero separation)");
@@ -205,6 +219,14 @@ std::vector<KinematicsSample> process_recording(const geometry::AccelParams& p, 
     out.push_back(k);
   }
   const std::vector<double> w3 = signed_omega(t, w3sq, a3), w4 = signed_omega(t, w4sq, a4);
+  for (size_t i = 0; i < out.size(); ++i) {
+    const KinematicsSample& k = out[i];
+    for (double v : {k.theta03, k.theta04, k.alpha3, k.alpha4, k.omega1, k.alpha1, k.omega2, k.alpha2, w3[i], w4[i]}) {
+      if (!std::isfinite(v)) {
+        throw InputError("sample " + std::to_string(i + 1), "", "the readings and encoders give no finite limb motion there");
+      }
+    }
+  }
   for (size_t i = 0; i < out.size(); ++i) {
     out[i].omega3 = w3[i];
     out[i].omega4 = w4[i];

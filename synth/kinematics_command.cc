@@ -48,14 +48,30 @@ std::vector<double> angles(const CsvTable& t, const std::string& name, double cp
     }
     return out;
   }
+  if (!has_column(t, name + "_deg")) {
+    throw InputError(origin + ": header", "", "missing column " + name + "_counts (or " + name + "_deg)");
+  }
   const size_t c = t.column(name + "_deg", origin);
   for (const auto& r : t.rows) out.push_back(deg_to_rad(r[c]));
   return out;
 }
 
+// An error about "sample K" of the recording, named by the file and its line.
+InputError at_file_line(const InputError& e, const CsvTable& t, const std::string& file) {
+  const std::string prefix = "sample ";
+  if (e.field().rfind(prefix, 0) == 0) {
+    const size_t k = std::stoul(e.field().substr(prefix.size()));
+    if (k >= 1 && k <= t.lines.size()) {
+      return InputError(file + ": line " + std::to_string(t.lines[k - 1]), e.value(), e.why());
+    }
+  }
+  return InputError(file, "", e.what());
+}
+
 }  // namespace
 
 constexpr double kMinPeriod = 1e-6, kMaxPeriod = 1.0;  // s
+constexpr double kMaxTruth = 1e9;                      // deg or rad/s
 
 std::vector<problems::RecordingSample> recording_samples(const CsvTable& t, double counts_per_rev, const std::string& origin) {
   const size_t tc = t.column("time_s", origin);
@@ -74,11 +90,20 @@ std::vector<problems::RecordingSample> recording_samples(const CsvTable& t, doub
     s.pedal = pedal[i];
     s.readings = {{r[rc[0]], r[rc[1]]}, {r[rc[2]], r[rc[3]]}, {r[rc[4]], r[rc[5]]}, {r[rc[6]], r[rc[7]]}};
     if (truth) {
+      // Far beyond any recording's (unwrapped) angle or rate, so that the errors against them stay finite.
+      const auto value = [&](const char* column) {
+        const double v = r[t.column(column, origin)];
+        if (std::abs(v) > kMaxTruth) {
+          throw InputError(origin + ": line " + std::to_string(t.lines[i]) + " column " + column, number_text(v),
+                           "must be within +-" + number_text(kMaxTruth));
+        }
+        return v;
+      };
       s.has_truth = true;
-      s.theta03_true = deg_to_rad(r[t.column("theta03_true_deg", origin)]);
-      s.theta04_true = deg_to_rad(r[t.column("theta04_true_deg", origin)]);
-      s.omega3_true = r[t.column("omega3_true", origin)];
-      s.omega4_true = r[t.column("omega4_true", origin)];
+      s.theta03_true = deg_to_rad(value("theta03_true_deg"));
+      s.theta04_true = deg_to_rad(value("theta04_true_deg"));
+      s.omega3_true = value("omega3_true");
+      s.omega4_true = value("omega4_true");
     }
     samples.push_back(s);
   }
@@ -111,8 +136,7 @@ int run_kinematics(const KinematicsCommandOptions& o, std::ostream& out, std::os
   try {
     issues = problems::check_integrity(samples, io);
   } catch (const InputError& e) {
-    // Name the file line of the sample.
-    throw InputError(o.recording_file, "", e.what());
+    throw at_file_line(e, t, o.recording_file);
   }
   if (!issues.empty()) {
     std::ostringstream s;
@@ -126,7 +150,13 @@ int run_kinematics(const KinematicsCommandOptions& o, std::ostream& out, std::os
     if (!o.quiet) err << "synth kinematics: filling: " << s.str() << "\n";
     samples = problems::fill_gaps(samples, issues, io);
   }
-  const std::vector<problems::KinematicsSample> k = problems::process_recording(params, samples, o.half_window);
+  const std::vector<problems::KinematicsSample> k = [&] {
+    try {
+      return problems::process_recording(params, samples, o.half_window);
+    } catch (const InputError& e) {
+      throw at_file_line(e, t, o.recording_file);
+    }
+  }();
   double sq3 = 0, sq4 = 0, sw3 = 0, sw4 = 0;
   int nt = 0;
   for (size_t i = 0; i < k.size(); ++i) {

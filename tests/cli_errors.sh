@@ -155,12 +155,17 @@ back = lines[:]; back[20] = lines[19]                                           
 open(d + "/back.csv", "w").write("\n".join(back) + "\n")
 nan = lines[:]; cells = nan[30].split(","); cells[4] = "nan"; nan[30] = ",".join(cells)
 open(d + "/recnan.csv", "w").write("\n".join(nan) + "\n")
+for name, column in (("rechuge", 5), ("rectruth", 12)):                              # a reading, a truth
+    huge = lines[:]; cells = huge[30].split(","); cells[column] = "1e308"; huge[30] = ",".join(cells)
+    open(d + "/" + name + ".csv", "w").write("\n".join(huge) + "\n")
 open(d + "/nocrank.csv", "w").write("\n".join(l.split(",", 2)[0] + "," + l.split(",", 2)[2] for l in lines) + "\n")
 PY
 expect_error "time_gap at sample 50 (line 51)" kinematics --recording "$dir/gap.csv"
 expect_error "time does not increase" kinematics --recording "$dir/back.csv"
 expect_error "recnan.csv:31 column a_c1y" kinematics --recording "$dir/recnan.csv"
-expect_error "missing column crank_deg" kinematics --recording "$dir/nocrank.csv"
+expect_error "rechuge.csv: line 31 = 1e+308: an accelerometer reading beyond +-1000 g" kinematics --recording "$dir/rechuge.csv"
+expect_error "rectruth.csv: line 31 column theta04_true_deg = 1e+308: must be within" kinematics --recording "$dir/rectruth.csv"
+expect_error "missing column crank_counts (or crank_deg)" kinematics --recording "$dir/nocrank.csv"
 expect_error "--window" kinematics --recording "$dir/rec.csv" --window 0
 rm -f "$dir/out.csv"
 if "$synth" kinematics -q --fill-gaps --recording "$dir/gap.csv" -o "$dir/out.csv" && [ "$(wc -l < "$dir/out.csv")" -eq "$(wc -l < "$dir/rec.csv")" ]; then

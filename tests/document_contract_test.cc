@@ -4,6 +4,7 @@
 // reader does not use. Nothing else (a json exception, a crash, a silent
 // NaN) is allowed.
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
@@ -17,9 +18,11 @@
 #include <nlohmann/json.hpp>
 
 #include "common/input_error.h"
+#include "common/read_file.h"
 #include "common/read_json.h"
 #include "problems/timing_json.h"
 #include "synth/accel_command.h"
+#include "synth/kinematics_command.h"
 #include "synth/design_command.h"
 #include "synth/sweep_command.h"
 #include "synth/sweep_report.h"
@@ -352,6 +355,95 @@ TEST(DocumentContract, DesignConfigurationValidatedBeforeAnyStage) {
   c.valid_values["/timing/p0_slope"].insert("-1");
   c.valid_values["/linkage/max_lag_range_deg"].insert("-1");  // <= 0: no limit
   expect_contract(c);
+}
+
+// A recording's columns and cells made wrong, read by `synth kinematics`
+// itself: refused naming the column (or the line), or a value it takes.
+TEST(DocumentContract, RecordingReadByKinematics) {
+  const std::string dir = ::testing::TempDir() + "/recording_contract";
+  std::filesystem::create_directories(dir);
+  std::ostringstream quiet;
+  SimulateRecordingOptions sim;
+  sim.seconds = 0.05;
+  sim.output_file = dir + "/valid.csv";
+  sim.quiet = true;
+  ASSERT_EQ(run_simulate_recording(sim, quiet, quiet), 0);
+  std::vector<std::vector<std::string>> table;
+  {
+    std::ifstream f(sim.output_file);
+    for (std::string line; std::getline(f, line);) {
+      std::vector<std::string> cells;
+      std::stringstream ss(line);
+      for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+      table.push_back(cells);
+    }
+  }
+  ASSERT_GT(table.size(), 5u);
+  const std::vector<std::string> header = table[0];
+  const auto run = [&](const std::vector<std::vector<std::string>>& t) {
+    std::ofstream f(dir + "/rec.csv", std::ios::trunc);
+    for (const auto& row : t) {
+      for (size_t i = 0; i < row.size(); ++i) f << (i ? "," : "") << row[i];
+      f << "\n";
+    }
+    f.close();
+    KinematicsCommandOptions o;
+    o.recording_file = dir + "/rec.csv";
+    o.output_file = dir + "/out.json";
+    o.quiet = true;
+    std::filesystem::remove(o.output_file);
+    std::ostringstream out, err;
+    run_kinematics(o, out, err);
+    return read_json_file(o.output_file, "out");
+  };
+  // The truth columns are for checking simulated recordings; each reading may take any finite value.
+  const std::set<std::string> optional = {"theta03_true_deg", "theta04_true_deg", "omega3_true", "omega4_true"};
+  int cases = 0;
+  std::vector<std::string> bad;
+  for (size_t c = 0; c < header.size(); ++c) {
+    const std::string& name = header[c];
+    std::vector<std::pair<std::string, std::vector<std::vector<std::string>>>> mutated;
+    auto without = table;
+    for (auto& row : without) row.erase(row.begin() + static_cast<long>(c));
+    mutated.push_back({"column missing", without});
+    auto twice = table;
+    for (auto& row : twice) row.push_back(row[c]);
+    mutated.push_back({"column twice", twice});
+    for (const char* v : {"x", "nan", "inf", "", "1e308", "-1"}) {
+      auto t = table;
+      t[3][c] = v;
+      mutated.push_back({std::string("line 4 = '") + v + "'", t});
+    }
+    for (const auto& [what, t] : mutated) {
+      ++cases;
+      const std::string label = "recording " + name + " " + what;
+      try {
+        const json written = run(t).flatten();
+        // What it wrote is finite: JSON has no NaN, a non-finite figure would be null.
+        for (const auto& [key, v] : written.items()) {
+          if (v.is_null()) bad.push_back(label + ": writes null at " + key);
+        }
+        const bool value = what.rfind("line", 0) == 0;
+        const bool valid = (optional.count(name) && what == "column missing") ||
+                           (value && what.find("-1") != std::string::npos && name.rfind("a_", 0) == 0) ||
+                           (value && what.find("-1") != std::string::npos && optional.count(name)) ||
+                           (value && what.find("-1") != std::string::npos && name.find("_counts") != std::string::npos);
+        if (!valid) bad.push_back(label + ": accepted");
+      } catch (const InputError& e) {
+        const std::string m = e.what();
+        // A bad time shows where time then fails to increase, at the next line.
+        const bool named = m.find(name) != std::string::npos || m.find("line 4") != std::string::npos ||
+                           (name == "time_s" && m.find("line 5") != std::string::npos && m.find("time does not increase") != std::string::npos);
+        if (!named) bad.push_back(label + ": does not name it: " + m);
+      } catch (const std::exception& e) {
+        bad.push_back(label + ": not an input error: " + e.what());
+      }
+    }
+  }
+  std::ostringstream all;
+  for (const std::string& b : bad) all << b << "\n";
+  EXPECT_TRUE(bad.empty()) << bad.size() << " of " << cases << " cases break the contract:\n" << all.str();
+  std::cout << "recording: " << cases << " cases\n";
 }
 
 }  // namespace
