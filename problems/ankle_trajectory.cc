@@ -10,6 +10,8 @@ geometry::LegLengths leg_from_height(double height_m) {
   return {0.245 * height_m, 0.246 * height_m};
 }
 
+double height_from_leg(const geometry::LegLengths& leg) { return (leg.thigh + leg.shank) / (0.245 + 0.246); }
+
 AnklePath ankle_path(const GaitTable& table, const geometry::LegLengths& leg) {
   if (!table.closed) throw std::logic_error("ankle_path needs a closed gait table");
   AnklePath out;

@@ -11,6 +11,8 @@ namespace synth::problems {
 
 // Winter's segment ratios: thigh 0.245 H, shank 0.246 H.
 geometry::LegLengths leg_from_height(double height_m);
+// The height whose Winter leg has this thigh + shank.
+double height_from_leg(const geometry::LegLengths& leg);
 
 struct GaitSample {
   geometry::Point2 ankle;            // m, hip at the origin

@@ -39,8 +39,8 @@ size_t CsvTable::column(const std::string& name, const std::string& origin) cons
   throw InputError(origin + ": header", "", "missing column " + name);
 }
 
-CsvTable parse_csv_table(const std::string& input, const std::string& origin) {
-  CsvTable t;
+CsvCells parse_csv_cells(const std::string& input, const std::string& origin) {
+  CsvCells t;
   std::vector<std::string_view> cells;
   const std::string text = without_utf8_bom(input);
   const std::string_view all(text);
@@ -70,24 +70,38 @@ CsvTable parse_csv_table(const std::string& input, const std::string& origin) {
       throw InputError(origin + ":" + std::to_string(number), std::to_string(cells.size()) + " cells",
                        "expected " + std::to_string(t.header.size()) + " (one per header column)");
     }
-    std::vector<double> row(cells.size());
-    for (size_t c = 0; c < cells.size(); ++c) {
-      const std::string_view cell = cells[c];
-      double v = 0;
-      const char* first = cell.data();
-      if (!cell.empty() && *first == '+') ++first;
-      const auto [ptr, ec] = std::from_chars(first, cell.data() + cell.size(), v);
-      if (cell.empty() || ec != std::errc() || ptr != cell.data() + cell.size() || !std::isfinite(v)) {
-        throw InputError(origin + ":" + std::to_string(number) + " column " + t.header[c], std::string(cell),
-                         "must be a finite number");
-      }
-      row[c] = v;
-    }
-    t.rows.push_back(std::move(row));
+    t.rows.emplace_back(cells.begin(), cells.end());
     t.lines.push_back(number);
   }
   if (t.header.empty()) throw InputError(origin, "", "empty file: expected a header row");
   if (t.rows.empty()) throw InputError(origin, "", "no data rows");
+  return t;
+}
+
+double parse_csv_number(const std::string& cell, const std::string& where) {
+  double v = 0;
+  const char* first = cell.data();
+  if (!cell.empty() && *first == '+') ++first;
+  const auto [ptr, ec] = std::from_chars(first, cell.data() + cell.size(), v);
+  if (cell.empty() || ec != std::errc() || ptr != cell.data() + cell.size() || !std::isfinite(v)) {
+    throw InputError(where, cell, "must be a finite number");
+  }
+  return v;
+}
+
+CsvTable parse_csv_table(const std::string& input, const std::string& origin) {
+  CsvCells cells = parse_csv_cells(input, origin);
+  CsvTable t;
+  t.header = std::move(cells.header);
+  t.lines = std::move(cells.lines);
+  t.rows.reserve(cells.rows.size());
+  for (size_t i = 0; i < cells.rows.size(); ++i) {
+    std::vector<double> row(t.header.size());
+    for (size_t c = 0; c < row.size(); ++c) {
+      row[c] = parse_csv_number(cells.rows[i][c], origin + ":" + std::to_string(t.lines[i]) + " column " + t.header[c]);
+    }
+    t.rows.push_back(std::move(row));
+  }
   return t;
 }
 

@@ -18,6 +18,18 @@ struct CsvTable {
 // Blank lines and lines starting with '#' are skipped.
 CsvTable parse_csv_table(const std::string& text, const std::string& origin);
 
+// The same file read as text cells (trimmed; no quoting): a header, each
+// column once, every row as many cells, at least one row.
+struct CsvCells {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  std::vector<int> lines;  // source line of each row
+};
+CsvCells parse_csv_cells(const std::string& text, const std::string& origin);
+
+// A cell as a finite number; InputError "`where` = cell: must be a finite number" otherwise.
+double parse_csv_number(const std::string& cell, const std::string& where);
+
 // Every output cell finite, or an InputError naming the input row (lines[i]
 // of origin, else the row number) and the output column: no output file
 // holds NaN or infinity.

@@ -62,6 +62,9 @@ problems::PivotRegion parse_region(const std::string& text, double lowest_y) {
 
 }  // namespace
 
+std::string height_range() { return "must be between 0.5 and 2.5 m"; }
+std::string segment_range() { return "must be between 0.1 and 1.0 m"; }
+
 problems::SynthesisSpec linkage_spec(const LinkageCommandOptions& o, std::string* description) {
   if (o.starts < 1) throw InputError("--starts", std::to_string(o.starts), "must be at least 1");
   if (o.refine < 1) throw InputError("--refine", std::to_string(o.refine), "must be at least 1");
@@ -108,14 +111,14 @@ problems::SynthesisSpec linkage_spec(const LinkageCommandOptions& o, std::string
       if (!o.thigh_m || !o.shank_m) throw InputError(o.thigh_m ? "--shank" : "--thigh", "", "--thigh and --shank go together");
       for (auto [name, v] : {std::pair{"--thigh", *o.thigh_m}, std::pair{"--shank", *o.shank_m}}) {
         require_finite(name, v);
-        if (v < 0.1 || v > 1.0) throw InputError(name, number_text(v), "must be between 0.1 and 1.0 m");
+        if (v < kMinSegmentM || v > kMaxSegmentM) throw InputError(name, number_text(v), segment_range());
       }
       leg = {*o.thigh_m, *o.shank_m};
       what << "thigh " << leg.thigh << " m, shank " << leg.shank << " m";
     } else {
       const double h = o.height_m.value_or(1.75);
       require_finite("--height", h);
-      if (h < 0.5 || h > 2.5) throw InputError("--height", number_text(h), "must be between 0.5 and 2.5 m");
+      if (h < kMinHeightM || h > kMaxHeightM) throw InputError("--height", number_text(h), height_range());
       leg = problems::leg_from_height(h);
       what << "height " << h << " m (thigh 0.245 H = " << leg.thigh << " m, shank 0.246 H = " << leg.shank << " m)";
     }
@@ -142,7 +145,7 @@ problems::SynthesisSpec linkage_spec(const LinkageCommandOptions& o, std::string
       }
     }
     spec.leg = cond;
-    const double height_equiv = (leg.thigh + leg.shank) / 0.491;
+    const double height_equiv = problems::height_from_leg(leg);
     spec.size_center = {0.0, 0.0};
     spec.max_link = 1.2 * height_equiv;
     spec.max_pivot_radius = 1.2 * height_equiv;

@@ -12,6 +12,11 @@
 
 namespace synth {
 
+// The patients synth linkage (and synth design) accepts, m.
+constexpr double kMinHeightM = 0.5, kMaxHeightM = 2.5, kMinSegmentM = 0.1, kMaxSegmentM = 1.0;
+std::string height_range();   // "must be between 0.5 and 2.5 m" (kept with the constants)
+std::string segment_range();  // "must be between 0.1 and 1.0 m"
+
 struct LinkageCommandOptions {
   std::optional<double> height_m, thigh_m, shank_m;
   std::string gait_file;    // JSON or CSV; empty: the embedded table

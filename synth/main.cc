@@ -169,7 +169,7 @@ void add_grid_run_options(CLI::App* c, Options& o, const GridRunHelp& help) {
 }
 
 void add_sweep_command(CLI::App& app, synth::SweepPressureOptions& o, synth::SweepHeightsOptions& h,
-                       synth::SweepMergeOptions& m) {
+                       synth::SweepPatientsOptions& p, synth::SweepMergeOptions& m) {
   CLI::App* sweep = app.add_subcommand("sweep", "Sweeps of a design parameter");
   sweep->require_subcommand(1);
   CLI::App* hs = sweep->add_subcommand("heights", "Whole designs over patient heights (and leg proportions)");
@@ -180,7 +180,10 @@ void add_sweep_command(CLI::App& app, synth::SweepPressureOptions& o, synth::Swe
   hs->add_option("--shank-ratio", h.shank_ratio, "Shank / H values A:B:STEP (default Winter's 0.246)");
   add_grid_run_options(hs, h, {"synth sweep merge", "the table", "the table",
                                "the key numbers against the swept variable"});
-  add_merge_subcommand(sweep, "Join the JSON tables of sweep shards", "the merged table", m);
+  CLI::App* ps = sweep->add_subcommand("patients", "Whole designs, one per patient of a CSV file (id, height_m or thigh_m and shank_m)");
+  ps->add_option("FILE", p.patients_file, "Patients CSV: id,height_m or id,thigh_m,shank_m (at most 10000 rows)")->required();
+  add_grid_run_options(ps, p, {"synth sweep merge", "the table", "the table", "the key numbers against the patients' heights"});
+  add_merge_subcommand(sweep, "Join the JSON tables of sweep shards (heights or patients)", "the merged table", m);
   CLI::App* c = sweep->add_subcommand("pressure", "Smallest cam against the pressure-angle limit (Table 3.6)");
   c->add_option("--timing", o.timing_file, "JSON written by synth timing")->required();
   c->add_option("--alpha", o.alpha, "alpha_max values A:B:STEP, degrees")->capture_default_str();
@@ -371,8 +374,9 @@ int main(int argc, char** argv) {
   add_cam_command(app, cam);
   synth::SweepPressureOptions sweep;
   synth::SweepHeightsOptions sweep_heights;
+  synth::SweepPatientsOptions sweep_patients;
   synth::SweepMergeOptions sweep_merge;
-  add_sweep_command(app, sweep, sweep_heights, sweep_merge);
+  add_sweep_command(app, sweep, sweep_heights, sweep_patients, sweep_merge);
   synth::AccelCommandOptions accel_forward, accel_inverse;
   add_accel_command(app, accel_forward, accel_inverse);
   synth::SensorsCommandOptions sensors;
@@ -418,6 +422,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("sweep")) {
       CLI::App* s = app.get_subcommand("sweep");
       if (s->got_subcommand("heights")) return synth::run_sweep_heights(sweep_heights, std::cout, std::cerr);
+      if (s->got_subcommand("patients")) return synth::run_sweep_patients(sweep_patients, std::cout, std::cerr);
       if (s->got_subcommand("merge")) return synth::run_sweep_merge(sweep_merge, std::cout, std::cerr);
       return synth::run_sweep_pressure(sweep, std::cout, std::cerr);
     }

@@ -1,12 +1,10 @@
 #include "synth/sweep_command.h"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
-#include <optional>
+#include <map>
 #include <sstream>
 
 #include "common/input_error.h"
@@ -16,8 +14,10 @@
 #include "common/read_json.h"
 #include "common/units.h"
 #include "synth/atomic_file.h"
+#include "synth/design_cases.h"
 #include "synth/json_csv.h"
 #include "synth/number_list.h"
+#include "synth/patients_file.h"
 #include "synth/shard.h"
 #include "synth/sweep_report.h"
 
@@ -53,8 +53,15 @@ std::vector<double> range_values(const std::string& text, const std::string& opt
   return out;
 }
 
-std::string csv(const json& rows) {
+// The columns of a table: a patients table leads with the id.
+std::vector<std::string> columns_of(bool patients) {
   std::vector<std::string> columns = kColumns;
+  if (patients) columns.insert(columns.begin(), "id");
+  return columns;
+}
+
+std::string csv(const json& rows, bool patients) {
+  std::vector<std::string> columns = columns_of(patients);
   columns.push_back("failure");
   return json_rows_to_csv(columns, rows);
 }
@@ -70,8 +77,11 @@ void sort_rows(json* rows) {
 // the design's key and `passed`; a passed row every column; a row whose
 // linkage stage ran (sum_distance_m) the linkage columns; any other column
 // is a number or null.
-void check_shard_row(const json& r, const std::string& where) {
+void check_shard_row(const json& r, const std::string& where, bool patients) {
   if (!r.is_object()) throw InputError(where, r.dump().substr(0, 40), "must be an object");
+  if (patients && (!r.contains("id") || !r.at("id").is_string() || r.at("id").get<std::string>().empty())) {
+    throw InputError(where + ".id", r.value("id", json()).dump().substr(0, 40), "must be the patient's id (a non-empty string)");
+  }
   if (!r.contains("passed")) throw InputError(where + ".passed", "", "missing");
   if (!r.at("passed").is_boolean()) throw InputError(where + ".passed", r.at("passed").dump().substr(0, 40), "must be true or false");
   const bool passed = r.at("passed").get<bool>();
@@ -99,26 +109,63 @@ void check_shard_row(const json& r, const std::string& where) {
 }
 
 // The "K/N" label of a shard file's input.shard.
-std::string shard_label(const json& doc, const std::string& file) {
+std::string shard_label(const json& doc, const std::string& file, const std::string& producer) {
   const json input = doc.value("input", json());
   if (!input.is_object() || !input.contains("shard") || !input.at("shard").is_string()) {
-    throw InputError(file + ": input.shard", "", "missing: not a shard written by synth sweep heights");
+    throw InputError(file + ": input.shard", "", "missing: not a shard written by " + producer);
   }
   return input.at("shard").get<std::string>();
 }
 
-int write_table(json rows, const json& input, const std::string& output_file, const std::string& csv_file,
+// A table's kind: "patients" (sweep patients), or none (sweep heights).
+bool patients_table(const json& doc, const std::string& file) {
+  const json kind = doc.value("kind", json());
+  if (kind.is_null()) return false;
+  if (kind != "patients") {
+    throw InputError(file + ": kind", kind.dump().substr(0, 40), "must be \"patients\" or absent (a height sweep): not a sweep table");
+  }
+  return true;
+}
+
+// input.patients of a patients shard: the file's ids in order (and their values).
+std::vector<std::string> patient_ids(const json& input, const std::string& file) {
+  const json list = input.value("patients", json());
+  const std::string at = file + ": input.patients";
+  if (!list.is_array() || list.size() > static_cast<size_t>(kMaxPatients)) {
+    throw InputError(at, "", "missing: not a shard written by synth sweep patients");
+  }
+  std::vector<std::string> ids;
+  for (const json& p : list) {
+    if (!p.is_object() || !p.contains("id") || !p.at("id").is_string()) {
+      throw InputError(at, p.dump().substr(0, 40), "every patient must be an object with its id");
+    }
+    ids.push_back(p.at("id").get<std::string>());
+  }
+  return ids;
+}
+
+// The patients as input.patients records them: id and the file's values.
+json patients_json(const std::vector<DesignCase>& cases) {
+  json list = json::array();
+  for (const DesignCase& c : cases) {
+    list.push_back(c.measured ? json{{"id", c.id}, {"thigh_m", c.thigh}, {"shank_m", c.shank}} : json{{"id", c.id}, {"height_m", c.height}});
+  }
+  return list;
+}
+
+int write_table(json rows, const json& input, bool patients, const std::string& output_file, const std::string& csv_file,
                 const std::string& report_file, bool json_stdout, const std::vector<std::string>& inputs,
                 std::ostream& out, std::ostream& err) {
-  sort_rows(&rows);
+  if (!patients) sort_rows(&rows);  // a patients table keeps the file's order
   json doc;
   doc["synth_version"] = SYNTH_VERSION;
+  if (patients) doc["kind"] = "patients";
   doc["input"] = input;
-  doc["columns"] = kColumns;
+  doc["columns"] = columns_of(patients);
   doc["rows"] = rows;
   const std::string text = doc.dump(1) + "\n";
   write_outputs({{"-o", output_file, text},
-                 {"--csv", csv_file, csv_file.empty() ? "" : csv(rows)},
+                 {"--csv", csv_file, csv_file.empty() ? "" : csv(rows, patients)},
                  {"--report", report_file, report_file.empty() ? "" : sweep_report_html(doc)}},
                 inputs);
   int passed = 0;
@@ -131,8 +178,10 @@ int write_table(json rows, const json& input, const std::string& output_file, co
     return status;
   }
   out << std::fixed << std::setprecision(4);
+  if (patients) out << std::left << std::setw(12) << "id" << std::right;
   out << "  H (m)  thigh  shank  pass      J (m)  crank (m)   b/a    c/a    d/a    e/a  gamma  lag (deg)  cam pivot (m)\n";
   for (const json& r : rows) {
+    if (patients) out << std::left << std::setw(12) << r.at("id").get<std::string>() << std::right;
     out << std::setw(7) << r.at("height_m").get<double>() << std::setw(7) << r.at("thigh_m").get<double>() << std::setw(7)
         << r.at("shank_m").get<double>() << std::setw(6) << (r.at("passed").get<bool>() ? "yes" : "NO");
     if (!r.contains("sum_distance_m")) {
@@ -189,10 +238,29 @@ json sweep_row(double height, double thigh, double shank, const DesignRun* run, 
   return r;
 }
 
-int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostream& err) {
-  check_outputs({{"-o", o.output_file, ""}, {"--csv", o.csv_file, ""}, {"--report", o.report_file, ""}}, {o.config_file});
+namespace {
+
+// The options' checks every sweep makes first, and this run's shard.
+Shard check_run_options(const SweepRunOptions& o, const std::vector<std::string>& inputs) {
+  check_outputs({{"-o", o.output_file, ""}, {"--csv", o.csv_file, ""}, {"--report", o.report_file, ""}}, inputs);
   if (o.jobs < 1) throw InputError("--jobs", std::to_string(o.jobs), "must be >= 1");
-  const Shard shard = parse_shard(o.shard, "--shard");
+  return parse_shard(o.shard, "--shard");
+}
+
+// The configuration every design of a sweep starts from.
+DesignConfig sweep_base_config(const SweepRunOptions& o) {
+  DesignConfig base;
+  base.cam.cross_check = false;  // the Ipopt cross-check of every cam is for single designs (set it back with --set)
+  load_design_config(o.config_file, o.settings, &base);
+  base.linkage.quiet = base.timing.quiet = base.cam.quiet = true;
+  base.cam.samples = std::min(base.cam.samples, 3600);
+  return base;
+}
+
+}  // namespace
+
+int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostream& err) {
+  const Shard shard = check_run_options(o, {o.config_file});
   require_in_range("--from", o.from, 0.5, 2.5, "m (heights within 0.5-2.5 m)");
   require_in_range("--to", o.to, 0.5, 2.5, "m (heights within 0.5-2.5 m)");
   require_in_range("--step", o.step, 0.0, 2.0, "m");
@@ -210,64 +278,32 @@ int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostr
   }
   const std::vector<double> thigh = o.thigh_ratio.empty() ? std::vector<double>{0.245} : range_values(o.thigh_ratio, "--thigh-ratio");
   const std::vector<double> shank = o.shank_ratio.empty() ? std::vector<double>{0.246} : range_values(o.shank_ratio, "--shank-ratio");
-  DesignConfig base;
-  base.cam.cross_check = false;  // the Ipopt cross-check of every cam is for single designs (set it back with --set)
-  load_design_config(o.config_file, o.settings, &base);
-  base.linkage.quiet = base.timing.quiet = base.cam.quiet = true;
-  base.cam.samples = std::min(base.cam.samples, 3600);
+  const DesignConfig base = sweep_base_config(o);
   // The whole grid, then this shard's interleaved slice of it.
-  struct Case {
-    double height, thigh, shank;
-  };
-  std::vector<Case> cases;
+  const bool measured = !o.thigh_ratio.empty() || !o.shank_ratio.empty();
+  std::vector<DesignCase> cases;
   for (double h : heights) {
     for (double t : thigh) {
-      for (double s : shank) cases.push_back({h, t * h, s * h});
+      for (double s : shank) cases.push_back({h, t * h, s * h, measured, ""});
     }
   }
-  const std::vector<Case> mine = shard.slice(cases);
-  std::vector<json> rows(mine.size());
-  std::vector<std::optional<InputError>> bad_input(mine.size());  // the configuration's fault, not the patient's
-  int done = 0;
-  const bool measured = !o.thigh_ratio.empty() || !o.shank_ratio.empty();
-#pragma omp parallel for schedule(dynamic) num_threads(o.jobs)
-  for (long i = 0; i < static_cast<long>(mine.size()); ++i) {
-    const Case& c = mine[static_cast<size_t>(i)];
-    DesignConfig config = base;
-    if (measured) {
-      config.linkage.height_m.reset();
-      config.linkage.thigh_m = c.thigh;
-      config.linkage.shank_m = c.shank;
-      config.origin["linkage.thigh_m"] = "--thigh-ratio";
-      config.origin["linkage.shank_m"] = "--shank-ratio";
-    } else {
-      config.linkage.height_m = c.height;
-      config.origin["linkage.height_m"] = "--from/--to/--step";
-    }
-    std::ostringstream quiet;
-    try {
-      const DesignRun run = run_pipeline(config, quiet);
-      rows[static_cast<size_t>(i)] = sweep_row(c.height, c.thigh, c.shank, &run, "");
-    } catch (const InfeasibleError& e) {
-      rows[static_cast<size_t>(i)] = sweep_row(c.height, c.thigh, c.shank, nullptr, e.what());
-    } catch (const InputError& e) {
-      // A patient the linkage stage refuses is this row's failure; any other bad value is the sweep's.
-      const bool patient = e.field() == "--from/--to/--step" || e.field() == "--thigh-ratio" || e.field() == "--shank-ratio";
-      if (!patient) bad_input[static_cast<size_t>(i)] = e;
-      rows[static_cast<size_t>(i)] = sweep_row(c.height, c.thigh, c.shank, nullptr, std::string("input: ") + e.what());
-    }
-#pragma omp critical
-    {
-      ++done;
-      if (!o.quiet) err << "  " << done << "/" << mine.size() << " H = " << c.height << " m\n";
-    }
-  }
-  for (const std::optional<InputError>& e : bad_input) {
-    if (e) throw *e;
-  }
+  const std::vector<json> rows = design_cases(shard.slice(cases), base, o.jobs, o.quiet, err);
   json input = {{"from", o.from}, {"to", o.to}, {"step", o.step}, {"thigh_ratio", o.thigh_ratio},
                 {"shank_ratio", o.shank_ratio}, {"config", config_to_json(base)}, {"shard", o.shard}};
-  return write_table(json(rows), input, o.output_file, o.csv_file, o.report_file, o.json_stdout, {o.config_file}, out, err);
+  return write_table(json(rows), input, false, o.output_file, o.csv_file, o.report_file, o.json_stdout, {o.config_file}, out, err);
+}
+
+int run_sweep_patients(const SweepPatientsOptions& o, std::ostream& out, std::ostream& err) {
+  const Shard shard = check_run_options(o, {o.config_file, o.patients_file});
+  const std::vector<DesignCase> cases = load_patients_file(o.patients_file, "FILE");
+  const DesignConfig base = sweep_base_config(o);
+  const std::vector<DesignCase> mine = shard.slice(cases);
+  std::vector<json> rows = design_cases(mine, base, o.jobs, o.quiet, err);
+  for (size_t i = 0; i < rows.size(); ++i) rows[i]["id"] = mine[i].id;
+  json input = {{"patients_file", o.patients_file}, {"patients", patients_json(cases)}, {"config", config_to_json(base)},
+                {"shard", o.shard}};
+  return write_table(json(rows), input, true, o.output_file, o.csv_file, o.report_file, o.json_stdout,
+                     {o.config_file, o.patients_file}, out, err);
 }
 
 int run_sweep_merge(const SweepMergeOptions& o, std::ostream& out, std::ostream& err) {
@@ -276,36 +312,79 @@ int run_sweep_merge(const SweepMergeOptions& o, std::ostream& out, std::ostream&
   std::vector<std::pair<std::string, json>> shards;
   for (const std::string& f : o.inputs) shards.emplace_back(f, read_json_file(f, "FILES"));
   const MergedSweep merged = merge_sweep_shards(shards);
-  return write_table(merged.rows, merged.input, o.output_file, o.csv_file, o.report_file, o.json_stdout, o.inputs, out, err);
+  return write_table(merged.rows, merged.input, merged.patients, o.output_file, o.csv_file, o.report_file, o.json_stdout,
+                     o.inputs, out, err);
 }
+
+namespace {
+
+// The rows of patients shards in the order of input.patients, each patient exactly once.
+json rows_by_id(const json& rows, const std::vector<std::string>& ids) {
+  std::map<std::string, const json*> by_id;
+  for (const json& r : rows) {
+    const std::string id = r.at("id").get<std::string>();
+    if (!by_id.emplace(id, &r).second) throw InputError("FILES", "", "patient " + id + " appears in two shards");
+  }
+  json ordered = json::array();
+  for (const std::string& id : ids) {
+    const auto it = by_id.find(id);
+    if (it == by_id.end()) throw InputError("FILES", "", "patient " + id + " is in no shard");
+    ordered.push_back(*it->second);
+    by_id.erase(it);
+  }
+  if (!by_id.empty()) throw InputError("FILES", "", "patient " + by_id.begin()->first + " of a shard is not in the patients file");
+  return ordered;
+}
+
+}  // namespace
 
 MergedSweep merge_sweep_shards(const std::vector<std::pair<std::string, json>>& files) {
   if (files.empty()) throw InputError("FILES", "", "give the shard JSON files to merge");
   json rows = json::array(), input;
+  bool patients = false;
+  std::vector<std::string> ids;
   ShardSet labels;
   for (const auto& [f, doc] : files) {
     if (!doc.is_object()) throw InputError(f, "", "must be a JSON object: not a sweep table");
+    const bool mine = patients_table(doc, f);
+    if (input.is_null()) {
+      patients = mine;
+    } else if (mine != patients) {
+      throw InputError(f + ": kind", mine ? "patients" : "heights", std::string("the first shard is of sweep ") +
+                                                                       (patients ? "patients" : "heights") +
+                                                                       ": heights and patients shards do not mix");
+    }
+    const std::string producer = patients ? "synth sweep patients" : "synth sweep heights";
     if (!doc.contains("rows")) throw InputError(f + ": rows", "", "missing: not a sweep table");
     if (!doc.at("rows").is_array()) throw InputError(f + ": rows", doc.at("rows").dump().substr(0, 40), "must be an array of rows");
-    for (size_t i = 0; i < doc.at("rows").size(); ++i) check_shard_row(doc.at("rows")[i], f + ": rows[" + std::to_string(i) + "]");
-    labels.add(f, shard_label(doc, f), "synth sweep heights");
+    for (size_t i = 0; i < doc.at("rows").size(); ++i) {
+      check_shard_row(doc.at("rows")[i], f + ": rows[" + std::to_string(i) + "]", patients);
+    }
+    labels.add(f, shard_label(doc, f, producer), producer);
     if (input.is_null()) {
       input = doc.value("input", json());
+      if (patients) ids = patient_ids(input, f);
     } else if (doc.value("input", json()).value("config", json()) != input.value("config", json())) {
       throw InputError(f + ": input.config", "", "differs from the first shard's: these shards are not one sweep");
+    } else if (patients && doc.at("input").value("patients", json()) != input.value("patients", json())) {
+      throw InputError(f + ": input.patients", "", "differs from the first shard's: these shards are not of one patients file");
     }
     for (const json& r : doc.at("rows")) rows.push_back(r);
   }
   labels.require_complete();
-  sort_rows(&rows);
-  for (size_t i = 1; i < rows.size(); ++i) {
-    if (rows[i].at("height_m") == rows[i - 1].at("height_m") && rows[i].at("thigh_m") == rows[i - 1].at("thigh_m") &&
-        rows[i].at("shank_m") == rows[i - 1].at("shank_m")) {
-      throw InputError("FILES", "", "the same design appears in two shards (height " + rows[i].at("height_m").dump() + ")");
+  if (patients) {
+    rows = rows_by_id(rows, ids);
+  } else {
+    sort_rows(&rows);
+    for (size_t i = 1; i < rows.size(); ++i) {
+      if (rows[i].at("height_m") == rows[i - 1].at("height_m") && rows[i].at("thigh_m") == rows[i - 1].at("thigh_m") &&
+          rows[i].at("shank_m") == rows[i - 1].at("shank_m")) {
+        throw InputError("FILES", "", "the same design appears in two shards (height " + rows[i].at("height_m").dump() + ")");
+      }
     }
   }
   input["shard"] = "merged from " + std::to_string(files.size()) + " files";
-  return {rows, input};
+  return {rows, input, patients};
 }
 
 }  // namespace synth

@@ -1,6 +1,7 @@
 #pragma once
 // `synth sweep heights` (whole designs over patient heights and leg
-// proportions, in parallel, shardable) and `synth sweep merge`.
+// proportions, in parallel, shardable), `synth sweep patients` (one design
+// per patient of a CSV file, likewise) and `synth sweep merge`.
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -12,9 +13,9 @@
 
 namespace synth {
 
-struct SweepHeightsOptions {
-  double from = 1.37, to = 2.13, step = 0.02;
-  std::string thigh_ratio, shank_ratio;  // A:B:STEP; empty: Winter's 0.245 and 0.246
+// What every sweep of whole designs takes: the configuration, the parallel
+// and sharded run, the outputs.
+struct SweepRunOptions {
   std::string config_file;
   std::vector<std::string> settings;
   int jobs = 1;
@@ -24,10 +25,21 @@ struct SweepHeightsOptions {
   bool quiet = false;
 };
 
+struct SweepHeightsOptions : SweepRunOptions {
+  double from = 1.37, to = 2.13, step = 0.02;
+  std::string thigh_ratio, shank_ratio;  // A:B:STEP; empty: Winter's 0.245 and 0.246
+};
+
+struct SweepPatientsOptions : SweepRunOptions {
+  std::string patients_file;  // CSV, see synth/patients_file.h
+};
+
 // The table row of one design (or of its failure).
 nlohmann::json sweep_row(double height, double thigh, double shank, const DesignRun* run, const std::string& failure);
 
 int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostream& err);
+// The rows are those of sweep heights plus the patient's id, in the file's order.
+int run_sweep_patients(const SweepPatientsOptions& o, std::ostream& out, std::ostream& err);
 
 using SweepMergeOptions = MergeOptions;
 
@@ -35,9 +47,12 @@ int run_sweep_merge(const SweepMergeOptions& o, std::ostream& out, std::ostream&
 
 // Shard documents (file name, parsed JSON) joined into one sweep: every row
 // checked, the labels K/N one complete set, one configuration, no design
-// twice; InputError naming file: field otherwise.
+// twice; InputError naming file: field otherwise. Shards of sweep patients
+// (kind "patients") join by id into the patients file's order, each patient
+// exactly once; heights and patients shards do not mix.
 struct MergedSweep {
   nlohmann::json rows, input;
+  bool patients = false;
 };
 MergedSweep merge_sweep_shards(const std::vector<std::pair<std::string, nlohmann::json>>& shards);
 

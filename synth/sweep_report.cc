@@ -6,18 +6,21 @@ namespace synth {
 namespace {
 
 // x: the height when heights vary, else thigh / H; one series per leg
-// proportion (or per shank / H).
+// proportion (or per shank / H). A patients table: x the height, one series.
 const char* kScript = R"JS(
 (function () {
   const S = window.SYNTH_SWEEP;
   const { chart, line, axes, table, fmt } = window.SynthReport;
   const rows = S.rows;
   const palette = ['#1f77b4', '#d62728', '#2ca02c', '#ff7f0e', '#9467bd', '#8c564b', '#e377c2', '#17becf', '#7f7f7f', '#bcbd22'];
+  const patients = S.kind === 'patients';
+  const esc = t => String(t).replace(/[&<>"']/g, c => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;', "'": '&#39;' })[c]);
   const heights = new Set(rows.map(r => r.height_m));
-  const byHeight = heights.size > 1;
+  const byHeight = patients || heights.size > 1;
   const xOf = byHeight ? (r => r.height_m) : (r => r.thigh_m / r.height_m);
-  const xTitle = byHeight ? 'patient height H (m)' : 'thigh / H';
-  const groupOf = byHeight ? (r => 'thigh/H ' + (r.thigh_m / r.height_m).toFixed(3) + ', shank/H ' + (r.shank_m / r.height_m).toFixed(3))
+  const xTitle = patients ? 'patient height H (m; measured legs: (thigh + shank) / 0.491)' : byHeight ? 'patient height H (m)' : 'thigh / H';
+  const groupOf = patients ? (r => 'patients')
+                : byHeight ? (r => 'thigh/H ' + (r.thigh_m / r.height_m).toFixed(3) + ', shank/H ' + (r.shank_m / r.height_m).toFixed(3))
                            : (r => 'shank/H ' + (r.shank_m / r.height_m).toFixed(3));
   const groups = [...new Set(rows.map(groupOf))];
   // One line per (quantity, group), over the rows that passed.
@@ -57,16 +60,17 @@ const char* kScript = R"JS(
   plot('fig-transmission', 'transmission angle (deg)', [['min', k('transmission_min_deg')], ['max', k('transmission_max_deg')]]);
   const passed = rows.filter(r => r.passed).length;
   const I = S.input;
-  table('summary', ['quantity', 'value'], [
-    ['designs', rows.length + ' (' + passed + ' passed every check)'],
-    ['heights (m)', I.from + ' to ' + I.to + ' step ' + I.step],
-    ['thigh / H, shank / H', (I.thigh_ratio || '0.245 (Winter)') + ', ' + (I.shank_ratio || '0.246 (Winter)')],
-    ['shard', I.shard], ['synth', S.synth_version]]);
-  table('rows', ['H (m)', 'thigh (m)', 'shank (m)', 'result', 'J (m)', 'b/a', 'e/a', 'gamma (deg)', 'lag (deg)', 'alpha_max (deg)', 'cam pivot (m)', 'failure'],
-    rows.map(r => [fmt(r.height_m, 2), fmt(r.thigh_m, 4), fmt(r.shank_m, 4),
+  const grid = patients ? [['patients file', esc(I.patients_file)]]
+    : [['heights (m)', I.from + ' to ' + I.to + ' step ' + I.step],
+       ['thigh / H, shank / H', (I.thigh_ratio || '0.245 (Winter)') + ', ' + (I.shank_ratio || '0.246 (Winter)')]];
+  table('summary', ['quantity', 'value'], [['designs', rows.length + ' (' + passed + ' passed every check)']].concat(grid,
+    [['shard', I.shard], ['synth', S.synth_version]]));
+  table('rows', (patients ? ['id'] : []).concat(['H (m)', 'thigh (m)', 'shank (m)', 'result', 'J (m)', 'b/a', 'e/a', 'gamma (deg)',
+                                                 'lag (deg)', 'alpha_max (deg)', 'cam pivot (m)', 'failure']),
+    rows.map(r => (patients ? [esc(r.id)] : []).concat([fmt(r.height_m, patients ? 3 : 2), fmt(r.thigh_m, 4), fmt(r.shank_m, 4),
                    r.passed ? '<span class="pass">pass</span>' : '<span class="fail">FAIL</span>', fmt(r.sum_distance_m, 4),
                    fmt(r.b_over_a, 4), fmt(r.e_over_a, 4), fmt(r.gamma_deg, 2), fmt(r.timing_lag_range_deg, 2),
-                   fmt(r.alpha_max_deg, 1), fmt(r.pivot_distance_m, 4), r.failure || '']));
+                   fmt(r.alpha_max_deg, 1), fmt(r.pivot_distance_m, 4), esc(r.failure || '')])));
   document.body.setAttribute('data-ready', '1');
 })();
 )JS";

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
-#include <optional>
 #include <sstream>
 
 #include "common/input_error.h"
@@ -15,6 +14,7 @@
 #include "common/units.h"
 #include "problems/tradeoff_front.h"
 #include "synth/atomic_file.h"
+#include "synth/design_cases.h"
 #include "synth/json_csv.h"
 #include "synth/number_list.h"
 #include "synth/shard.h"
@@ -325,7 +325,7 @@ int run_tradeoff(const TradeoffOptions& o, std::ostream& out, std::ostream& err)
     configs.push_back(c);
   }
   std::vector<json> rows(mine.size());
-  std::vector<std::optional<InputError>> bad_input(mine.size());  // the configuration's fault, not the cell's
+  CaseInputErrors bad_input(mine.size());  // the configuration's fault, not the cell's
   int done = 0;
 #pragma omp parallel for schedule(dynamic) num_threads(o.jobs)
   for (long i = 0; i < static_cast<long>(mine.size()); ++i) {
@@ -338,7 +338,7 @@ int run_tradeoff(const TradeoffOptions& o, std::ostream& out, std::ostream& err)
     } catch (const InfeasibleError& e) {
       failure = e.what();
     } catch (const InputError& e) {
-      bad_input[k] = e;
+      bad_input.set(k, e);
       failure = e.what();
     }
     if (!failure.empty()) rows[k] = cell_row(mine[k], nullptr, failure);
@@ -356,9 +356,7 @@ int run_tradeoff(const TradeoffOptions& o, std::ostream& out, std::ostream& err)
       }
     }
   }
-  for (const std::optional<InputError>& e : bad_input) {
-    if (e) throw *e;
-  }
+  bad_input.rethrow_first();
   json doc = {{"synth_version", SYNTH_VERSION}, {"kind", "tradeoff"}, {"input", input}, {"columns", kColumns}, {"cells", rows}};
   return write_tradeoff(doc, o.output_file, o.csv_file, o.report_file, o.json_stdout, {o.config_file}, out, err);
 }

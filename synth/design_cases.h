@@ -1,0 +1,52 @@
+#pragma once
+// Whole designs of many patients, run in parallel: the body of `synth sweep
+// heights` and `synth sweep patients`.
+#include <cstddef>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "common/input_error.h"
+#include "synth/design_command.h"
+
+namespace synth {
+
+// One patient: a height (thigh 0.245 H, shank 0.246 H) or, when measured,
+// the thigh and shank (height then only labels the row).
+struct DesignCase {
+  double height, thigh, shank;
+  bool measured;
+  std::string id;  // empty in a height sweep
+  // Where the patient's values came from (DesignConfig::origin): an
+  // InputError naming one of them is this case's failure, not the run's.
+  std::string height_origin = "--from/--to/--step", thigh_origin = "--thigh-ratio", shank_origin = "--shank-ratio";
+};
+
+// The sweep_row of each case, in order, with `jobs` threads; progress on
+// `err` unless quiet. A design that fails a check is its row's failure; an
+// InputError of the configuration (not of the patient) is thrown after the
+// loop, the first case's first.
+std::vector<nlohmann::json> design_cases(const std::vector<DesignCase>& cases, const DesignConfig& base, int jobs, bool quiet,
+                                         std::ostream& err);
+
+// InputErrors caught inside a parallel loop, one slot per case; after the
+// loop the first case's is rethrown, so the error does not depend on the
+// threads' order.
+class CaseInputErrors {
+ public:
+  explicit CaseInputErrors(size_t cases) : errors_(cases) {}
+  void set(size_t i, const InputError& e) { errors_[i] = e; }
+  void rethrow_first() const {
+    for (const std::optional<InputError>& e : errors_) {
+      if (e) throw *e;
+    }
+  }
+
+ private:
+  std::vector<std::optional<InputError>> errors_;
+};
+
+}  // namespace synth
