@@ -18,7 +18,11 @@ done
 # npm bundles the report's charting library at build time; the tests open
 # the report in Debian's Chromium. Either may come from elsewhere already.
 command -v npm > /dev/null || missing+=(nodejs npm)
-if [ "$mode" = test ]; then command -v chromium > /dev/null || missing+=(chromium); fi
+# The tests also run sweeps on GNU parallel (Debian's parallel).
+if [ "$mode" = test ]; then
+  command -v chromium > /dev/null || missing+=(chromium)
+  case "$(parallel --version 2>&1 || true)" in *"GNU parallel"*) ;; *) missing+=(parallel) ;; esac  # not moreutils' parallel
+fi
 if [ ${#missing[@]} -gt 0 ]; then
   echo "installing: ${missing[*]}" >&2
   sudo=""

@@ -16,7 +16,7 @@ seconds=${FUZZ_SECONDS:-20}
 CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g" \
   -DSYNTH_FUZZ=ON -DSYNTH_BUILD_TESTS=OFF -DSYNTH_BUILD_BENCHMARKS=OFF > /dev/null
 targets=(fuzz_gait_json fuzz_gait_csv fuzz_points_csv fuzz_csv_table fuzz_linkage_json fuzz_timing_json fuzz_design_config
-         fuzz_sweep_shard fuzz_tradeoff_shard fuzz_cam_timing fuzz_accel_params fuzz_recording)
+         fuzz_sweep_shard fuzz_tradeoff_shard fuzz_cam_timing fuzz_accel_params fuzz_recording fuzz_patients_csv)
 cmake --build build-fuzz -j"$jobs" --target "${targets[@]}"
 corpus=build-fuzz/corpus
 mkdir -p "$corpus"
@@ -34,6 +34,10 @@ printf '\xef\xbb\xbfx_m,y_m\r\n0,0\r\n1,0\r\n1,1\r\n0,1\r\n0,0\r\n1,0\r\n' > "$c
 seed fuzz_points_csv "$corpus/points-bom.csv"
 printf 'a,b,a\n1,2,3\n' > "$corpus/dupcol.csv"
 seed fuzz_csv_table "$corpus/dupcol.csv"
+printf '\xef\xbb\xbfid,height_m\r\nP1,1.62\r\n# ward 2\r\nP2,1.91\r\n' > "$corpus/patients.csv"
+printf 'id,thigh_m,shank_m\nA,0.41,0.44\nB,0.38,0.37\nA,0.4,0.4\n' > "$corpus/patients-legs.csv"
+seed fuzz_patients_csv "$corpus/patients.csv"
+seed fuzz_patients_csv "$corpus/patients-legs.csv"
 python3 - "$corpus" tests/data/linkage-H1.75.json <<'PY'
 import json, sys
 c, fixture = sys.argv[1], sys.argv[2]
@@ -80,6 +84,9 @@ if [ -x build/synth ]; then
   build/synth sweep heights -q --from 1.75 --to 1.75 --set linkage.starts=5 --set linkage.refine=1 --shard 1/1 \
     -o "$corpus/shard.json" > /dev/null || true
   if [ -s "$corpus/shard.json" ]; then seed fuzz_sweep_shard "$corpus/shard.json"; fi
+  build/synth sweep patients -q "$corpus/patients.csv" --set linkage.starts=5 --set linkage.refine=1 --shard 1/2 \
+    -o "$corpus/patients-shard.json" > /dev/null || true
+  if [ -s "$corpus/patients-shard.json" ]; then seed fuzz_sweep_shard "$corpus/patients-shard.json"; fi
 fi
 export ASAN_OPTIONS=detect_leaks=0
 for t in "${targets[@]}"; do

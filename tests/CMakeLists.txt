@@ -41,3 +41,5 @@ add_test(NAME cli_interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_interru
 add_test(NAME cli_determinism COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_determinism.sh $<TARGET_FILE:synth>)
 add_test(NAME cli_sizes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sizes.sh $<TARGET_FILE:synth>)
 add_test(NAME cli_option_contract COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_option_contract.sh $<TARGET_FILE:synth>)
+add_test(NAME cli_parallel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_parallel.sh $<TARGET_FILE:synth>)
+add_test(NAME slurm_shards COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_shards.sh $<TARGET_FILE:synth>)

@@ -301,6 +301,71 @@ rc=$?
 if [ $rc -eq 3 ] && [ -s "$dir/allfail.json" ] && grep -q "none of the 2 designs passed" "$dir/stderr"; then pass=$((pass+1))
 else echo "FAIL (sweep where every design fails): exit $rc"; cat "$dir/stderr"; fail=$((fail+1)); fi
 
+# synth sweep patients: the file's columns, ids and values, named by file:line and column, before any design runs.
+p="$dir/patients"
+mkdir -p "$p"
+printf 'id,height_m,thigh_m\nP1,1.7,0.4\n' > "$p/mixed.csv"
+printf 'id,weight_kg\nP1,70\n' > "$p/unknown.csv"
+printf 'height_m\n1.7\n' > "$p/noid.csv"
+printf 'id\nP1\n' > "$p/novalue.csv"
+printf 'id,thigh_m\nP1,0.4\n' > "$p/noshank.csv"
+printf 'id,height_m\nP1,1.7\nP2,abc\n' > "$p/word.csv"
+printf 'id,height_m\nP1,nan\n' > "$p/nan.csv"
+printf 'id,height_m\nP1,3\n' > "$p/tall.csv"
+printf 'id,thigh_m,shank_m\nP1,0.4,1.5\n' > "$p/shank.csv"
+printf 'id,height_m\nP1,1.7\n\nP1,1.8\n' > "$p/dup.csv"
+printf 'id,height_m\n,1.7\n' > "$p/noname.csv"
+printf 'id,height_m\n"P1",1.7\n' > "$p/quoted.csv"
+printf 'id,height_m\nP1,1.7,2\n' > "$p/cells.csv"
+printf 'id,height_m\n' > "$p/empty.csv"
+python3 -c 'print("id,height_m"); [print(f"P{i},1.7") for i in range(10001)]' > "$p/many.csv"
+expect_error "^synth: $p/mixed.csv: header = thigh_m: mixes height_m with measured legs" sweep patients "$p/mixed.csv"
+expect_error "^synth: $p/unknown.csv: header = weight_kg: unknown column" sweep patients "$p/unknown.csv"
+expect_error "^synth: $p/noid.csv: header: missing column id" sweep patients "$p/noid.csv"
+expect_error "^synth: $p/novalue.csv: header: missing column height_m" sweep patients "$p/novalue.csv"
+expect_error "^synth: $p/noshank.csv: header: missing column shank_m" sweep patients "$p/noshank.csv"
+expect_error "^synth: $p/word.csv:3 column height_m = abc: must be a finite number" sweep patients "$p/word.csv"
+expect_error "^synth: $p/nan.csv:2 column height_m = nan: must be a finite number" sweep patients "$p/nan.csv"
+expect_error "^synth: $p/tall.csv:2 column height_m = 3: must be between 0.5 and 2.5 m" sweep patients "$p/tall.csv"
+expect_error "^synth: $p/shank.csv:2 column shank_m = 1.5: must be between 0.1 and 1.0 m" sweep patients "$p/shank.csv"
+expect_error "^synth: $p/dup.csv:4 column id = P1: repeats the id of line 2" sweep patients "$p/dup.csv"
+expect_error "^synth: $p/noname.csv:2 column id: must not be empty" sweep patients "$p/noname.csv"
+expect_error "^synth: $p/quoted.csv:2 column id = \"P1\": must not hold quotes" sweep patients "$p/quoted.csv"
+expect_error "^synth: $p/cells.csv:2 = 3 cells: expected 2" sweep patients "$p/cells.csv"
+expect_error "^synth: $p/empty.csv: no data rows" sweep patients "$p/empty.csv"
+expect_error "^synth: $p/many.csv:10002: more than 10000 patients" sweep patients "$p/many.csv"
+expect_error "^synth: FILE = $p/missing.csv: cannot open file" sweep patients "$p/missing.csv"
+expect_error "^synth: FILE is required" sweep patients
+expect_error "^synth: --shard = 3/2" sweep patients "$p/dup.csv" --shard 3/2
+# Merging patients shards: with heights shards, the same patient twice, a patient missing, another file's patients.
+python3 - "$dir" <<'PY'
+import json, sys
+d = sys.argv[1]
+row = json.load(open(f"{d}/sh1.json"))["rows"][0]
+people = [{"id": "A", "height_m": 1.75}, {"id": "B", "height_m": 1.85}]
+def shard(k, n, rows, patients=people):
+    return {"kind": "patients", "input": {"config": {"linkage": {}}, "patients": patients, "shard": f"{k}/{n}"}, "rows": rows}
+def dump(name, doc):
+    json.dump(doc, open(f"{d}/{name}.json", "w"))
+a, b = dict(row, id="A"), dict(row, id="B", height_m=1.85)
+dump("pa", shard(1, 2, [a])); dump("pb", shard(2, 2, [b]))
+dump("pa2", shard(2, 2, [dict(a)])); dump("pnone", shard(2, 2, []))
+dump("pother", shard(2, 2, [b], people[:1] + [{"id": "C", "height_m": 1.85}]))
+dump("pnoid", shard(2, 2, [dict(row, id="")]))
+dump("kindx", dict(shard(2, 2, [b]), kind="tradeoff"))
+PY
+expect_error "^synth: $dir/pa.json: kind = patients: the first shard is of sweep heights" sweep merge "$dir/sh1.json" "$dir/pa.json"
+expect_error "^synth: $dir/sh2.json: kind = heights: the first shard is of sweep patients" sweep merge "$dir/pa.json" "$dir/sh2.json"
+expect_error "^synth: FILES: patient A appears in two shards" sweep merge "$dir/pa.json" "$dir/pa2.json"
+expect_error "^synth: FILES: patient B is in no shard" sweep merge "$dir/pa.json" "$dir/pnone.json"
+expect_error "^synth: $dir/pother.json: input.patients: differs from the first shard's" sweep merge "$dir/pa.json" "$dir/pother.json"
+expect_error "^synth: $dir/pnoid.json: rows\[0\].id = \"\": must be the patient's id" sweep merge "$dir/pa.json" "$dir/pnoid.json"
+expect_error "^synth: $dir/kindx.json: kind = \"tradeoff\": must be \"patients\" or absent" sweep merge "$dir/pa.json" "$dir/kindx.json"
+expect_error "^synth: FILES: shard 2/2 is missing" sweep merge "$dir/pa.json"
+"$synth" sweep merge -q "$dir/pb.json" "$dir/pa.json" -o "$dir/pmerged.json" > /dev/null 2>&1 &&
+  python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert [r["id"] for r in d["rows"]] == ["A", "B"] and d["kind"] == "patients"' "$dir/pmerged.json" &&
+  pass=$((pass+1)) || { echo "FAIL (merge of a complete patients set, in the file's order)"; fail=$((fail+1)); }
+
 
 # Numbers taken silently before: out of range, negative, fractional.
 expect_error "^synth: --seed: must be a whole number in \[0, 18446744073709551615\], got '18446744073709551616'" linkage --seed 18446744073709551616
@@ -398,7 +463,7 @@ if "$synth" kinematics -q --recording "$dir/bomrec.csv" -o "$dir/k.csv" > /dev/n
 else echo "FAIL (recording with BOM and CRLF refused)"; cat "$dir/stderr"; fail=$((fail+1)); fi
 
 expect_error "^synth: command = frobnicate: unknown: expected one of linkage" frobnicate
-expect_error "^synth: sweep subcommand = nothing: unknown: expected one of heights, merge, pressure" sweep nothing
+expect_error "^synth: sweep subcommand = nothing: unknown: expected one of heights, patients, merge, pressure" sweep nothing
 expect_error "^synth: accel subcommand = sideways: unknown" accel sideways
 
 # A stage's bad value is named by where it came from (the file and key, --set and key, or the flag).

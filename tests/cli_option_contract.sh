@@ -59,6 +59,11 @@ contract "sweep pressure" --roller-ratio "0 1e-308" --timing "$dir/timing.json"
 for o in --from --to --step --jobs --thigh-ratio --shank-ratio --shard; do
   contract "sweep heights" $o ""
 done
+# synth sweep patients (refused before any design runs)
+printf 'id,height_m\nP1,1.75\n' > "$dir/patients.csv"
+for o in --jobs --shard; do
+  contract "sweep patients" $o "" "$dir/patients.csv"
+done
 # synth sensors and simulate-recording (the motion options are shared)
 for o in --samples --separation --crank-length --pedal-length --calf-length --thigh-length --hip; do
   contract sensors $o ""
