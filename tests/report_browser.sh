@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # The report pages in headless Chromium: the design's report.html, a
-# sweep's, the pressure sweep's and the trade-off front's --report pages
+# sweep's, a patients sweep's, the pressure sweep's and the trade-off front's --report pages
 # each load with no errors (uncaught or console.error, both shown in the
 # page's #errors), render every figure (the design's machine drawing at
 # equal scale, animating), show their passes in the rendered table, and
-# give a screenshot (argument 2, and the same name with -sweep, -pressure,
-# -tradeoff) for a person to look at.
+# give a screenshot (argument 2, and the same name with -sweep, -patients,
+# -pressure, -tradeoff) for a person to look at.
 set -u
 synth=$1
 shot=$2
@@ -46,6 +46,12 @@ echo "design report: fig-machine $machine"
 "$synth" sweep heights -q --from 1.37 --to 2.13 --step 0.38 --set linkage.starts=30 --set linkage.refine=2 --jobs 2 \
   --report "$dir/sweep.html" > /dev/null || { echo "FAIL: synth sweep heights --report"; exit 1; }
 check_page "sweep report" "$dir/sweep.html" rows 3 "${shot%.png}-sweep.png" 2300 10
+# A patients sweep's page: the ids in the table (one of them needs escaping), plotted against height.
+printf 'id,thigh_m,shank_m\nbed<2>,0.40,0.42\nbed-5,0.45,0.43\n' > "$dir/patients.csv"
+"$synth" sweep patients -q "$dir/patients.csv" --config "$(dirname "$0")/../data/design-sequential.json" --set linkage.starts=20 \
+  --set linkage.refine=1 --jobs 2 --report "$dir/patients.html" > /dev/null || { echo "FAIL: synth sweep patients --report"; exit 1; }
+check_page "patients report" "$dir/patients.html" rows 2 "${shot%.png}-patients.png" 2300 10
+grep -q '<td class="l">bed&lt;2&gt;</td>' "$dir/patients report-dom.html" || { echo "FAIL: patients report: the id bed<2> is not in the table"; fail=1; }
 # The pressure sweep's page, on the design's own timing (its design.json serves as the timing file).
 "$synth" sweep pressure -q --timing "$dir/design/design.json" --alpha 48:60:4 --report "$dir/pressure.html" > /dev/null ||
   { echo "FAIL: synth sweep pressure --report"; exit 1; }
