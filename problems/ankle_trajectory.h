@@ -13,6 +13,8 @@ namespace synth::problems {
 geometry::LegLengths leg_from_height(double height_m);
 // The thigh and shank lengths a design accepts, m.
 constexpr double kMinSegmentLength = 0.1, kMaxSegmentLength = 1.0;
+// The height whose Winter leg has this thigh + shank.
+double height_from_leg(const geometry::LegLengths& leg);
 
 struct GaitSample {
   geometry::Point2 ankle;            // m, hip at the origin

@@ -8,9 +8,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include "problems/ankle_trajectory.h"
 #include "problems/path_synthesis_search.h"
 
 namespace synth {
+
+// The patients synth linkage (and synth design) accepts, m.
+constexpr double kMinHeightM = 0.5, kMaxHeightM = 2.5;
+constexpr double kMinSegmentM = problems::kMinSegmentLength, kMaxSegmentM = problems::kMaxSegmentLength;
+std::string height_range();   // "must be between 0.5 and 2.5 m" (kept with the constants)
+std::string segment_range();  // "must be between 0.1 and 1.0 m"
 
 struct LinkageCommandOptions {
   std::optional<double> height_m, thigh_m, shank_m;
