@@ -166,44 +166,49 @@ struct OrderConstraint {
 
 }  // namespace
 
-solvers::ConstrainedLeastSquares build_path_problem(const SynthesisSpec& spec, Objective objective,
-                                                    ConstraintSet constraints, LinkageState* state) {
-  using ceres::AutoDiffCostFunction;
-  const size_t n = spec.targets.size();
-  solvers::ConstrainedLeastSquares problem;
-  const int lb = problem.add_block(state->linkage.p.data(), N);
+int add_linkage_block(const SynthesisSpec& spec, geometry::FourBar* linkage, solvers::ConstrainedLeastSquares* problem) {
+  const int lb = problem->add_block(linkage->p.data(), N);
   for (int k : {geometry::kCrank, geometry::kCoupler, geometry::kRocker, geometry::kFrame,
                 geometry::kPointDistance}) {
-    problem.set_bounds(lb, k, spec.min_link, spec.max_link);
+    problem->set_bounds(lb, k, spec.min_link, spec.max_link);
   }
-  problem.set_bounds(lb, geometry::kPivotX, std::max(spec.region.x_min, spec.size_center.x - spec.max_pivot_radius),
-                     std::min(spec.region.x_max, spec.size_center.x + spec.max_pivot_radius));
-  problem.set_bounds(lb, geometry::kPivotY, std::max(spec.region.y_min, spec.size_center.y - spec.max_pivot_radius),
-                     std::min(spec.region.y_max, spec.size_center.y + spec.max_pivot_radius));
-  std::vector<int> tb(n);
-  for (size_t i = 0; i < n; ++i) tb[i] = problem.add_block(&state->theta[i], 1);
+  problem->set_bounds(lb, geometry::kPivotX, std::max(spec.region.x_min, spec.size_center.x - spec.max_pivot_radius),
+                      std::min(spec.region.x_max, spec.size_center.x + spec.max_pivot_radius));
+  problem->set_bounds(lb, geometry::kPivotY, std::max(spec.region.y_min, spec.size_center.y - spec.max_pivot_radius),
+                      std::min(spec.region.y_max, spec.size_center.y + spec.max_pivot_radius));
+  return lb;
+}
 
-  const int branch = state->linkage.branch;
+namespace {
+// Clamped short of full extension even with no knee margin (the CLI asks
+// for one): acos has an infinite slope at 1.
+double cos_knee_floor(const SynthesisSpec& spec) {
+  constexpr double kMinKneeClamp = 1e-3;  // rad
+  return spec.leg ? std::cos(std::max(spec.leg->knee_min, kMinKneeClamp) * 0.5) : 1.0;
+}
+}  // namespace
+
+void add_linkage_terms(const SynthesisSpec& spec, Objective objective, int lb, const std::vector<int>& tb, int branch,
+                       double weight, solvers::ConstrainedLeastSquares* problem) {
+  using ceres::AutoDiffCostFunction;
+  const size_t n = spec.targets.size();
   double wsum = 0.0;
   for (double w : spec.weights) wsum += w;
   const bool joints = objective == Objective::kJoints && spec.leg.has_value();
-  // Clamped short of full extension even with no knee margin (the CLI asks
-  // for one): acos has an infinite slope at 1.
-  constexpr double kMinKneeClamp = 1e-3;  // rad
-  const double cos_floor = spec.leg ? std::cos(std::max(spec.leg->knee_min, kMinKneeClamp) * 0.5) : 1.0;
+  const double cos_floor = cos_knee_floor(spec);
   for (size_t i = 0; i < n; ++i) {
     if (joints) {
       const LegConditions& L = *spec.leg;
-      problem.add_residual(
+      problem->add_residual(
           new AutoDiffCostFunction<JointResidual, 2, N, 1>(new JointResidual{
               L.leg, cos_floor, L.hip_mean[i], std::max(L.hip_sd[i], kMinSd), L.knee_mean[i],
               std::max(L.knee_sd[i], kMinSd),
-              std::sqrt(1.0 / (2.0 * static_cast<double>(n))), branch}),
+              std::sqrt(weight / (2.0 * static_cast<double>(n))), branch}),
           {lb, tb[i]});
     } else {
-      problem.add_residual(
+      problem->add_residual(
           new AutoDiffCostFunction<DistanceResidual, 2, N, 1>(new DistanceResidual{
-              spec.targets[i], std::sqrt(spec.weights[i] / wsum) / spec.length_scale, branch}),
+              spec.targets[i], std::sqrt(weight * spec.weights[i] / wsum) / spec.length_scale, branch}),
           {lb, tb[i]});
     }
   }
@@ -212,13 +217,43 @@ solvers::ConstrainedLeastSquares build_path_problem(const SynthesisSpec& spec, O
   const double r2max = spec.max_pivot_radius * spec.max_pivot_radius / (spec.length_scale * spec.length_scale);
   const double inf = solvers::kUnbounded;
   const double edge = kRatioMargin * spec.length_scale;  // m, inside the pivot region's edges
-  problem.add_constraint(
+  problem->add_constraint(
       new AutoDiffCostFunction<LinkageConstraint, kLinkageOutputs, N>(
           new LinkageConstraint{spec.length_scale, spec.size_center}),
       {lb}, {-inf, -cmu, -inf, -inf, -inf, -inf, -inf, spec.region.x_min + edge, spec.region.y_min + edge},
       {cmu, inf, -kRatioMargin, -kRatioMargin, -kRatioMargin, r2max - kRatioMargin, r2max - kRatioMargin,
        spec.region.x_max - edge, spec.region.y_max - edge});
+}
 
+void add_leg_constraints(const SynthesisSpec& spec, int lb, const std::vector<int>& tb, int branch,
+                         solvers::ConstrainedLeastSquares* problem) {
+  using ceres::AutoDiffCostFunction;
+  const size_t n = spec.targets.size();
+  const double cos_floor = cos_knee_floor(spec);
+  if (spec.leg) {
+    const LegConditions& L = *spec.leg;
+    const double full2 = std::pow(L.leg.thigh + L.leg.shank, 2);
+    for (size_t i = 0; i < n; ++i) {
+      problem->add_constraint(
+          new AutoDiffCostFunction<LegConstraint, 2, N, 1>(new LegConstraint{L.leg, cos_floor, branch}),
+          {lb, tb[i]},
+          {geometry::reach2_at_knee(L.leg, L.knee_upper(i) - kAngleMargin) / full2, L.hip_lower(i) + kAngleMargin},
+          {geometry::reach2_at_knee(L.leg, L.knee_lower(i) + kAngleMargin) / full2, L.hip_upper(i) - kAngleMargin});
+    }
+  }
+}
+
+solvers::ConstrainedLeastSquares build_path_problem(const SynthesisSpec& spec, Objective objective,
+                                                    ConstraintSet constraints, LinkageState* state) {
+  using ceres::AutoDiffCostFunction;
+  const size_t n = spec.targets.size();
+  solvers::ConstrainedLeastSquares problem;
+  const int lb = add_linkage_block(spec, &state->linkage, &problem);
+  std::vector<int> tb(n);
+  for (size_t i = 0; i < n; ++i) tb[i] = problem.add_block(&state->theta[i], 1);
+  add_linkage_terms(spec, objective, lb, tb, state->linkage.branch, 1.0, &problem);
+
+  const double inf = solvers::kUnbounded;
   const double dir = static_cast<double>(state->direction);
   for (size_t i = 0; i + 1 < n; ++i) {
     problem.add_constraint(new AutoDiffCostFunction<OrderConstraint, 1, 1, 1>(new OrderConstraint{dir}),
@@ -248,18 +283,7 @@ solvers::ConstrainedLeastSquares build_path_problem(const SynthesisSpec& spec, O
   if (constraints == ConstraintSet::kAll && spec.cam && spec.closed) {
     add_cam_conditions(*spec.cam, tb, state->theta, state->direction, &state->cam, &problem);
   }
-
-  if (constraints == ConstraintSet::kAll && spec.leg) {
-    const LegConditions& L = *spec.leg;
-    const double full2 = std::pow(L.leg.thigh + L.leg.shank, 2);
-    for (size_t i = 0; i < n; ++i) {
-      problem.add_constraint(
-          new AutoDiffCostFunction<LegConstraint, 2, N, 1>(new LegConstraint{L.leg, cos_floor, branch}),
-          {lb, tb[i]},
-          {geometry::reach2_at_knee(L.leg, L.knee_upper(i) - kAngleMargin) / full2, L.hip_lower(i) + kAngleMargin},
-          {geometry::reach2_at_knee(L.leg, L.knee_lower(i) + kAngleMargin) / full2, L.hip_upper(i) - kAngleMargin});
-    }
-  }
+  if (constraints == ConstraintSet::kAll) add_leg_constraints(spec, lb, tb, state->linkage.branch, &problem);
   return problem;
 }
 

@@ -96,6 +96,17 @@ enum class ConstraintSet {
 solvers::ConstrainedLeastSquares build_path_problem(const SynthesisSpec& spec, Objective objective,
                                                     ConstraintSet constraints, LinkageState* state);
 
+// The parts of build_path_problem that concern one linkage, for problems
+// that hold several linkages (one machine at several patient heights):
+// its block (bounds: link sizes, pivot placement), and over that block and
+// the crank-angle blocks `tb` its residuals (scaled by sqrt(weight)), its
+// linkage constraint; and its reach and hip/knee bands (gait paths).
+int add_linkage_block(const SynthesisSpec& spec, geometry::FourBar* linkage, solvers::ConstrainedLeastSquares* problem);
+void add_linkage_terms(const SynthesisSpec& spec, Objective objective, int lb, const std::vector<int>& tb, int branch,
+                       double weight, solvers::ConstrainedLeastSquares* problem);
+void add_leg_constraints(const SynthesisSpec& spec, int lb, const std::vector<int>& tb, int branch,
+                         solvers::ConstrainedLeastSquares* problem);
+
 // Eq. 2.16: weighted mean squared distance, m^2. NaN if the loop fails to close.
 double weighted_mean_square_distance(const SynthesisSpec& spec, const LinkageState& state);
 // Mean squared z-score of hip and knee at the targets (NaN if any IK fails).

@@ -427,15 +427,26 @@ constexpr size_t kMaxJudgedDesigns = 4;
 
 }  // namespace
 
-DesignRun run_pipeline(const DesignConfig& config, std::ostream& err) {
-  DesignRun run;
-  CheckList checks{&run.checks};
-  // 1. Linkage (designed for its cam when linkage.cam_aware).
+LinkageCommandOptions design_linkage_options(const DesignConfig& config) {
   LinkageCommandOptions linkage_options = config.linkage;
   if (config.linkage.cam_aware) {
     linkage_options.cam = in_stage("linkage", config, [&] { return cam_proxy_of(config); });
     if (!linkage_options.cam_harmonics) linkage_options.cam_harmonics = config.timing.degree;
   }
+  return linkage_options;
+}
+
+void judge_design(const DesignConfig& config, DesignRun* run, std::ostream& err) {
+  CheckList checks{&run->checks};
+  run->checks.clear();
+  check_linkage_stage(run->linkage, &checks);
+  run_timing_and_cam(config, config.timing, config.cam, err, run, &checks);
+}
+
+DesignRun run_pipeline(const DesignConfig& config, std::ostream& err) {
+  DesignRun run;
+  // 1. Linkage (designed for its cam when linkage.cam_aware).
+  const LinkageCommandOptions linkage_options = design_linkage_options(config);
   run.linkage = in_stage("linkage", config, [&] { return linkage_stage(linkage_options, err); });
   const problems::SearchResult& result = run.linkage.result;
   if (!result.found) {
@@ -447,9 +458,7 @@ DesignRun run_pipeline(const DesignConfig& config, std::ostream& err) {
   const size_t judged = std::max<size_t>(1, std::min(kMaxJudgedDesigns, result.ranked.size()));
   for (size_t k = 0;; ++k) {
     try {
-      run.checks.clear();
-      check_linkage_stage(run.linkage, &checks);
-      run_timing_and_cam(config, config.timing, config.cam, err, &run, &checks);
+      judge_design(config, &run, err);
       return run;
     } catch (const InfeasibleError& e) {
       if (k + 1 >= judged) throw;

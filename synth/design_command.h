@@ -72,6 +72,12 @@ struct DesignRun {
   std::vector<DesignCheck> checks;
 };
 DesignRun run_pipeline(const DesignConfig& config, std::ostream& err);
+// The linkage stage's options of a configuration (with its cam when cam-aware).
+LinkageCommandOptions design_linkage_options(const DesignConfig& config);
+// The stages after the linkage (timing, cam, simulation) on run->linkage and
+// every check of the pipeline (run->checks, from the linkage's own); throws
+// InfeasibleError at the first check missed, the checks so far recorded.
+void judge_design(const DesignConfig& config, DesignRun* run, std::ostream& err);
 
 // Patient shortcuts of the command line (turned into --set lines).
 struct DesignShortcuts {

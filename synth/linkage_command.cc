@@ -207,23 +207,14 @@ problems::SearchOptions search_options(const LinkageCommandOptions& o) {
   return so;
 }
 
-LinkageStage linkage_stage(const LinkageCommandOptions& o, std::ostream& err) {
-  LinkageStage stage;
-  std::string& description = stage.description;
-  stage.spec = linkage_spec(o, &description);
-  const problems::SynthesisSpec& spec = stage.spec;
-  problems::SearchOptions so = search_options(o);
-  if (!o.quiet) {
-    err << "synth linkage: " << description << "\n";
-    so.progress = [&err](const std::string& s) { err << "  " << s << "\n"; };
-  }
-  stage.result = problems::synthesize_path(spec, so);
-  if (stage.result.design.theta.size() != spec.targets.size()) {
-    throw InfeasibleError("no start of the search could be placed on the " + std::to_string(spec.targets.size()) +
-                          " targets (" + std::to_string(o.starts) + " starts)");
-  }
-  const problems::SearchResult& result = stage.result;
-  nlohmann::json& doc = stage.doc;
+namespace {
+
+// The stage's document: its input and its design.
+void write_stage_doc(const LinkageCommandOptions& o, LinkageStage* stage) {
+  const std::string& description = stage->description;
+  const problems::SynthesisSpec& spec = stage->spec;
+  const problems::SearchResult& result = stage->result;
+  nlohmann::json& doc = stage->doc;
   doc["synth_version"] = SYNTH_VERSION;
   doc["input"] = {{"description", description},
                   {"seed", o.seed},
@@ -255,6 +246,37 @@ LinkageStage linkage_stage(const LinkageCommandOptions& o, std::ostream& err) {
                                  {"points", c.interpolation->points}};
   }
   doc.update(problems::design_to_json(spec, result));
+}
+
+}  // namespace
+
+LinkageStage linkage_stage(const LinkageCommandOptions& o, std::ostream& err) {
+  LinkageStage stage;
+  stage.spec = linkage_spec(o, &stage.description);
+  const problems::SynthesisSpec& spec = stage.spec;
+  problems::SearchOptions so = search_options(o);
+  if (!o.quiet) {
+    err << "synth linkage: " << stage.description << "\n";
+    so.progress = [&err](const std::string& s) { err << "  " << s << "\n"; };
+  }
+  stage.result = problems::synthesize_path(spec, so);
+  if (stage.result.design.theta.size() != spec.targets.size()) {
+    throw InfeasibleError("no start of the search could be placed on the " + std::to_string(spec.targets.size()) +
+                          " targets (" + std::to_string(o.starts) + " starts)");
+  }
+  write_stage_doc(o, &stage);
+  return stage;
+}
+
+LinkageStage given_linkage_stage(const LinkageCommandOptions& o, const problems::LinkageState& design) {
+  LinkageStage stage;
+  stage.spec = linkage_spec(o, &stage.description);
+  problems::SearchResult& r = stage.result;
+  r.design = design;
+  r.evaluation = problems::evaluate_linkage(stage.spec, design);
+  r.found = r.evaluation.feasible();
+  r.ranked = {design};
+  write_stage_doc(o, &stage);
   return stage;
 }
 

@@ -60,6 +60,9 @@ struct LinkageStage {
   std::string description;
 };
 LinkageStage linkage_stage(const LinkageCommandOptions& o, std::ostream& err);
+// The stage of a given design (no search): its spec, exact evaluation and
+// document, as if the search had found it.
+LinkageStage given_linkage_stage(const LinkageCommandOptions& o, const problems::LinkageState& design);
 // Makes result.ranked[k] the stage's design (and its document).
 void select_ranked_design(LinkageStage* stage, size_t k);
 

@@ -14,6 +14,7 @@
 #include "synth/design_command.h"
 #include "synth/sweep_command.h"
 #include "synth/tradeoff_command.h"
+#include "synth/adjustable_command.h"
 
 namespace {
 
@@ -304,6 +305,31 @@ void add_design_command(CLI::App& app, synth::DesignCommandOptions& o, synth::De
   c->add_flag("-q,--quiet", o.quiet, "No progress on stderr");
 }
 
+void add_adjustable_options(CLI::App* c, std::string& adjust, std::optional<double>& nominal, std::string& config,
+                            std::vector<std::string>& settings, std::string& output, bool& json, bool& quiet) {
+  c->add_option("--adjust", adjust, "none | a comma list of hip (the hip's place in the machine), crank (slotted crank), "
+                "coupler-point (its distance and angle): set per height")
+      ->capture_default_str();
+  c->add_option("--nominal", nominal, "Height the machine is designed at, m (default: the middle of the range)");
+  c->add_option("--config", config, "Design configuration JSON (as synth design)");
+  c->add_option("--set", settings, "Override one design option: section.key=value (repeatable)");
+  c->add_option("-o,--output", output, "Write the result as JSON to this file");
+  c->add_flag("--json", json, "Print the JSON on stdout instead of the table");
+  c->add_flag("-q,--quiet", quiet, "No progress on stderr");
+}
+
+void add_adjustable_commands(CLI::App& app, synth::AdjustableOptions& a, synth::FamilyOptions& f) {
+  CLI::App* c = app.add_subcommand("adjustable", "One machine and one cam for a range of heights, with per-height settings");
+  c->add_option("--from", a.from, "Lowest height, m")->required();
+  c->add_option("--to", a.to, "Highest height, m")->required();
+  c->add_option("--step", a.step, "Height step, m")->capture_default_str();
+  add_adjustable_options(c, a.adjust, a.nominal, a.config_file, a.settings, a.output_file, a.json_stdout, a.quiet);
+  CLI::App* fc = app.add_subcommand("family", "The fewest machine sizes serving a range of heights at 1 cm steps");
+  fc->add_option("--from", f.from, "Lowest height, m")->capture_default_str();
+  fc->add_option("--to", f.to, "Highest height, m")->capture_default_str();
+  add_adjustable_options(fc, f.adjust, f.nominal, f.config_file, f.settings, f.output_file, f.json_stdout, f.quiet);
+}
+
 void add_tradeoff_command(CLI::App& app, synth::TradeoffOptions& o, synth::TradeoffMergeOptions& m) {
   CLI::App* c = app.add_subcommand("tradeoff", "Path fit against the cam: whole designs over pressure-angle limits and cam size bounds");
   c->require_subcommand(0, 1);
@@ -386,6 +412,9 @@ int main(int argc, char** argv) {
   synth::TradeoffOptions tradeoff;
   synth::TradeoffMergeOptions tradeoff_merge;
   add_tradeoff_command(app, tradeoff, tradeoff_merge);
+  synth::AdjustableOptions adjustable;
+  synth::FamilyOptions family;
+  add_adjustable_commands(app, adjustable, family);
   synth::install_interrupt_cleanup();
   synth::solvers::quiet_solver_logging(argv[0]);
   try {
@@ -438,6 +467,8 @@ int main(int argc, char** argv) {
       }
       return synth::run_tradeoff_merge(tradeoff_merge, std::cout, std::cerr);
     }
+    if (app.got_subcommand("adjustable")) return synth::run_adjustable(adjustable, std::cout, std::cerr);
+    if (app.got_subcommand("family")) return synth::run_family(family, std::cout, std::cerr);
     if (app.got_subcommand("kinematics")) return synth::run_kinematics(kinematics, std::cout, std::cerr);
     if (app.got_subcommand("simulate-recording")) return synth::run_simulate_recording(simulate, std::cout, std::cerr);
   } catch (const synth::InputError& e) {

@@ -1,0 +1,30 @@
+#pragma once
+// The fewest sizes of a machine that serve a range of patient heights.
+#include <functional>
+#include <vector>
+
+#include "problems/path_synthesis_problem.h"
+
+namespace synth::problems {
+
+// The linkage scaled by s about the hip (the origin): every length and both
+// pivots times s, the angles and the crank angles theta_i as they are (so
+// the timing, and the cam, are the same).
+LinkageState scaled_linkage(const LinkageState& s, double factor);
+
+// Heights first..last (indices into the range, inclusive) served by one size.
+struct SizeInterval {
+  int first = 0, last = 0;
+};
+
+// The fewest intervals covering 0..count-1, assuming that a size serving an
+// interval serves every interval inside it (then the greedy cover from the
+// bottom, each interval as long as it can be, is optimal). Each interval is
+// extended by doubling its length and then bisecting its upper end;
+// `serves(first, last)` is asked of intervals that start at `first`, and
+// must be true for first..first (a height no size serves is an error of
+// the caller's: InfeasibleError naming the index). The next interval starts
+// one above the last.
+std::vector<SizeInterval> greedy_cover(int count, const std::function<bool(int first, int last)>& serves);
+
+}  // namespace synth::problems

@@ -1,0 +1,382 @@
+#include "synth/adjustable_command.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "common/input_error.h"
+#include "common/number_text.h"
+#include "common/option_range.h"
+#include "common/units.h"
+#include "problems/linkage_json.h"
+#include "problems/machine_family.h"
+#include "synth/atomic_file.h"
+
+namespace synth {
+namespace {
+
+using nlohmann::json;
+
+constexpr double kMinHeight = 0.5, kMaxHeight = 2.5;  // m, as synth linkage takes them
+constexpr int kMaxHeights = 400;
+// The one cam: the cam stage at every height must make the machine's cam
+// (the same theta_i, so the same timing); relative difference allowed.
+constexpr double kSameCam = 1e-9;
+// deg: the solve keeps the hip and knee this far inside their bands, and
+// the knee this much further from full extension, than the checks ask: the
+// timing stage's fitted crank angles and the cam's simulated motion differ
+// from the theta_i slightly, and would carry a joint that is exactly on a
+// bound just beyond it.
+constexpr double kSolveBandMargin = 0.25;
+
+double round_height(double h) { return std::round(h * 1e6) / 1e6; }
+
+std::vector<double> range_heights(double from, double to, double step) {
+  require_in_range("--from", from, kMinHeight, kMaxHeight, "m");
+  require_in_range("--to", to, kMinHeight, kMaxHeight, "m");
+  if (!std::isfinite(step) || !(step > 0)) throw InputError("--step", number_text(step), "must be a positive number of metres");
+  if (from > to) throw InputError("--from", number_text(from), "must not be above --to (" + number_text(to) + ")");
+  const double count = std::floor((to - from) / step + 1e-9) + 1;
+  if (count > kMaxHeights) {
+    throw InputError("--step", number_text(step), "gives " + number_text(count) + " heights; at most " + std::to_string(kMaxHeights));
+  }
+  std::vector<double> h;
+  for (int k = 0; k < static_cast<int>(count); ++k) h.push_back(round_height(from + k * step));
+  return h;
+}
+
+DesignConfig load_range_config(const std::string& file, const std::vector<std::string>& settings) {
+  DesignConfig c;
+  load_design_config(file, settings, &c);
+  for (const auto& [key, set] : {std::pair{"linkage.height_m", c.linkage.height_m.has_value()},
+                                 std::pair{"linkage.thigh_m", c.linkage.thigh_m.has_value()},
+                                 std::pair{"linkage.shank_m", c.linkage.shank_m.has_value()}}) {
+    if (set) throw InputError(c.origin.count(key) ? c.origin.at(key) + ": " + key : key, "", "the heights come from --from and --to");
+  }
+  return c;
+}
+
+DesignConfig height_config(const DesignConfig& c, double h, bool quiet) {
+  DesignConfig out = c;
+  out.linkage.height_m = h;
+  out.linkage.quiet = out.timing.quiet = out.cam.quiet = quiet;
+  return out;
+}
+
+problems::SynthesisSpec height_spec(const DesignConfig& c, double h) {
+  return linkage_spec(design_linkage_options(height_config(c, h, true)), nullptr);
+}
+
+double band_margin(const std::vector<double>& v, const std::function<double(size_t)>& lo,
+                   const std::function<double(size_t)>& hi) {
+  double m = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < v.size(); ++i) m = std::min({m, v[i] - lo(i), hi(i) - v[i]});
+  return rad_to_deg(m);
+}
+
+double relative_difference(double a, double b) { return std::abs(a - b) / std::max({std::abs(a), std::abs(b), 1e-300}); }
+
+// The exact stages at one height: the linkage's checks, then (if they pass)
+// timing, cam and simulation with every check of synth design, and the cam
+// held against the machine's.
+HeightJudgement judge_height(const DesignConfig& config, double h, const problems::LinkageState& state, const CamStage& cam) {
+  HeightJudgement j;
+  j.height = h;
+  j.state = state;
+  const DesignConfig hc = height_config(config, h, true);
+  DesignRun run;
+  run.linkage = given_linkage_stage(design_linkage_options(hc), state);
+  j.evaluation = run.linkage.result.evaluation;
+  const problems::LegConditions& leg = *run.linkage.spec.leg;
+  j.hip_margin_deg = band_margin(j.evaluation.hip, [&](size_t i) { return leg.hip_lower(i); },
+                                 [&](size_t i) { return leg.hip_upper(i); });
+  j.knee_margin_deg = band_margin(j.evaluation.knee, [&](size_t i) { return leg.knee_lower(i); },
+                                  [&](size_t i) { return leg.knee_upper(i); });
+  if (!j.evaluation.feasible()) {
+    j.failure = "stage linkage: " + problems::describe(j.evaluation.violations.front());
+    return j;
+  }
+  j.judged = true;
+  std::ostream quiet(nullptr);
+  try {
+    judge_design(hc, &run, quiet);
+    const problems::CamDesign& a = run.cam.design;
+    const problems::CamDesign& b = cam.design;
+    const double diff = std::max({relative_difference(a.pivot_distance, b.pivot_distance),
+                                  relative_difference(a.prime_radius, b.prime_radius),
+                                  relative_difference(a.base_radius, b.base_radius),
+                                  relative_difference(a.max_pressure_angle, b.max_pressure_angle),
+                                  run.cam.spec.cam_direction == cam.spec.cam_direction ? 0.0 : 1.0});
+    run.checks.push_back({"cam", "same_cam_as_machine", diff, kSameCam, diff <= kSameCam});
+    if (diff > kSameCam) j.failure = "stage cam: check same_cam_as_machine failed: " + number_text(diff) + " (bound 1e-09)";
+  } catch (const InfeasibleError& e) {
+    j.failure = e.what();
+  }
+  j.checks = run.checks;
+  return j;
+}
+
+json setting_value(int k, double v) {
+  return k == geometry::kPointAngle || k == geometry::kFrameAngle ? json(rad_to_deg(v)) : json(v);
+}
+const char* parameter_name(int k) {
+  static const char* names[] = {"pivot_x_m", "pivot_y_m", "crank_m", "coupler_m", "rocker_m",
+                                "frame_m", "frame_angle_deg", "point_distance_m", "point_angle_deg"};
+  return names[k];
+}
+
+json settings_json(unsigned adjust, const problems::LinkageState& s) {
+  json j = json::object();
+  for (int k : problems::adjusted_parameters(adjust)) j[parameter_name(k)] = setting_value(k, s.linkage.p[k]);
+  return j;
+}
+
+json cam_json(const CamStage& cam) {
+  const problems::CamDesign& d = cam.design;
+  return {{"direction", cam.spec.cam_direction > 0 ? "ccw" : "cw"},
+          {"alpha_max_deg", rad_to_deg(cam.spec.alpha_max)},
+          {"max_pressure_angle_deg", rad_to_deg(d.max_pressure_angle)},
+          {"pivot_distance_m", d.pivot_distance},
+          {"prime_radius_m", d.prime_radius},
+          {"base_radius_m", d.base_radius},
+          {"undercut", d.undercut}};
+}
+
+json solve_json(const problems::AdjustableProblem& p, const problems::AdjustableSolve& s) {
+  json hs = json::array();
+  for (size_t h = 0; h < p.heights.size(); ++h) {
+    const problems::LinkageEvaluation& ev = s.evaluations[h];
+    hs.push_back({{"height_m", p.heights[h]}, {"J_m", ev.sum_distance}, {"J_over_H", ev.sum_distance / p.heights[h]},
+                  {"linkage_checks_passed", ev.feasible()}});
+  }
+  return {{"objective", s.objective}, {"violations", s.violations}, {"rounds", s.rounds}, {"status", s.status}, {"heights", hs}};
+}
+
+json checks_json(const std::vector<DesignCheck>& checks) {
+  json cj = json::array();
+  for (const DesignCheck& c : checks) {
+    cj.push_back({{"stage", c.stage}, {"check", c.check}, {"value", c.value}, {"bound", c.bound}, {"pass", c.pass}});
+  }
+  return cj;
+}
+
+// The machine (shared parameters, timing, cam) and the table of settings.
+json adjustable_json(const AdjustableResult& r, double machine_height, const CamStage& cam) {
+  json machine;
+  machine["height_m"] = machine_height;
+  machine["adjust"] = problems::adjustments_text(r.problem.adjust);
+  const std::vector<int> own = problems::adjusted_parameters(r.problem.adjust);
+  json shared = json::object();
+  for (int k = 0; k < geometry::kNumFourBarParams; ++k) {
+    if (std::find(own.begin(), own.end(), k) == own.end()) shared[parameter_name(k)] = setting_value(k, r.machine.front().linkage.p[k]);
+  }
+  machine["shared"] = shared;
+  machine["branch"] = r.machine.front().linkage.branch;
+  machine["crank_direction"] = r.machine.front().direction;
+  json theta = json::array();
+  for (double t : r.machine.front().theta) theta.push_back(rad_to_deg(t));
+  machine["crank_angles_deg"] = theta;
+  machine["cam"] = cam_json(cam);
+  json heights = json::array();
+  double worst = 0;
+  for (const HeightJudgement& j : r.heights) {
+    worst = std::max(worst, j.evaluation.sum_distance / j.height);
+    heights.push_back({{"height_m", j.height},
+                       {"settings", settings_json(r.problem.adjust, j.state)},
+                       {"linkage", problems::linkage_to_json(j.state.linkage)},
+                       {"J_m", j.evaluation.sum_distance},
+                       {"J_over_H", j.evaluation.sum_distance / j.height},
+                       {"hip_band_margin_deg", j.hip_margin_deg},
+                       {"knee_band_margin_deg", j.knee_margin_deg},
+                       {"transmission_min_deg", rad_to_deg(j.evaluation.transmission_min)},
+                       {"checks", checks_json(j.checks)},
+                       {"passed", j.passed()},
+                       {"failure", j.failure}});
+  }
+  json doc;
+  doc["machine"] = machine;
+  doc["solve"] = solve_json(r.problem, r.solve);
+  if (r.baseline) doc["settings_only"] = solve_json(r.problem, *r.baseline);
+  doc["heights"] = heights;
+  doc["worst_J_over_H"] = worst;
+  doc["passed"] = r.passed();
+  return doc;
+}
+
+std::string failures_text(const AdjustableResult& r) {
+  std::ostringstream m;
+  int n = 0;
+  for (const HeightJudgement& j : r.heights) {
+    if (j.passed()) continue;
+    m << (n++ ? "; " : "") << "height " << j.height << " m: " << j.failure;
+  }
+  return m.str();
+}
+
+void print_table(const AdjustableResult& r, std::ostream& out) {
+  out << std::fixed;
+  for (const HeightJudgement& j : r.heights) {
+    out << "  " << std::setprecision(2) << j.height << " m:";
+    for (int k : problems::adjusted_parameters(r.problem.adjust)) {
+      out << " " << parameter_name(k) << " " << std::setprecision(4) << setting_value(k, j.state.linkage.p[k]).get<double>();
+    }
+    out << std::setprecision(5) << "  J/H " << j.evaluation.sum_distance / j.height << std::setprecision(2) << "  hip margin "
+        << j.hip_margin_deg << " deg, knee margin " << j.knee_margin_deg << " deg  " << (j.passed() ? "passed" : "FAILED: " + j.failure)
+        << "\n";
+  }
+}
+
+}  // namespace
+
+bool AdjustableResult::passed() const {
+  return !heights.empty() && heights.size() == problem.heights.size() &&
+         std::all_of(heights.begin(), heights.end(), [](const HeightJudgement& j) { return j.passed(); });
+}
+
+AdjustableResult design_adjustable(const DesignConfig& design_config, const std::vector<double>& heights, unsigned adjust,
+                                   const problems::LinkageState& machine, double machine_height, const DesignRun& design,
+                                   bool baseline, bool stop_at_failure, std::ostream& err) {
+  // The machine's timing is the design's: the degrees its fits chose and
+  // its cam's direction, whatever the linkage at a height would select.
+  DesignConfig config = design_config;
+  config.timing.degree = design.timing.timing.degree;
+  config.timing.follower_degree = design.timing.follower.fit.degree;
+  config.cam.direction = design.cam.spec.cam_direction > 0 ? "ccw" : "cw";
+  const CamStage& cam = design.cam;
+  AdjustableResult r;
+  r.problem.heights = heights;
+  r.problem.adjust = adjust;
+  for (double h : heights) {
+    r.problem.specs.push_back(height_spec(config, h));
+    problems::LegConditions& leg = *r.problem.specs.back().leg;
+    const double margin = deg_to_rad(kSolveBandMargin);
+    leg.knee_min += margin;
+    for (std::vector<double>* sd : {&leg.hip_sd, &leg.knee_sd}) {
+      for (double& x : *sd) x = std::max(0.0, x - margin / leg.band_sd);
+    }
+  }
+  // The continuation starts from the height nearest the machine's.
+  size_t start = 0;
+  for (size_t h = 0; h < heights.size(); ++h) {
+    if (std::abs(heights[h] - machine_height) < std::abs(heights[start] - machine_height)) start = h;
+  }
+  r.machine = problems::place_machine(r.problem, height_spec(config, machine_height), machine);
+  if (baseline && adjust != problems::kAdjustNone) {
+    problems::AdjustableMachine frozen = r.machine;
+    r.baseline = problems::solve_adjustable_from(r.problem, start, true, &frozen);
+    if (!config.linkage.quiet) {
+      err << "  settings only (shape as designed): " << r.baseline->violations << " linkage conditions missed\n";
+    }
+  }
+  r.solve = problems::solve_adjustable_from(r.problem, start, false, &r.machine);
+  if (!config.linkage.quiet) {
+    err << "  one machine over " << heights.size() << " heights (" << problems::adjustments_text(adjust)
+        << "): " << r.solve.violations << " linkage conditions missed, sum of J/diagonal " << r.solve.objective << "\n";
+  }
+  if (stop_at_failure && !r.solve.feasible()) return r;
+  for (size_t h = 0; h < heights.size(); ++h) {
+    r.heights.push_back(judge_height(config, heights[h], r.machine[h], cam));
+    if (stop_at_failure && !r.heights.back().passed()) break;
+  }
+  return r;
+}
+
+int run_adjustable(const AdjustableOptions& o, std::ostream& out, std::ostream& err) {
+  if (!o.from) throw InputError("--from", "", "is required (the lowest height, m)");
+  if (!o.to) throw InputError("--to", "", "is required (the highest height, m)");
+  const std::vector<double> heights = range_heights(*o.from, *o.to, o.step);
+  const unsigned adjust = problems::parse_adjustments(o.adjust, "--adjust");
+  const double nominal = round_height(o.nominal.value_or((*o.from + *o.to) / 2));
+  require_in_range("--nominal", nominal, kMinHeight, kMaxHeight, "m");
+  DesignConfig config = load_range_config(o.config_file, o.settings);
+  config.linkage.quiet = o.quiet;
+  check_outputs({{"-o", o.output_file, ""}}, {o.config_file});
+  if (!o.quiet) err << "synth adjustable: the machine's design at " << nominal << " m\n";
+  const DesignRun design = run_pipeline(height_config(config, nominal, o.quiet), err);
+  const AdjustableResult r = design_adjustable(config, heights, adjust, design.linkage.result.design, nominal, design,
+                                               true, false, err);
+  json doc = adjustable_json(r, nominal, design.cam);
+  doc["synth_version"] = SYNTH_VERSION;
+  doc["config"] = config_to_json(config);
+  doc["range"] = {{"from_m", *o.from}, {"to_m", *o.to}, {"step_m", o.step}};
+  const std::string text = doc.dump(1) + "\n";
+  write_outputs({{"-o", o.output_file, text}}, {o.config_file});
+  if (o.json_stdout) {
+    out << text;
+  } else {
+    out << (r.passed() ? "one machine serves every height" : "THE MACHINE DOES NOT SERVE EVERY HEIGHT") << " ("
+        << problems::adjustments_text(adjust) << ", designed at " << nominal << " m; cam pivot distance "
+        << std::setprecision(4) << design.cam.design.pivot_distance << " m, base radius " << design.cam.design.base_radius
+        << " m)\n";
+    print_table(r, out);
+  }
+  if (!r.passed()) {
+    err << "synth adjustable: infeasible: " << failures_text(r) << "\n";
+    return 3;
+  }
+  return 0;
+}
+
+int run_family(const FamilyOptions& o, std::ostream& out, std::ostream& err) {
+  constexpr double kStep = 0.01;
+  const std::vector<double> heights = range_heights(o.from, o.to, kStep);
+  const unsigned adjust = problems::parse_adjustments(o.adjust, "--adjust");
+  const double reference = round_height(o.nominal.value_or((o.from + o.to) / 2));
+  require_in_range("--nominal", reference, kMinHeight, kMaxHeight, "m");
+  DesignConfig config = load_range_config(o.config_file, o.settings);
+  check_outputs({{"-o", o.output_file, ""}}, {o.config_file});
+  if (!o.quiet) err << "synth family: the design at " << reference << " m, scaled for each size\n";
+  const DesignRun design = run_pipeline(height_config(config, reference, o.quiet), err);
+  config.linkage.quiet = true;
+  // Each size is the design scaled to the middle of its interval (same
+  // crank angles, so the same cam), then solved over the interval.
+  std::map<std::pair<int, int>, AdjustableResult> tried;
+  auto size_height = [&](int first, int last) { return round_height((heights[first] + heights[last]) / 2); };
+  auto serves = [&](int first, int last) {
+    const double mid = size_height(first, last);
+    const std::vector<double> sub(heights.begin() + first, heights.begin() + last + 1);
+    AdjustableResult r = design_adjustable(config, sub, adjust, problems::scaled_linkage(design.linkage.result.design, mid / reference),
+                                           mid, design, false, true, err);
+    const bool ok = r.passed();
+    if (!o.quiet) err << "  size " << heights[first] << "-" << heights[last] << " m: " << (ok ? "served" : "not served") << "\n";
+    tried.emplace(std::pair{first, last}, std::move(r));
+    return ok;
+  };
+  const std::vector<problems::SizeInterval> sizes = problems::greedy_cover(static_cast<int>(heights.size()), serves);
+  json doc;
+  doc["synth_version"] = SYNTH_VERSION;
+  doc["config"] = config_to_json(config);
+  doc["range"] = {{"from_m", o.from}, {"to_m", o.to}, {"step_m", kStep}};
+  doc["adjust"] = problems::adjustments_text(adjust);
+  doc["design_height_m"] = reference;
+  doc["machines_tried"] = tried.size();
+  json sj = json::array();
+  for (const problems::SizeInterval& s : sizes) {
+    json one = adjustable_json(tried.at({s.first, s.last}), size_height(s.first, s.last), design.cam);
+    one["from_m"] = heights[s.first];
+    one["to_m"] = heights[s.last];
+    sj.push_back(one);
+  }
+  doc["sizes"] = sj;
+  doc["size_count"] = sizes.size();
+  const std::string text = doc.dump(1) + "\n";
+  write_outputs({{"-o", o.output_file, text}}, {o.config_file});
+  if (o.json_stdout) {
+    out << text;
+    return 0;
+  }
+  out << sizes.size() << " size" << (sizes.size() == 1 ? "" : "s") << " serve " << o.from << "-" << o.to << " m at 1 cm steps ("
+      << problems::adjustments_text(adjust) << ")\n";
+  for (const problems::SizeInterval& s : sizes) {
+    out << std::fixed << std::setprecision(2) << "size " << heights[s.first] << "-" << heights[s.last] << " m:\n";
+    print_table(tried.at({s.first, s.last}), out);
+    out.unsetf(std::ios::floatfield);
+  }
+  return 0;
+}
+
+}  // namespace synth

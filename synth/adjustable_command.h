@@ -1,0 +1,76 @@
+#pragma once
+// `synth adjustable`: one machine (linkage shape and timing, hence one cam)
+// with per-height settings of its adjustments, for a range of patient
+// heights, each height judged by the exact stages and checks of
+// `synth design`. `synth family`: the fewest such machines (sizes) that
+// serve a range at 1 cm steps.
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "problems/adjustable_machine.h"
+#include "synth/design_command.h"
+
+namespace synth {
+
+struct AdjustableOptions {
+  std::optional<double> from, to;
+  double step = 0.01;
+  std::optional<double> nominal;  // m; default: the middle of the range
+  std::string adjust = "hip";
+  std::string config_file;
+  std::vector<std::string> settings;
+  std::string output_file;
+  bool json_stdout = false;
+  bool quiet = false;
+};
+
+struct FamilyOptions {
+  double from = 1.37, to = 2.13;
+  std::optional<double> nominal;  // m: the height the one design is made at; default the middle
+  std::string adjust = "hip";
+  std::string config_file;
+  std::vector<std::string> settings;
+  std::string output_file;
+  bool json_stdout = false;
+  bool quiet = false;
+};
+
+// One height of an adjustable machine, judged by the exact stages.
+struct HeightJudgement {
+  double height = 0;
+  problems::LinkageState state;            // the machine with this height's settings
+  problems::LinkageEvaluation evaluation;  // exact
+  double hip_margin_deg = 0, knee_margin_deg = 0;  // least distance inside the bands (negative: outside)
+  std::vector<DesignCheck> checks;
+  std::string failure;  // the first check missed; empty if every check passed
+  bool judged = false;  // the exact stages ran (not when a linkage check already fails)
+  bool passed() const { return judged && failure.empty(); }
+};
+
+// A machine over heights: solved from `machine` (`design`'s linkage, or it
+// scaled, for `machine_height`; its timing and cam are `design`'s) and
+// judged height by height.
+struct AdjustableResult {
+  problems::AdjustableProblem problem;
+  problems::AdjustableMachine machine;
+  problems::AdjustableSolve solve;
+  std::optional<problems::AdjustableSolve> baseline;  // settings only, shape of `machine`
+  std::vector<HeightJudgement> heights;
+  bool passed() const;
+};
+AdjustableResult design_adjustable(const DesignConfig& config, const std::vector<double>& heights, unsigned adjust,
+                                   const problems::LinkageState& machine, double machine_height, const DesignRun& design,
+                                   bool baseline, bool stop_at_failure, std::ostream& err);
+
+// Exit 0: every height passes; 3: some do not (named; the document is
+// still written); 2: bad input (nothing written).
+int run_adjustable(const AdjustableOptions& o, std::ostream& out, std::ostream& err);
+// Exit 0: the family was found (every height of the range served); 3: a
+// height no size serves; 2: bad input.
+int run_family(const FamilyOptions& o, std::ostream& out, std::ostream& err);
+
+}  // namespace synth
