@@ -78,8 +78,6 @@ bool better(const AdjustableSolve& a, const AdjustableSolve& b) {
   return a.objective < b.objective * (1 - 1e-5);
 }
 
-constexpr int kSumRounds = 8;
-
 }  // namespace
 
 unsigned parse_adjustments(const std::string& text, const std::string& option) {
@@ -130,19 +128,13 @@ LinkageState placed(const SynthesisSpec& from_spec, const LinkageState& from, co
 }
 }  // namespace
 
-AdjustableMachine place_machine(const AdjustableProblem& p, const SynthesisSpec& machine_spec, const LinkageState& machine) {
-  AdjustableMachine m;
-  for (const SynthesisSpec& spec : p.specs) m.push_back(placed(machine_spec, machine, spec, p.adjust));
-  return m;
-}
-
-AdjustableSolve solve_adjustable_from(const AdjustableProblem& p, size_t start, bool shape_frozen, AdjustableMachine* m) {
+AdjustableSolve solve_adjustable_from(const AdjustableProblem& p, size_t lo, size_t hi, bool shape_frozen,
+                                      AdjustableMachine* m, int sum_rounds) {
   const size_t n = p.specs.size();
-  if (n == 1) return solve_adjustable(p, shape_frozen, m);
-  size_t lo = start, hi = start;  // the solved window
+  if (lo == 0 && hi + 1 == n) return solve_adjustable(p, shape_frozen, m, sum_rounds);
   AdjustableSolve last;  // of the last window, the whole range
   for (size_t radius = 1; lo > 0 || hi + 1 < n; radius *= 2) {
-    const size_t a = start >= radius ? start - radius : 0, b = std::min(n - 1, start + radius);
+    const size_t a = lo >= radius ? lo - radius : 0, b = std::min(n - 1, hi + radius);
     for (size_t i = lo; i-- > a;) (*m)[i] = placed(p.specs[i + 1], (*m)[i + 1], p.specs[i], p.adjust);
     for (size_t i = hi + 1; i <= b; ++i) (*m)[i] = placed(p.specs[i - 1], (*m)[i - 1], p.specs[i], p.adjust);
     AdjustableProblem window;
@@ -150,7 +142,7 @@ AdjustableSolve solve_adjustable_from(const AdjustableProblem& p, size_t start, 
     window.heights.assign(p.heights.begin() + a, p.heights.begin() + b + 1);
     window.specs.assign(p.specs.begin() + a, p.specs.begin() + b + 1);
     AdjustableMachine part(m->begin() + a, m->begin() + b + 1);
-    last = solve_adjustable(window, shape_frozen, &part);
+    last = solve_adjustable(window, shape_frozen, &part, sum_rounds);
     std::copy(part.begin(), part.end(), m->begin() + a);
     lo = a;
     hi = b;
@@ -170,12 +162,13 @@ AdjustableSolve evaluate_adjustable(const AdjustableProblem& p, const Adjustable
   return r;
 }
 
-AdjustableSolve solve_adjustable(const AdjustableProblem& p, bool shape_frozen, AdjustableMachine* machine) {
+AdjustableSolve solve_adjustable(const AdjustableProblem& p, bool shape_frozen, AdjustableMachine* machine,
+                                 int sum_rounds) {
   const size_t nh = p.specs.size();
   AdjustableSolve best = evaluate_adjustable(p, *machine);
   // A start that misses a check is first solved for Eq. 2.16 (unit weights).
   const bool plain_first = !best.feasible();
-  for (int round = plain_first ? -1 : 0; round < kSumRounds; ++round) {
+  for (int round = plain_first ? -1 : 0; round < sum_rounds; ++round) {
     std::vector<std::vector<double>> w(nh);
     std::vector<double> hw(nh, 1.0);
     double wl = 0.0;

@@ -35,11 +35,6 @@ struct AdjustableProblem {
 // state has the same theta, direction, branch and shared parameters.
 using AdjustableMachine = std::vector<LinkageState>;
 
-// The start of the solve: `machine` (one linkage and its timing) at every
-// height, the hip setting (if adjusted) moving the coupler curve by the
-// shift of the targets' centroid from `machine_spec`'s.
-AdjustableMachine place_machine(const AdjustableProblem& p, const SynthesisSpec& machine_spec, const LinkageState& machine);
-
 struct AdjustableSolve {
   std::vector<LinkageEvaluation> evaluations;  // exact, per height
   int violations = 0;                          // over every height
@@ -56,20 +51,23 @@ struct AdjustableSolve {
 // distances, Eq. 2.16's square root per target; length_scale: the path's
 // diagonal, proportional to the height), reached as `synth design` reaches
 // J: from Eq. 2.16 summed over heights (each over its length_scale^2) by
-// iteratively reweighted rounds. A round is kept only if it lowers the
-// number of violated checks, or keeps it and lowers the objective, so a
-// machine that is already the optimum comes back unchanged.
+// up to `sum_rounds` iteratively reweighted rounds. A round is kept only if
+// it lowers the number of violated checks, or keeps it and lowers the
+// objective, so a machine that is already the optimum comes back unchanged.
 // `shape_frozen`: the shared parameters stay as they are (settings only).
-AdjustableSolve solve_adjustable(const AdjustableProblem& p, bool shape_frozen, AdjustableMachine* machine);
+constexpr int kSumRounds = 8;
+AdjustableSolve solve_adjustable(const AdjustableProblem& p, bool shape_frozen, AdjustableMachine* machine,
+                                 int sum_rounds = kSumRounds);
 
-// The same by continuation from height `start`, whose state `machine`
-// holds (the others are placed from it): windows of heights about it,
-// growing by doubling, each solved from the last, the heights new to a
+// The same by continuation from the heights lo..hi (indices), whose states
+// `machine` holds (the others are placed from them): windows growing by
+// doubling on both sides, each solved from the last, the heights new to a
 // window placed from their nearest solved neighbour. A far height started
 // from the nominal machine can lead the whole solve into a basin where
 // every band is met with a poor path; growing the range keeps the machine
 // in the nominal's.
-AdjustableSolve solve_adjustable_from(const AdjustableProblem& p, size_t start, bool shape_frozen, AdjustableMachine* machine);
+AdjustableSolve solve_adjustable_from(const AdjustableProblem& p, size_t lo, size_t hi, bool shape_frozen,
+                                      AdjustableMachine* machine, int sum_rounds = kSumRounds);
 
 // The exact evaluation of the machine at every height, and the objective.
 AdjustableSolve evaluate_adjustable(const AdjustableProblem& p, const AdjustableMachine& machine);

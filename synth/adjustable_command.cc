@@ -38,7 +38,7 @@ double round_height(double h) { return std::round(h * 1e6) / 1e6; }
 std::vector<double> range_heights(double from, double to, double step) {
   require_in_range("--from", from, kMinHeight, kMaxHeight, "m");
   require_in_range("--to", to, kMinHeight, kMaxHeight, "m");
-  if (!std::isfinite(step) || !(step > 0)) throw InputError("--step", number_text(step), "must be a positive number of metres");
+  if (!std::isfinite(step) || !(step > 0) || step > 1.0) throw InputError("--step", number_text(step), "must be in (0, 1] m");
   if (from > to) throw InputError("--from", number_text(from), "must not be above --to (" + number_text(to) + ")");
   const double count = std::floor((to - from) / step + 1e-9) + 1;
   if (count > kMaxHeights) {
@@ -167,7 +167,7 @@ json checks_json(const std::vector<DesignCheck>& checks) {
 // The machine (shared parameters, timing, cam) and the table of settings.
 json adjustable_json(const AdjustableResult& r, double machine_height, const CamStage& cam) {
   json machine;
-  machine["height_m"] = machine_height;
+  machine["start_height_m"] = machine_height;  // the design the solve started from
   machine["adjust"] = problems::adjustments_text(r.problem.adjust);
   const std::vector<int> own = problems::adjusted_parameters(r.problem.adjust);
   json shared = json::object();
@@ -238,15 +238,14 @@ bool AdjustableResult::passed() const {
 }
 
 AdjustableResult design_adjustable(const DesignConfig& design_config, const std::vector<double>& heights, unsigned adjust,
-                                   const problems::LinkageState& machine, double machine_height, const DesignRun& design,
-                                   bool baseline, bool stop_at_failure, std::ostream& err) {
+                                   problems::AdjustableMachine start, size_t lo, size_t hi, const DesignRun& design,
+                                   const AdjustableRun& how, std::ostream& err) {
   // The machine's timing is the design's: the degrees its fits chose and
   // its cam's direction, whatever the linkage at a height would select.
   DesignConfig config = design_config;
   config.timing.degree = design.timing.timing.degree;
   config.timing.follower_degree = design.timing.follower.fit.degree;
   config.cam.direction = design.cam.spec.cam_direction > 0 ? "ccw" : "cw";
-  const CamStage& cam = design.cam;
   AdjustableResult r;
   r.problem.heights = heights;
   r.problem.adjust = adjust;
@@ -259,28 +258,23 @@ AdjustableResult design_adjustable(const DesignConfig& design_config, const std:
       for (double& x : *sd) x = std::max(0.0, x - margin / leg.band_sd);
     }
   }
-  // The continuation starts from the height nearest the machine's.
-  size_t start = 0;
-  for (size_t h = 0; h < heights.size(); ++h) {
-    if (std::abs(heights[h] - machine_height) < std::abs(heights[start] - machine_height)) start = h;
-  }
-  r.machine = problems::place_machine(r.problem, height_spec(config, machine_height), machine);
-  if (baseline && adjust != problems::kAdjustNone) {
-    problems::AdjustableMachine frozen = r.machine;
-    r.baseline = problems::solve_adjustable_from(r.problem, start, true, &frozen);
+  if (how.baseline && adjust != problems::kAdjustNone) {
+    problems::AdjustableMachine frozen = start;
+    r.baseline = problems::solve_adjustable_from(r.problem, lo, hi, true, &frozen, how.sum_rounds);
     if (!config.linkage.quiet) {
       err << "  settings only (shape as designed): " << r.baseline->violations << " linkage conditions missed\n";
     }
   }
-  r.solve = problems::solve_adjustable_from(r.problem, start, false, &r.machine);
+  r.machine = std::move(start);
+  r.solve = problems::solve_adjustable_from(r.problem, lo, hi, false, &r.machine, how.sum_rounds);
   if (!config.linkage.quiet) {
     err << "  one machine over " << heights.size() << " heights (" << problems::adjustments_text(adjust)
         << "): " << r.solve.violations << " linkage conditions missed, sum of J/diagonal " << r.solve.objective << "\n";
   }
-  if (stop_at_failure && !r.solve.feasible()) return r;
+  if (how.stop_at_failure && !r.solve.feasible()) return r;
   for (size_t h = 0; h < heights.size(); ++h) {
-    r.heights.push_back(judge_height(config, heights[h], r.machine[h], cam));
-    if (stop_at_failure && !r.heights.back().passed()) break;
+    r.heights.push_back(judge_height(config, heights[h], r.machine[h], design.cam));
+    if (how.stop_at_failure && !r.heights.back().passed()) break;
   }
   return r;
 }
@@ -291,14 +285,19 @@ int run_adjustable(const AdjustableOptions& o, std::ostream& out, std::ostream& 
   const std::vector<double> heights = range_heights(*o.from, *o.to, o.step);
   const unsigned adjust = problems::parse_adjustments(o.adjust, "--adjust");
   const double nominal = round_height(o.nominal.value_or((*o.from + *o.to) / 2));
-  require_in_range("--nominal", nominal, kMinHeight, kMaxHeight, "m");
+  require_in_range("--nominal", nominal, *o.from, *o.to, "m (within the range)");
   DesignConfig config = load_range_config(o.config_file, o.settings);
   config.linkage.quiet = o.quiet;
   check_outputs({{"-o", o.output_file, ""}}, {o.config_file});
   if (!o.quiet) err << "synth adjustable: the machine's design at " << nominal << " m\n";
   const DesignRun design = run_pipeline(height_config(config, nominal, o.quiet), err);
-  const AdjustableResult r = design_adjustable(config, heights, adjust, design.linkage.result.design, nominal, design,
-                                               true, false, err);
+  size_t start = 0;
+  for (size_t h = 0; h < heights.size(); ++h) {
+    if (std::abs(heights[h] - nominal) < std::abs(heights[start] - nominal)) start = h;
+  }
+  const AdjustableResult r = design_adjustable(
+      config, heights, adjust, problems::AdjustableMachine(heights.size(), design.linkage.result.design), start, start,
+      design, AdjustableRun{}, err);
   json doc = adjustable_json(r, nominal, design.cam);
   doc["synth_version"] = SYNTH_VERSION;
   doc["config"] = config_to_json(config);
@@ -326,23 +325,35 @@ int run_family(const FamilyOptions& o, std::ostream& out, std::ostream& err) {
   const std::vector<double> heights = range_heights(o.from, o.to, kStep);
   const unsigned adjust = problems::parse_adjustments(o.adjust, "--adjust");
   const double reference = round_height(o.nominal.value_or((o.from + o.to) / 2));
-  require_in_range("--nominal", reference, kMinHeight, kMaxHeight, "m");
+  require_in_range("--nominal", reference, o.from, o.to, "m (within the range)");
   DesignConfig config = load_range_config(o.config_file, o.settings);
   check_outputs({{"-o", o.output_file, ""}}, {o.config_file});
   if (!o.quiet) err << "synth family: the design at " << reference << " m, scaled for each size\n";
   const DesignRun design = run_pipeline(height_config(config, reference, o.quiet), err);
   config.linkage.quiet = true;
-  // Each size is the design scaled to the middle of its interval (same
-  // crank angles, so the same cam), then solved over the interval.
+  // Each size starts from the design scaled to its lowest height and grows
+  // upwards, each longer interval solved from the machine of the longest
+  // one served so far (same crank angles throughout, so the same cam).
+  // Only the plain Eq. 2.16 round and one reweighted round are solved.
   std::map<std::pair<int, int>, AdjustableResult> tried;
-  auto size_height = [&](int first, int last) { return round_height((heights[first] + heights[last]) / 2); };
+  std::map<int, int> longest;  // first -> last of the longest interval served
+  AdjustableRun how;
+  how.baseline = false;
+  how.stop_at_failure = true;
+  how.sum_rounds = 1;
   auto serves = [&](int first, int last) {
-    const double mid = size_height(first, last);
     const std::vector<double> sub(heights.begin() + first, heights.begin() + last + 1);
-    AdjustableResult r = design_adjustable(config, sub, adjust, problems::scaled_linkage(design.linkage.result.design, mid / reference),
-                                           mid, design, false, true, err);
+    problems::AdjustableMachine start(sub.size(), problems::scaled_linkage(design.linkage.result.design, heights[first] / reference));
+    size_t hi = 0;
+    if (longest.count(first)) {
+      const problems::AdjustableMachine& known = tried.at({first, longest[first]}).machine;
+      hi = known.size() - 1;
+      std::copy(known.begin(), known.end(), start.begin());
+    }
+    AdjustableResult r = design_adjustable(config, sub, adjust, std::move(start), 0, hi, design, how, err);
     const bool ok = r.passed();
     if (!o.quiet) err << "  size " << heights[first] << "-" << heights[last] << " m: " << (ok ? "served" : "not served") << "\n";
+    if (ok && (!longest.count(first) || longest[first] < last)) longest[first] = last;
     tried.emplace(std::pair{first, last}, std::move(r));
     return ok;
   };
@@ -356,7 +367,7 @@ int run_family(const FamilyOptions& o, std::ostream& out, std::ostream& err) {
   doc["machines_tried"] = tried.size();
   json sj = json::array();
   for (const problems::SizeInterval& s : sizes) {
-    json one = adjustable_json(tried.at({s.first, s.last}), size_height(s.first, s.last), design.cam);
+    json one = adjustable_json(tried.at({s.first, s.last}), heights[s.first], design.cam);
     one["from_m"] = heights[s.first];
     one["to_m"] = heights[s.last];
     sj.push_back(one);

@@ -51,20 +51,26 @@ struct HeightJudgement {
   bool passed() const { return judged && failure.empty(); }
 };
 
-// A machine over heights: solved from `machine` (`design`'s linkage, or it
-// scaled, for `machine_height`; its timing and cam are `design`'s) and
-// judged height by height.
+// A machine over heights: solved by continuation from `start`, whose
+// states lo..hi are known (the design's linkage, or it scaled, or a machine
+// solved for part of the range; its timing and cam are `design`'s), and
+// judged height by height (up to the first failure with stop_at_failure).
 struct AdjustableResult {
   problems::AdjustableProblem problem;
   problems::AdjustableMachine machine;
   problems::AdjustableSolve solve;
-  std::optional<problems::AdjustableSolve> baseline;  // settings only, shape of `machine`
+  std::optional<problems::AdjustableSolve> baseline;  // settings only, the start's shape
   std::vector<HeightJudgement> heights;
   bool passed() const;
 };
+struct AdjustableRun {
+  bool baseline = true;
+  bool stop_at_failure = false;
+  int sum_rounds = problems::kSumRounds;
+};
 AdjustableResult design_adjustable(const DesignConfig& config, const std::vector<double>& heights, unsigned adjust,
-                                   const problems::LinkageState& machine, double machine_height, const DesignRun& design,
-                                   bool baseline, bool stop_at_failure, std::ostream& err);
+                                   problems::AdjustableMachine start, size_t lo, size_t hi, const DesignRun& design,
+                                   const AdjustableRun& how, std::ostream& err);
 
 // Exit 0: every height passes; 3: some do not (named; the document is
 // still written); 2: bad input (nothing written).

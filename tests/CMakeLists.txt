@@ -29,6 +29,7 @@ synth_test(machine_extent_test)
 synth_test(machine_drawing_test)
 target_compile_definitions(machine_drawing_test PRIVATE SYNTH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 synth_test(tradeoff_front_test)
+synth_test(adjustable_test)
 target_compile_definitions(cam_test PRIVATE SYNTH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:synth>)
