@@ -142,7 +142,9 @@ AdjustableSolve solve_adjustable_from(const AdjustableProblem& p, size_t lo, siz
     window.heights.assign(p.heights.begin() + a, p.heights.begin() + b + 1);
     window.specs.assign(p.specs.begin() + a, p.specs.begin() + b + 1);
     AdjustableMachine part(m->begin() + a, m->begin() + b + 1);
-    last = solve_adjustable(window, shape_frozen, &part, sum_rounds);
+    // Only the whole range is polished for J; a window is made feasible.
+    const bool whole = a == 0 && b + 1 == n;
+    last = solve_adjustable(window, shape_frozen, &part, whole ? sum_rounds : 0);
     std::copy(part.begin(), part.end(), m->begin() + a);
     lo = a;
     hi = b;

@@ -62,7 +62,8 @@ AdjustableSolve solve_adjustable(const AdjustableProblem& p, bool shape_frozen, 
 // The same by continuation from the heights lo..hi (indices), whose states
 // `machine` holds (the others are placed from them): windows growing by
 // doubling on both sides, each solved from the last, the heights new to a
-// window placed from their nearest solved neighbour. A far height started
+// window placed from their nearest solved neighbour (a window short of the
+// whole range only made feasible, by Eq. 2.16). A far height started
 // from the nominal machine can lead the whole solve into a basin where
 // every band is met with a poor path; growing the range keeps the machine
 // in the nominal's.

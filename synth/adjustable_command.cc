@@ -23,9 +23,6 @@ using nlohmann::json;
 
 constexpr double kMinHeight = 0.5, kMaxHeight = 2.5;  // m, as synth linkage takes them
 constexpr int kMaxHeights = 400;
-// The one cam: the cam stage at every height must make the machine's cam
-// (the same theta_i, so the same timing); relative difference allowed.
-constexpr double kSameCam = 1e-9;
 // deg: the solve keeps the hip and knee this far inside their bands, and
 // the knee this much further from full extension, than the checks ask: the
 // timing stage's fitted crank angles and the cam's simulated motion differ
@@ -78,11 +75,9 @@ double band_margin(const std::vector<double>& v, const std::function<double(size
   return rad_to_deg(m);
 }
 
-double relative_difference(double a, double b) { return std::abs(a - b) / std::max({std::abs(a), std::abs(b), 1e-300}); }
-
 // The exact stages at one height: the linkage's checks, then (if they pass)
-// timing, cam and simulation with every check of synth design, and the cam
-// held against the machine's.
+// timing, the machine's one cam (this height's follower profile held
+// against it) and simulation, with every check of synth design.
 HeightJudgement judge_height(const DesignConfig& config, double h, const problems::LinkageState& state, const CamStage& cam) {
   HeightJudgement j;
   j.height = h;
@@ -103,16 +98,7 @@ HeightJudgement judge_height(const DesignConfig& config, double h, const problem
   j.judged = true;
   std::ostream quiet(nullptr);
   try {
-    judge_design(hc, &run, quiet);
-    const problems::CamDesign& a = run.cam.design;
-    const problems::CamDesign& b = cam.design;
-    const double diff = std::max({relative_difference(a.pivot_distance, b.pivot_distance),
-                                  relative_difference(a.prime_radius, b.prime_radius),
-                                  relative_difference(a.base_radius, b.base_radius),
-                                  relative_difference(a.max_pressure_angle, b.max_pressure_angle),
-                                  run.cam.spec.cam_direction == cam.spec.cam_direction ? 0.0 : 1.0});
-    run.checks.push_back({"cam", "same_cam_as_machine", diff, kSameCam, diff <= kSameCam});
-    if (diff > kSameCam) j.failure = "stage cam: check same_cam_as_machine failed: " + number_text(diff) + " (bound 1e-09)";
+    judge_design(hc, &run, quiet, &cam);
   } catch (const InfeasibleError& e) {
     j.failure = e.what();
   }

@@ -1,6 +1,8 @@
 #include "synth/cam_command.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -150,6 +152,24 @@ CamStage cam_stage(const CamCommandOptions& o, const json& timing_doc, const std
   stage.simulation = problems::simulate_cam(t, spec, d, o.shaft_radius_m);
   stage.machine = problems::machine_layout(t, spec, d, o.shaft_radius_m);
   doc["simulation"] = problems::simulation_to_json(stage.simulation);
+  return stage;
+}
+
+namespace {
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+}  // namespace
+
+CamStage cam_stage_with(const CamCommandOptions& o, const json& timing_doc, const std::string& origin, const CamStage& cam,
+                        double* profile_difference_deg) {
+  CamStage stage = cam;
+  const problems::TimingDocument t = problems::timing_document_from_json(timing_doc, origin);
+  const problems::CamProfile follower = problems::cam_profile(t, profile_source(o.profile));
+  double diff = t.direction == cam.spec.crank_direction ? 0.0 : kInfinity;
+  for (int k = 0; k < 3600; ++k) diff = std::max(diff, std::abs(follower(0.1 * k) - cam.spec.follower(0.1 * k)));
+  *profile_difference_deg = diff;
+  stage.simulation = problems::simulate_cam(t, stage.spec, stage.design, o.shaft_radius_m);
+  stage.machine = problems::machine_layout(t, stage.spec, stage.design, o.shaft_radius_m);
+  stage.doc["simulation"] = problems::simulation_to_json(stage.simulation);
   return stage;
 }
 

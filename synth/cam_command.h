@@ -49,6 +49,14 @@ struct CamStage {
 CamStage cam_stage(const CamCommandOptions& o, const nlohmann::json& timing_doc, const std::string& origin,
                    std::ostream& err);
 
+// The cam stage with its cam already designed (`cam`: one cam for a
+// machine at several settings): `cam`'s design simulated and laid out with
+// this timing document's linkage. The largest difference (deg) between this
+// document's follower profile and the one `cam` was designed for goes to
+// *profile_difference_deg (infinite if the crank turns the other way).
+CamStage cam_stage_with(const CamCommandOptions& o, const nlohmann::json& timing_doc, const std::string& origin,
+                        const CamStage& cam, double* profile_difference_deg);
+
 // "auto" -> unset, else the number (InputError naming --alpha-max).
 std::optional<double> parse_alpha_max(const std::string& text);
 

@@ -345,8 +345,10 @@ CamStage smaller_cam(const CamCommandOptions& o, const json& timing_doc, std::os
 }
 
 // Timing, follower profile and gears; then the cam and the simulation, each checked.
+// With `machine_cam`, its cam, which this timing's follower profile must be.
+constexpr double kSameProfileDeg = 1e-9;
 void run_timing_and_cam(const DesignConfig& config, TimingCommandOptions timing_options, CamCommandOptions cam_options,
-                        std::ostream& err, DesignRun* run, CheckList* c) {
+                        std::ostream& err, DesignRun* run, CheckList* c, const CamStage* machine_cam = nullptr) {
   const LinkageStage& linkage = run->linkage;
   if (linkage.spec.cam) {
     timing_options.degree = linkage.spec.cam->interpolation->harmonics;
@@ -356,7 +358,13 @@ void run_timing_and_cam(const DesignConfig& config, TimingCommandOptions timing_
   const TimingStage& timing = run->timing;
   c->require("timing", "seam_residual", timing.timing.fit.seam_residual, 1e-9, timing.timing.fit.seam_residual <= 1e-9);
   c->require("timing", "ik_failures", timing.timing.joints.ik_failures, 0, timing.timing.joints.ik_failures == 0);
-  run->cam = in_stage("cam", config, [&] { return smaller_cam(cam_options, timing.doc, err); });
+  if (machine_cam) {
+    double diff = 0;
+    run->cam = in_stage("cam", config, [&] { return cam_stage_with(cam_options, timing.doc, "timing stage", *machine_cam, &diff); });
+    c->require("cam", "profile_difference_deg", diff, kSameProfileDeg, diff <= kSameProfileDeg);
+  } else {
+    run->cam = in_stage("cam", config, [&] { return smaller_cam(cam_options, timing.doc, err); });
+  }
   const problems::CamDesign& d = run->cam.design;
   const problems::CamSimulation& sim = run->cam.simulation;
   const double alpha = run->cam.spec.alpha_max;
@@ -436,11 +444,11 @@ LinkageCommandOptions design_linkage_options(const DesignConfig& config) {
   return linkage_options;
 }
 
-void judge_design(const DesignConfig& config, DesignRun* run, std::ostream& err) {
+void judge_design(const DesignConfig& config, DesignRun* run, std::ostream& err, const CamStage* machine_cam) {
   CheckList checks{&run->checks};
   run->checks.clear();
   check_linkage_stage(run->linkage, &checks);
-  run_timing_and_cam(config, config.timing, config.cam, err, run, &checks);
+  run_timing_and_cam(config, config.timing, config.cam, err, run, &checks, machine_cam);
 }
 
 DesignRun run_pipeline(const DesignConfig& config, std::ostream& err) {

@@ -77,7 +77,10 @@ LinkageCommandOptions design_linkage_options(const DesignConfig& config);
 // The stages after the linkage (timing, cam, simulation) on run->linkage and
 // every check of the pipeline (run->checks, from the linkage's own); throws
 // InfeasibleError at the first check missed, the checks so far recorded.
-void judge_design(const DesignConfig& config, DesignRun* run, std::ostream& err);
+// With `machine_cam`, that cam is the design's (not designed again): the
+// timing's follower profile must be the one it was made for (check
+// profile_difference_deg), and it is simulated with this linkage.
+void judge_design(const DesignConfig& config, DesignRun* run, std::ostream& err, const CamStage* machine_cam = nullptr);
 
 // Patient shortcuts of the command line (turned into --set lines).
 struct DesignShortcuts {

@@ -41,4 +41,5 @@ add_test(NAME cli_codesign COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_codesign
 add_test(NAME cli_interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_interrupt.sh $<TARGET_FILE:synth>)
 add_test(NAME cli_determinism COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_determinism.sh $<TARGET_FILE:synth>)
 add_test(NAME cli_sizes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sizes.sh $<TARGET_FILE:synth>)
+add_test(NAME cli_adjustable COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_adjustable.sh $<TARGET_FILE:synth>)
 add_test(NAME cli_option_contract COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_option_contract.sh $<TARGET_FILE:synth>)

@@ -471,5 +471,18 @@ rc=$?
 if [ $rc -eq 3 ] && [ -s "$dir/failsweep.json" ] && grep -q "none of the 1 designs passed" "$dir/stderr"; then pass=$((pass+1))
 else echo "FAIL (sweep heights where every design fails): exit $rc"; cat "$dir/stderr"; fail=$((fail+1)); fi
 
+# synth adjustable and synth family: the range and the adjustments, refused before any design runs.
+expect_error "^synth: --from = 1.8: must not be above --to (1.7)" adjustable --from 1.8 --to 1.7
+expect_error "^synth: --step = 0: must be in (0, 1\] m" adjustable --from 1.7 --to 1.8 --step 0
+expect_error "^synth: --step = -0.01: must be in (0, 1\] m" adjustable --from 1.7 --to 1.8 --step -0.01
+expect_error "^synth: --adjust = hip,knee: unknown adjustment 'knee'" adjustable --from 1.7 --to 1.8 --adjust hip,knee
+expect_error "^synth: --adjust = hip,hip: names 'hip' twice" adjustable --from 1.7 --to 1.8 --adjust hip,hip
+expect_error "^synth: --nominal = 1.9: must be in \[1.7, 1.8\] m (within the range)" adjustable --from 1.7 --to 1.8 --nominal 1.9
+expect_error "^synth: --set: linkage.height_m: the heights come from --from and --to" adjustable --from 1.7 --to 1.8 --set linkage.height_m=1.7
+expect_error "--to" adjustable --from 1.7
+expect_error "^synth: --from = 2.2: must not be above --to (2.13)" family --from 2.2
+expect_error "^synth: --adjust = crank,: none, or a comma list" family --adjust crank,
+expect_error "^synth: --to = 3: must be in \[0.5, 2.5\] m" family --to 3
+
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -87,5 +87,13 @@ contract tradeoff --size-bounds "1e-308 1,2"  # a tiny cam likewise; 1,2: two bo
 for o in --counts-per-rev --window; do
   contract kinematics $o "" --recording "$dir/rec.csv"
 done
+# synth adjustable and synth family (refused before any design runs)
+contract adjustable --from "" --to 1.8
+contract adjustable --to "" --from 1.7
+contract adjustable --step "" --from 1.7 --to 1.8
+contract adjustable --nominal "" --from 1.7 --to 1.8
+for o in --from --to --nominal; do
+  contract family $o ""
+done
 echo "$pass passed, $fail failed, $skipped skipped"
 [ $fail -eq 0 ]
