@@ -16,10 +16,9 @@
 
 namespace synth {
 
-struct AdjustableOptions {
-  std::optional<double> from, to;
-  double step = 0.01;
-  std::optional<double> nominal;  // m; default: the middle of the range
+// What synth adjustable and synth family share.
+struct MachineRangeOptions {
+  std::optional<double> nominal;  // m: the height the one design is made at; default the middle of the range
   std::string adjust = "hip";
   std::string config_file;
   std::vector<std::string> settings;
@@ -28,15 +27,13 @@ struct AdjustableOptions {
   bool quiet = false;
 };
 
-struct FamilyOptions {
+struct AdjustableOptions : MachineRangeOptions {
+  std::optional<double> from, to;
+  double step = 0.01;
+};
+
+struct FamilyOptions : MachineRangeOptions {
   double from = 1.37, to = 2.13;
-  std::optional<double> nominal;  // m: the height the one design is made at; default the middle
-  std::string adjust = "hip";
-  std::string config_file;
-  std::vector<std::string> settings;
-  std::string output_file;
-  bool json_stdout = false;
-  bool quiet = false;
 };
 
 // One height of an adjustable machine, judged by the exact stages.

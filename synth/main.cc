@@ -305,17 +305,16 @@ void add_design_command(CLI::App& app, synth::DesignCommandOptions& o, synth::De
   c->add_flag("-q,--quiet", o.quiet, "No progress on stderr");
 }
 
-void add_adjustable_options(CLI::App* c, std::string& adjust, std::optional<double>& nominal, std::string& config,
-                            std::vector<std::string>& settings, std::string& output, bool& json, bool& quiet) {
-  c->add_option("--adjust", adjust, "none | a comma list of hip (the hip's place in the machine), crank (slotted crank), "
+void add_machine_range_options(CLI::App* c, synth::MachineRangeOptions& o) {
+  c->add_option("--adjust", o.adjust, "none | a comma list of hip (the hip's place in the machine), crank (slotted crank), "
                 "coupler-point (its distance and angle): set per height")
       ->capture_default_str();
-  c->add_option("--nominal", nominal, "Height the machine is designed at, m (default: the middle of the range)");
-  c->add_option("--config", config, "Design configuration JSON (as synth design)");
-  c->add_option("--set", settings, "Override one design option: section.key=value (repeatable)");
-  c->add_option("-o,--output", output, "Write the result as JSON to this file");
-  c->add_flag("--json", json, "Print the JSON on stdout instead of the table");
-  c->add_flag("-q,--quiet", quiet, "No progress on stderr");
+  c->add_option("--nominal", o.nominal, "Height the machine is designed at, m (default: the middle of the range)");
+  c->add_option("--config", o.config_file, "Design configuration JSON (as synth design)");
+  c->add_option("--set", o.settings, "Override one design option: section.key=value (repeatable)");
+  c->add_option("-o,--output", o.output_file, "Write the result as JSON to this file");
+  c->add_flag("--json", o.json_stdout, "Print the JSON on stdout instead of the table");
+  c->add_flag("-q,--quiet", o.quiet, "No progress on stderr");
 }
 
 void add_adjustable_commands(CLI::App& app, synth::AdjustableOptions& a, synth::FamilyOptions& f) {
@@ -323,11 +322,11 @@ void add_adjustable_commands(CLI::App& app, synth::AdjustableOptions& a, synth::
   c->add_option("--from", a.from, "Lowest height, m")->required();
   c->add_option("--to", a.to, "Highest height, m")->required();
   c->add_option("--step", a.step, "Height step, m")->capture_default_str();
-  add_adjustable_options(c, a.adjust, a.nominal, a.config_file, a.settings, a.output_file, a.json_stdout, a.quiet);
+  add_machine_range_options(c, a);
   CLI::App* fc = app.add_subcommand("family", "The fewest machine sizes serving a range of heights at 1 cm steps");
   fc->add_option("--from", f.from, "Lowest height, m")->capture_default_str();
   fc->add_option("--to", f.to, "Highest height, m")->capture_default_str();
-  add_adjustable_options(fc, f.adjust, f.nominal, f.config_file, f.settings, f.output_file, f.json_stdout, f.quiet);
+  add_machine_range_options(fc, f);
 }
 
 void add_tradeoff_command(CLI::App& app, synth::TradeoffOptions& o, synth::TradeoffMergeOptions& m) {

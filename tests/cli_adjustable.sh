@@ -21,11 +21,11 @@ PY
   then pass=$((pass+1)); else echo "FAIL ($1)"; fail=$((fail+1)); fi
 }
 
-if "$synth" adjustable -q --from 1.74 --to 1.76 --config "$dir/cheap.json" -o "$dir/adj.json" > "$dir/stdout"; then
-  pass=$((pass+1))
-else
-  echo "FAIL (adjustable 1.74-1.76): exit $?"; fail=$((fail+1))
-fi
+run() {  # run COMMAND ARGS...: exit 0 expected
+  if "$synth" "$@" -q --config "$dir/cheap.json" > "$dir/stdout"; then pass=$((pass+1)); else echo "FAIL ($*): exit $?"; fail=$((fail+1)); fi
+}
+
+run adjustable --from 1.74 --to 1.76 -o "$dir/adj.json"
 check "every height served by one machine" '
 hs = d["heights"]
 assert [h["height_m"] for h in hs] == [1.74, 1.75, 1.76], hs
@@ -44,11 +44,7 @@ assert len(set(pivots)) == 3, pivots  # the hip setting differs per height
 assert hs[1]["J_m"] < hs[0]["J_m"] and hs[1]["J_m"] < hs[2]["J_m"]
 ' "$dir/adj.json"
 
-if "$synth" family -q --from 1.74 --to 1.77 --config "$dir/cheap.json" -o "$dir/family.json" > "$dir/stdout"; then
-  pass=$((pass+1))
-else
-  echo "FAIL (family 1.74-1.77): exit $?"; fail=$((fail+1))
-fi
+run family --from 1.74 --to 1.77 -o "$dir/family.json"
 check "the sizes cover the range with no gap or overlap" '
 sizes = d["sizes"]
 assert d["size_count"] == len(sizes) >= 1
