@@ -216,6 +216,15 @@ void print_table(const AdjustableResult& r, std::ostream& out) {
   }
 }
 
+// The first check missed: by a height's exact stages, or by the solve.
+std::string first_failure(const AdjustableResult& r) {
+  if (!r.heights.empty()) return r.heights.back().failure;
+  for (const problems::LinkageEvaluation& ev : r.solve.evaluations) {
+    if (!ev.violations.empty()) return "stage linkage: " + problems::describe(ev.violations.front());
+  }
+  return "not judged";
+}
+
 }  // namespace
 
 bool AdjustableResult::passed() const {
@@ -339,6 +348,10 @@ int run_family(const FamilyOptions& o, std::ostream& out, std::ostream& err) {
     AdjustableResult r = design_adjustable(config, sub, adjust, std::move(start), 0, hi, design, how, err);
     const bool ok = r.passed();
     if (!o.quiet) err << "  size " << heights[first] << "-" << heights[last] << " m: " << (ok ? "served" : "not served") << "\n";
+    if (!ok && first == last) {
+      throw InfeasibleError("height " + number_text(heights[first]) + " m is served by no size (" + problems::adjustments_text(adjust) +
+                            "): " + first_failure(r));
+    }
     if (ok && (!longest.count(first) || longest[first] < last)) longest[first] = last;
     tried.emplace(std::pair{first, last}, std::move(r));
     return ok;
