@@ -30,14 +30,6 @@ struct Tie {
   }
 };
 
-geometry::Point2 centroid(const std::vector<geometry::Point2>& q) {
-  geometry::Point2 c{0.0, 0.0};
-  for (const geometry::Point2& p : q) {
-    c.x += p.x / static_cast<double>(q.size());
-    c.y += p.y / static_cast<double>(q.size());
-  }
-  return c;
-}
 
 // Eq. 2.16 of every height over the fixed theta_i, with per-target weights
 // `w[h]` and per-height weights `hw[h]`; every height's conditions.
@@ -79,6 +71,15 @@ bool better(const AdjustableSolve& a, const AdjustableSolve& b) {
 }
 
 }  // namespace
+
+geometry::Point2 centroid(const std::vector<geometry::Point2>& q) {
+  geometry::Point2 c{0.0, 0.0};
+  for (const geometry::Point2& p : q) {
+    c.x += p.x / static_cast<double>(q.size());
+    c.y += p.y / static_cast<double>(q.size());
+  }
+  return c;
+}
 
 unsigned parse_adjustments(const std::string& text, const std::string& option) {
   if (text == "none") return kAdjustNone;

@@ -25,6 +25,10 @@ std::string adjustments_text(unsigned adjust);
 // The linkage parameters set per height (FourBarParam indices).
 std::vector<int> adjusted_parameters(unsigned adjust);
 
+// The mean of the points: where the hip setting starts a new height from
+// its neighbour's (moved by the shift of the targets' centroid).
+geometry::Point2 centroid(const std::vector<geometry::Point2>& q);
+
 struct AdjustableProblem {
   std::vector<double> heights;        // m
   std::vector<SynthesisSpec> specs;   // one per height, same number of targets

@@ -88,6 +88,11 @@ TEST(AdjustableMachine, HipSettingsFollowTheScaledDesign) {
     const double dx = m[h].linkage.p[geometry::kPivotX] - scaled.linkage.p[geometry::kPivotX];
     const double dy = m[h].linkage.p[geometry::kPivotY] - scaled.linkage.p[geometry::kPivotY];
     EXPECT_LT(std::hypot(dx, dy), 0.01) << heights[h];  // m
+    // The hip setting follows the ankle path: it moves as the targets' centroid does.
+    const geometry::Point2 c = centroid(p.specs[h].targets), c0 = centroid(p.specs[1].targets);
+    const double sx = m[h].linkage.p[geometry::kPivotX] - d.linkage.p[geometry::kPivotX];
+    const double sy = m[h].linkage.p[geometry::kPivotY] - d.linkage.p[geometry::kPivotY];
+    EXPECT_LT(std::hypot(sx - (c.x - c0.x), sy - (c.y - c0.y)), 0.003) << heights[h];  // m
     for (int k = geometry::kCrank; k < geometry::kNumFourBarParams; ++k) EXPECT_EQ(m[h].linkage.p[k], d.linkage.p[k]);
   }
   const double j = s.evaluations[1].sum_distance;
