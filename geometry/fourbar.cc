@@ -107,4 +107,14 @@ bool coupler_point(const FourBar& fb, double theta, double* x, double* y, double
   return true;
 }
 
+FourBar transformed(const FourBar& fb, std::complex<double> z, std::complex<double> t) {
+  FourBar out = fb;
+  const std::complex<double> a = z * std::complex<double>(fb.pivot_x(), fb.pivot_y()) + t;
+  out.p[kPivotX] = a.real();
+  out.p[kPivotY] = a.imag();
+  for (int k : {kCrank, kCoupler, kRocker, kFrame, kPointDistance}) out.p[static_cast<size_t>(k)] *= std::abs(z);
+  out.p[kFrameAngle] += std::arg(z);
+  return out;
+}
+
 }  // namespace synth::geometry

@@ -6,6 +6,7 @@
 // metres. The hip is the origin, x forward, y up.
 #include <array>
 #include <cmath>
+#include <complex>
 #include <vector>
 
 namespace synth::geometry {
@@ -112,5 +113,9 @@ std::vector<CurveSample> sample_coupler_curve(const FourBar& fb, int n, double t
 // via forward-mode differentiation of fourbar_pose).
 bool coupler_point(const FourBar& fb, double theta, double* x, double* y,
                    double* dx_dtheta = nullptr, double* dy_dtheta = nullptr);
+
+// The linkage moved by x -> z x + t (complex z: rotation by arg z, scale by
+// |z|): its coupler curve is the curve so moved, at the same crank angles.
+FourBar transformed(const FourBar& fb, std::complex<double> z, std::complex<double> t);
 
 }  // namespace synth::geometry

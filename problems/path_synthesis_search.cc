@@ -49,19 +49,6 @@ FourBar random_shape(Rng& rng, double min_transmission) {
   }
 }
 
-// Applies x -> z x + t (complex z: rotation and scale) to a linkage.
-FourBar transformed(const FourBar& fb, std::complex<double> z, std::complex<double> t) {
-  FourBar out = fb;
-  const std::complex<double> a = z * std::complex<double>(fb.pivot_x(), fb.pivot_y()) + t;
-  out.p[geometry::kPivotX] = a.real();
-  out.p[geometry::kPivotY] = a.imag();
-  for (int k : {geometry::kCrank, geometry::kCoupler, geometry::kRocker, geometry::kFrame, geometry::kPointDistance}) {
-    out.p[static_cast<size_t>(k)] *= std::abs(z);
-  }
-  out.p[geometry::kFrameAngle] += std::arg(z);
-  return out;
-}
-
 struct Sampled {
   std::vector<Point2> pts;
   std::vector<bool> valid;
@@ -139,7 +126,7 @@ bool place_on_targets(const SynthesisSpec& spec, const FourBar& shape, FourBar* 
       const geometry::OrderedMatch m = geometry::match_in_order(moved, curve.valid, spec.targets, 10);
       if (!m.ok) break;
       if (it == kRefits) {
-        const FourBar candidate = transformed(shape, z, t);
+        const FourBar candidate = geometry::transformed(shape, z, t);
         // Prefer placements whose pivots already sit where they must.
         const double cost =
             m.cost * (1.0 + static_cast<double>(shape_violations + check_placement(spec, candidate).size()));
@@ -175,6 +162,13 @@ struct Candidate {
 };
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double weighted_sum_distance(const SynthesisSpec& spec, const LinkageEvaluation& ev) {
+  double s = 0;
+  for (size_t i = 0; i < ev.distance.size(); ++i) s += spec.weights[i] * ev.distance[i];
+  return s;
+}
+
 constexpr int kExploreIterations = 100;  // a stage-1 fit in all
 constexpr int kProbeIterations = 30;     // first part, which every start gets
 constexpr double kKeptFraction = 0.3;    // of the probes, continued to the full count
@@ -236,6 +230,33 @@ solvers::SolveResult solve_local(const SynthesisSpec& spec, Objective objective,
   return solvers::solve_with_ceres(problem, o);
 }
 
+// Eq. 2.16 with weights w_i / d_i (d_i from the last round, floored at a
+// twentieth of the mean so no weight runs away) is the sum at its fixed
+// point.
+bool polish_sum_of_distances(const SynthesisSpec& spec, Backend backend, int rounds, double min_gain, LinkageState* state,
+                             std::string* status) {
+  LinkageEvaluation ev = evaluate_linkage(spec, *state);
+  if (!ev.feasible()) return false;
+  double sum = weighted_sum_distance(spec, ev);
+  bool lowered = false;
+  for (int k = 0; k < rounds; ++k) {
+    SynthesisSpec s = spec;
+    const double floor = 0.05 * ev.sum_distance / static_cast<double>(ev.distance.size());
+    for (size_t i = 0; i < s.weights.size(); ++i) s.weights[i] = spec.weights[i] / std::max(ev.distance[i], floor);
+    LinkageState next = *state;
+    const solvers::SolveResult sr = solve_local(s, Objective::kDistance, ConstraintSet::kAll, backend, &next);
+    LinkageEvaluation e = evaluate_linkage(spec, next);
+    const double next_sum = e.feasible() ? weighted_sum_distance(spec, e) : kInf;
+    if (!(next_sum < sum * (1 - min_gain))) break;
+    sum = next_sum;
+    ev = std::move(e);
+    *state = next;
+    if (status) *status = sr.status;
+    lowered = true;
+  }
+  return lowered;
+}
+
 namespace {
 
 // Stage 1: random shapes placed on the targets and fitted; the `refine`
@@ -290,35 +311,9 @@ struct Refined {
   bool cognate = false;
 };
 
-double weighted_sum_distance(const SynthesisSpec& spec, const LinkageEvaluation& ev) {
-  double s = 0;
-  for (size_t i = 0; i < ev.distance.size(); ++i) s += spec.weights[i] * ev.distance[i];
-  return s;
-}
-
-// The sum of distances from a feasible design: Eq. 2.16 with weights
-// w_i / d_i (d_i from the last round, floored at a twentieth of the mean
-// so no weight runs away) is the sum at its fixed point. Rounds that lose
-// feasibility or do not lower the sum are dropped.
 constexpr int kSumRounds = 8;
 void polish_sum(const SynthesisSpec& spec, Backend backend, Refined* r) {
-  LinkageEvaluation ev = evaluate_linkage(spec, r->state);
-  if (!ev.feasible()) return;
-  double sum = weighted_sum_distance(spec, ev);
-  for (int k = 0; k < kSumRounds; ++k) {
-    SynthesisSpec s = spec;
-    const double floor = 0.05 * ev.sum_distance / static_cast<double>(ev.distance.size());
-    for (size_t i = 0; i < s.weights.size(); ++i) s.weights[i] = spec.weights[i] / std::max(ev.distance[i], floor);
-    LinkageState next = r->state;
-    const solvers::SolveResult sr = solve_local(s, Objective::kDistance, ConstraintSet::kAll, backend, &next);
-    LinkageEvaluation e = evaluate_linkage(spec, next);
-    const double next_sum = e.feasible() ? weighted_sum_distance(spec, e) : kInf;
-    if (!(next_sum < sum * (1 - 1e-5))) break;
-    sum = next_sum;
-    ev = std::move(e);
-    r->state = next;
-    r->status = sr.status;
-  }
+  polish_sum_of_distances(spec, backend, kSumRounds, 1e-5, &r->state, &r->status);
 }
 
 // Keeps the best design seen: feasible before infeasible, then fewer

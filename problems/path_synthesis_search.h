@@ -56,4 +56,12 @@ bool match_targets(const SynthesisSpec& spec, int samples, LinkageState* state);
 solvers::SolveResult solve_local(const SynthesisSpec& spec, Objective objective, ConstraintSet constraints,
                                  Backend backend, LinkageState* state, int max_iterations = 200);
 
+// Lowers the sum of distances J of a feasible design by local solves with
+// every constraint (iteratively reweighted Eq. 2.16), at most `rounds`,
+// each kept only if the design stays feasible and J falls by more than
+// `min_gain` (relative); `status` gets the last kept solve's. Returns
+// whether J fell.
+bool polish_sum_of_distances(const SynthesisSpec& spec, Backend backend, int rounds, double min_gain, LinkageState* state,
+                             std::string* status = nullptr);
+
 }  // namespace synth::problems

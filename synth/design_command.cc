@@ -427,19 +427,21 @@ constexpr size_t kMaxJudgedDesigns = 4;
 
 }  // namespace
 
-DesignRun run_pipeline(const DesignConfig& config, std::ostream& err) {
-  DesignRun run;
-  CheckList checks{&run.checks};
-  // 1. Linkage (designed for its cam when linkage.cam_aware).
+LinkageCommandOptions pipeline_linkage_options(const DesignConfig& config) {
   LinkageCommandOptions linkage_options = config.linkage;
   if (config.linkage.cam_aware) {
     linkage_options.cam = in_stage("linkage", config, [&] { return cam_proxy_of(config); });
     if (!linkage_options.cam_harmonics) linkage_options.cam_harmonics = config.timing.degree;
   }
-  run.linkage = in_stage("linkage", config, [&] { return linkage_stage(linkage_options, err); });
-  const problems::SearchResult& result = run.linkage.result;
+  return linkage_options;
+}
+
+DesignRun run_pipeline(const DesignConfig& config, std::ostream& err) {
+  const LinkageCommandOptions linkage_options = pipeline_linkage_options(config);
+  LinkageStage linkage = in_stage("linkage", config, [&] { return linkage_stage(linkage_options, err); });
+  const problems::SearchResult& result = linkage.result;
   if (!result.found) {
-    if (run.linkage.spec.cam) throw InfeasibleError(cam_unreached(*run.linkage.spec.cam, result.cam_reach));
+    if (linkage.spec.cam) throw InfeasibleError(cam_unreached(*linkage.spec.cam, result.cam_reach));
     const problems::LinkageEvaluation& ev = result.evaluation;
     const std::string first = ev.violations.empty() ? "no design found" : problems::describe(ev.violations.front());
     throw InfeasibleError("stage linkage: no design meets every condition; closest misses " + first);
@@ -447,16 +449,22 @@ DesignRun run_pipeline(const DesignConfig& config, std::ostream& err) {
   const size_t judged = std::max<size_t>(1, std::min(kMaxJudgedDesigns, result.ranked.size()));
   for (size_t k = 0;; ++k) {
     try {
-      run.checks.clear();
-      check_linkage_stage(run.linkage, &checks);
-      run_timing_and_cam(config, config.timing, config.cam, err, &run, &checks);
-      return run;
+      return run_pipeline_from_linkage(config, linkage, err);
     } catch (const InfeasibleError& e) {
       if (k + 1 >= judged) throw;
       if (!config.linkage.quiet) err << "  design " << k + 1 << " of the linkage search: " << e.what() << "; judging the next\n";
-      select_ranked_design(&run.linkage, k + 1);
+      select_ranked_design(&linkage, k + 1);
     }
   }
+}
+
+DesignRun run_pipeline_from_linkage(const DesignConfig& config, LinkageStage linkage, std::ostream& err) {
+  DesignRun run;
+  CheckList checks{&run.checks};
+  run.linkage = std::move(linkage);
+  check_linkage_stage(run.linkage, &checks);
+  run_timing_and_cam(config, config.timing, config.cam, err, &run, &checks);
+  return run;
 }
 
 std::vector<std::pair<std::string, std::string>> shortcut_settings(const DesignShortcuts& s) {

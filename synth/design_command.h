@@ -72,6 +72,12 @@ struct DesignRun {
   std::vector<DesignCheck> checks;
 };
 DesignRun run_pipeline(const DesignConfig& config, std::ostream& err);
+// The linkage stage's options as run_pipeline runs them (with the cam
+// proxy when linkage.cam_aware).
+LinkageCommandOptions pipeline_linkage_options(const DesignConfig& config);
+// The pipeline from the linkage stage's checks on, judging `linkage`'s
+// design (run_pipeline does this for the search's ranked designs in turn).
+DesignRun run_pipeline_from_linkage(const DesignConfig& config, LinkageStage linkage, std::ostream& err);
 
 // Patient shortcuts of the command line (turned into --set lines).
 struct DesignShortcuts {

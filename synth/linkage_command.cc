@@ -208,24 +208,32 @@ problems::SearchOptions search_options(const LinkageCommandOptions& o) {
 }
 
 LinkageStage linkage_stage(const LinkageCommandOptions& o, std::ostream& err) {
-  LinkageStage stage;
-  std::string& description = stage.description;
-  stage.spec = linkage_spec(o, &description);
-  const problems::SynthesisSpec& spec = stage.spec;
+  std::string description;
+  problems::SynthesisSpec spec = linkage_spec(o, &description);
   problems::SearchOptions so = search_options(o);
   if (!o.quiet) {
     err << "synth linkage: " << description << "\n";
     so.progress = [&err](const std::string& s) { err << "  " << s << "\n"; };
   }
-  stage.result = problems::synthesize_path(spec, so);
-  if (stage.result.design.theta.size() != spec.targets.size()) {
+  problems::SearchResult result = problems::synthesize_path(spec, so);
+  if (result.design.theta.size() != spec.targets.size()) {
     throw InfeasibleError("no start of the search could be placed on the " + std::to_string(spec.targets.size()) +
                           " targets (" + std::to_string(o.starts) + " starts)");
   }
+  return linkage_stage_of(o, std::move(spec), std::move(description), std::move(result));
+}
+
+LinkageStage linkage_stage_of(const LinkageCommandOptions& o, problems::SynthesisSpec spec_in, std::string description,
+                              problems::SearchResult result_in) {
+  LinkageStage stage;
+  stage.spec = std::move(spec_in);
+  stage.result = std::move(result_in);
+  stage.description = std::move(description);
+  const problems::SynthesisSpec& spec = stage.spec;
   const problems::SearchResult& result = stage.result;
   nlohmann::json& doc = stage.doc;
   doc["synth_version"] = SYNTH_VERSION;
-  doc["input"] = {{"description", description},
+  doc["input"] = {{"description", stage.description},
                   {"seed", o.seed},
                   {"starts", o.starts},
                   {"refine", o.refine},

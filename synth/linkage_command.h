@@ -60,6 +60,10 @@ struct LinkageStage {
   std::string description;
 };
 LinkageStage linkage_stage(const LinkageCommandOptions& o, std::ostream& err);
+// The stage of a given result for `spec` (the search's, or a design made
+// otherwise): its document as linkage_stage writes it.
+LinkageStage linkage_stage_of(const LinkageCommandOptions& o, problems::SynthesisSpec spec, std::string description,
+                              problems::SearchResult result);
 // Makes result.ranked[k] the stage's design (and its document).
 void select_ranked_design(LinkageStage* stage, size_t k);
 

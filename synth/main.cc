@@ -178,6 +178,9 @@ void add_sweep_command(CLI::App& app, synth::SweepPressureOptions& o, synth::Swe
   hs->add_option("--step", h.step, "Height step, m")->capture_default_str();
   hs->add_option("--thigh-ratio", h.thigh_ratio, "Thigh / H values A:B:STEP (default Winter's 0.245)");
   hs->add_option("--shank-ratio", h.shank_ratio, "Shank / H values A:B:STEP (default Winter's 0.246)");
+  hs->add_flag("--independent", h.independent,
+               "Search every design on its own (default: each leg proportion's middle height is searched and "
+               "scaled to the others, every copy re-checked)");
   add_grid_run_options(hs, h, {"synth sweep merge", "the table", "the table",
                                "the key numbers against the swept variable"});
   add_merge_subcommand(sweep, "Join the JSON tables of sweep shards", "the merged table", m);

@@ -20,6 +20,7 @@
 #include "synth/number_list.h"
 #include "synth/shard.h"
 #include "synth/sweep_report.h"
+#include "synth/sweep_similar.h"
 
 namespace synth {
 namespace {
@@ -216,9 +217,7 @@ int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostr
   base.linkage.quiet = base.timing.quiet = base.cam.quiet = true;
   base.cam.samples = std::min(base.cam.samples, 3600);
   // The whole grid, then this shard's interleaved slice of it.
-  struct Case {
-    double height, thigh, shank;
-  };
+  using Case = SweepPatient;
   std::vector<Case> cases;
   for (double h : heights) {
     for (double t : thigh) {
@@ -230,9 +229,7 @@ int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostr
   std::vector<std::optional<InputError>> bad_input(mine.size());  // the configuration's fault, not the patient's
   int done = 0;
   const bool measured = !o.thigh_ratio.empty() || !o.shank_ratio.empty();
-#pragma omp parallel for schedule(dynamic) num_threads(o.jobs)
-  for (long i = 0; i < static_cast<long>(mine.size()); ++i) {
-    const Case& c = mine[static_cast<size_t>(i)];
+  const auto config_of = [&](const Case& c) {
     DesignConfig config = base;
     if (measured) {
       config.linkage.height_m.reset();
@@ -244,9 +241,20 @@ int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostr
       config.linkage.height_m = c.height;
       config.origin["linkage.height_m"] = "--from/--to/--step";
     }
+    return config;
+  };
+  std::optional<SweepAnchors> anchors;
+  if (!o.independent && !mine.empty()) {
+    if (!o.quiet) err << "  designing the anchor of each leg proportion (the grid's middle height)\n";
+    anchors.emplace(cases, mine, config_of, o.jobs);
+  }
+#pragma omp parallel for schedule(dynamic) num_threads(o.jobs)
+  for (long i = 0; i < static_cast<long>(mine.size()); ++i) {
+    const Case& c = mine[static_cast<size_t>(i)];
+    const DesignConfig config = config_of(c);
     std::ostringstream quiet;
     try {
-      const DesignRun run = run_pipeline(config, quiet);
+      const DesignRun run = anchors ? anchors->design(c, config, quiet) : run_pipeline(config, quiet);
       rows[static_cast<size_t>(i)] = sweep_row(c.height, c.thigh, c.shank, &run, "");
     } catch (const InfeasibleError& e) {
       rows[static_cast<size_t>(i)] = sweep_row(c.height, c.thigh, c.shank, nullptr, e.what());
@@ -265,8 +273,13 @@ int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostr
   for (const std::optional<InputError>& e : bad_input) {
     if (e) throw *e;
   }
+  if (anchors && !o.quiet) {
+    err << "  " << anchors->scaled() << " designs scaled from their anchor and re-checked, " << anchors->searched()
+        << " searched on their own\n";
+  }
   json input = {{"from", o.from}, {"to", o.to}, {"step", o.step}, {"thigh_ratio", o.thigh_ratio},
-                {"shank_ratio", o.shank_ratio}, {"config", config_to_json(base)}, {"shard", o.shard}};
+                {"shank_ratio", o.shank_ratio}, {"config", config_to_json(base)}, {"shard", o.shard},
+                {"mode", o.independent ? "independent" : "similar"}};
   return write_table(json(rows), input, o.output_file, o.csv_file, o.report_file, o.json_stdout, {o.config_file}, out, err);
 }
 
@@ -293,6 +306,9 @@ MergedSweep merge_sweep_shards(const std::vector<std::pair<std::string, json>>& 
       input = doc.value("input", json());
     } else if (doc.value("input", json()).value("config", json()) != input.value("config", json())) {
       throw InputError(f + ": input.config", "", "differs from the first shard's: these shards are not one sweep");
+    } else if (doc.value("input", json()).value("mode", json()) != input.value("mode", json())) {
+      throw InputError(f + ": input.mode", doc.value("input", json()).value("mode", json()).dump(),
+                       "differs from the first shard's (" + input.value("mode", json()).dump() + "): these shards are not one sweep");
     }
     for (const json& r : doc.at("rows")) rows.push_back(r);
   }

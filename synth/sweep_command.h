@@ -22,6 +22,9 @@ struct SweepHeightsOptions {
   std::string output_file, csv_file, report_file;
   bool json_stdout = false;
   bool quiet = false;
+  // Every design searched on its own (false: each leg proportion's anchor
+  // is searched and scaled to the other heights, synth/sweep_similar.h).
+  bool independent = false;
 };
 
 // The table row of one design (or of its failure).

@@ -1,0 +1,67 @@
+#pragma once
+// Sweeps by similarity: where a patient's synthesis problem is an anchor
+// patient's scaled about the hip (the same leg proportions, every bound
+// relative; problems/similar_design.h), the anchor's design scaled to the
+// patient is the patient's, and only the exact stages are run on it
+// (linkage checks, timing, cam, simulation, as run_pipeline does from its
+// linkage stage on). A design that is not similar, or whose copy fails a
+// check, is searched on its own.
+#include <atomic>
+#include <exception>
+#include <functional>
+#include <iosfwd>
+#include <optional>
+#include <vector>
+
+#include "synth/design_command.h"
+
+namespace synth {
+
+enum class SimilarOutcome {
+  kAnchor,      // the anchor's own design
+  kScaled,      // the anchor's design scaled, every check passed
+  kNotSimilar,  // the problem is not the anchor's scaled: searched
+  kFailedCheck  // the scaled copy failed a check: searched
+};
+
+// The design for `config` from `anchor` (a design of run_pipeline): the
+// scaled copy judged by the exact stages, else run_pipeline's own search.
+// Throws what run_pipeline throws for `config`.
+DesignRun design_from_anchor(const DesignRun& anchor, const DesignConfig& config, std::ostream& err,
+                             SimilarOutcome* outcome = nullptr);
+
+// A patient of a sweep: the height and the leg lengths its configuration gets.
+struct SweepPatient {
+  double height = 0, thigh = 0, shank = 0;
+};
+
+// The anchors of a sweep: patients with the same leg proportions (thigh /
+// H, shank / H) form a class, and the class's middle patient of the WHOLE
+// grid is its anchor (so every shard of the grid has the same anchors and
+// the same rows). Each anchor is designed fully, once.
+class SweepAnchors {
+ public:
+  // `grid`: every patient of the sweep; `mine`: the ones this run designs
+  // (only their classes' anchors are designed); `config_of`: a patient's
+  // configuration. Anchors run in parallel with `jobs` threads.
+  SweepAnchors(const std::vector<SweepPatient>& grid, const std::vector<SweepPatient>& mine,
+               const std::function<DesignConfig(const SweepPatient&)>& config_of, int jobs);
+  // The patient's design (`config` is config_of(p)); throws what
+  // run_pipeline would.
+  DesignRun design(const SweepPatient& p, const DesignConfig& config, std::ostream& err) const;
+  // Designs scaled from an anchor (its own included) and searched.
+  int scaled() const { return scaled_; }
+  int searched() const { return searched_; }
+
+ private:
+  struct Anchor {
+    SweepPatient patient;
+    std::optional<DesignRun> run;
+    std::exception_ptr error;
+  };
+  const Anchor* anchor_of(const SweepPatient& p) const;
+  std::vector<Anchor> anchors_;
+  mutable std::atomic<int> scaled_{0}, searched_{0};
+};
+
+}  // namespace synth
