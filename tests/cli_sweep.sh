@@ -20,6 +20,7 @@ one, two, merged = (json.load(open(f"{d}/{n}.json")) for n in ("one", "two", "me
 assert len(one["rows"]) == 3, one["rows"]
 assert one["rows"] == two["rows"], "1 and 2 jobs differ"
 assert one["rows"] == merged["rows"], "merged shards differ from the whole sweep"
+assert one["input"]["mode"] == merged["input"]["mode"] == "similar", (one["input"]["mode"], merged["input"]["mode"])
 assert all(r["passed"] for r in one["rows"]), [r.get("failure") for r in one["rows"]]
 # Scale: the gait path scales with H, so the shape parameters do not change.
 for k in ("b_over_a", "c_over_a", "d_over_a", "e_over_a", "gamma_deg"):
