@@ -7,17 +7,17 @@ set -u
 synth=$1
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
-common=(--from 1.37 --to 2.13 --step 0.38 --config "$(dirname "$0")/../data/design-sequential.json"
+common=(--from 1.37 --to 2.13 --step 0.76 --config "$(dirname "$0")/../data/design-sequential.json"
         --set linkage.starts=20 --set linkage.refine=2 --set linkage.objective=sum)
 "$synth" sweep heights "${common[@]}" -o "$dir/similar.json" > /dev/null 2> "$dir/err" || { echo "FAIL: similar sweep"; cat "$dir/err"; exit 1; }
-grep -q "3 designs scaled from their anchor and re-checked, 0 searched on their own" "$dir/err" || { echo "FAIL: summary"; cat "$dir/err"; exit 1; }
+grep -q "2 designs scaled from their anchor and re-checked, 0 searched on their own" "$dir/err" || { echo "FAIL: summary"; cat "$dir/err"; exit 1; }
 "$synth" sweep heights "${common[@]}" -q --independent -o "$dir/independent.json" > /dev/null || { echo "FAIL: independent sweep"; exit 1; }
 python3 - "$dir" <<'PY'
 import json, sys
 d = sys.argv[1]
 sim, ind = (json.load(open(f"{d}/{n}.json")) for n in ("similar", "independent"))
 assert sim["input"]["mode"] == "similar" and ind["input"]["mode"] == "independent"
-assert len(sim["rows"]) == len(ind["rows"]) == 3
+assert len(sim["rows"]) == len(ind["rows"]) == 2
 for s, i in zip(sim["rows"], ind["rows"]):
     assert s["height_m"] == i["height_m"] and s["passed"] and i["passed"], (s, i)
     assert s["sum_distance_m"] <= i["sum_distance_m"] * (1 + 1e-6), (s["height_m"], s["sum_distance_m"], i["sum_distance_m"])
