@@ -1,5 +1,10 @@
 #include "synth/design_cases.h"
 
+#include <optional>
+#include <stdexcept>
+
+#include "synth/sweep_similar.h"
+
 #include <omp.h>
 
 #include <iostream>
@@ -11,28 +16,57 @@ namespace synth {
 
 using nlohmann::json;
 
-std::vector<json> design_cases(const std::vector<DesignCase>& cases, const DesignConfig& base, int jobs, bool quiet,
-                               std::ostream& err) {
+namespace {
+
+DesignConfig case_config(const DesignConfig& base, const DesignCase& c) {
+  DesignConfig config = base;
+  if (c.measured) {
+    config.linkage.height_m.reset();
+    config.linkage.thigh_m = c.thigh;
+    config.linkage.shank_m = c.shank;
+    config.origin["linkage.thigh_m"] = c.thigh_origin;
+    config.origin["linkage.shank_m"] = c.shank_origin;
+  } else {
+    config.linkage.height_m = c.height;
+    config.origin["linkage.height_m"] = c.height_origin;
+  }
+  return config;
+}
+
+SweepPatient patient_of(const DesignCase& c) { return {c.height, c.thigh, c.shank}; }
+
+std::vector<SweepPatient> patients_of(const std::vector<DesignCase>& cases) {
+  std::vector<SweepPatient> out;
+  for (const DesignCase& c : cases) out.push_back(patient_of(c));
+  return out;
+}
+
+}  // namespace
+
+std::vector<json> design_cases(const std::vector<DesignCase>& grid, const std::vector<DesignCase>& cases, const DesignConfig& base,
+                               int jobs, bool independent, bool quiet, std::ostream& err) {
   std::vector<json> rows(cases.size());
   CaseInputErrors bad_input(cases.size());  // the configuration's fault, not the patient's
   int done = 0;
+  std::optional<SweepAnchors> anchors;
+  if (!independent && !cases.empty()) {
+    if (!quiet) err << "  designing the anchor of each leg proportion (the grid's middle patient)\n";
+    // An anchor is a patient of the grid: its configuration is that case's.
+    const auto config_of = [&](const SweepPatient& p) {
+      for (const DesignCase& c : grid) {
+        if (c.height == p.height && c.thigh == p.thigh && c.shank == p.shank) return case_config(base, c);
+      }
+      throw std::logic_error("an anchor that is not a patient of the grid");
+    };
+    anchors.emplace(patients_of(grid), patients_of(cases), config_of, jobs);
+  }
 #pragma omp parallel for schedule(dynamic) num_threads(jobs)
   for (long i = 0; i < static_cast<long>(cases.size()); ++i) {
     const DesignCase& c = cases[static_cast<size_t>(i)];
-    DesignConfig config = base;
-    if (c.measured) {
-      config.linkage.height_m.reset();
-      config.linkage.thigh_m = c.thigh;
-      config.linkage.shank_m = c.shank;
-      config.origin["linkage.thigh_m"] = c.thigh_origin;
-      config.origin["linkage.shank_m"] = c.shank_origin;
-    } else {
-      config.linkage.height_m = c.height;
-      config.origin["linkage.height_m"] = c.height_origin;
-    }
+    const DesignConfig config = case_config(base, c);
     std::ostringstream quiet_log;
     try {
-      const DesignRun run = run_pipeline(config, quiet_log);
+      const DesignRun run = anchors ? anchors->design(patient_of(c), config, quiet_log) : run_pipeline(config, quiet_log);
       rows[static_cast<size_t>(i)] = sweep_row(c.height, c.thigh, c.shank, &run, "");
     } catch (const InfeasibleError& e) {
       rows[static_cast<size_t>(i)] = sweep_row(c.height, c.thigh, c.shank, nullptr, e.what());
@@ -50,6 +84,10 @@ std::vector<json> design_cases(const std::vector<DesignCase>& cases, const Desig
     }
   }
   bad_input.rethrow_first();
+  if (anchors && !quiet) {
+    err << "  " << anchors->scaled() << " designs scaled from their anchor and re-checked, " << anchors->searched()
+        << " searched on their own\n";
+  }
   return rows;
 }
 

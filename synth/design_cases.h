@@ -25,12 +25,15 @@ struct DesignCase {
   std::string height_origin = "--from/--to/--step", thigh_origin = "--thigh-ratio", shank_origin = "--shank-ratio";
 };
 
-// The sweep_row of each case, in order, with `jobs` threads; progress on
-// `err` unless quiet. A design that fails a check is its row's failure; an
-// InputError of the configuration (not of the patient) is thrown after the
-// loop, the first case's first.
-std::vector<nlohmann::json> design_cases(const std::vector<DesignCase>& cases, const DesignConfig& base, int jobs, bool quiet,
-                                         std::ostream& err);
+// The sweep_row of each of `cases` (a slice of `grid`), in order, with
+// `jobs` threads; progress on `err` unless quiet. Unless `independent`,
+// each leg proportion's middle patient of the whole grid is searched and
+// scaled to the others, every copy judged by the exact stages
+// (synth/sweep_similar.h). A design that fails a check is its row's
+// failure; an InputError of the configuration (not of the patient) is
+// thrown after the loop, the first case's first.
+std::vector<nlohmann::json> design_cases(const std::vector<DesignCase>& grid, const std::vector<DesignCase>& cases,
+                                         const DesignConfig& base, int jobs, bool independent, bool quiet, std::ostream& err);
 
 // InputErrors caught inside a parallel loop, one slot per case; after the
 // loop the first case's is rethrown, so the error does not depend on the

@@ -485,6 +485,13 @@ void judge_design(const DesignConfig& config, DesignRun* run, std::ostream& err,
   run_timing_and_cam(config, config.timing, config.cam, err, run, &checks, machine_cam);
 }
 
+DesignRun run_pipeline_from_linkage(const DesignConfig& config, LinkageStage linkage, std::ostream& err) {
+  DesignRun run;
+  run.linkage = std::move(linkage);
+  judge_design(config, &run, err);
+  return run;
+}
+
 DesignRun run_pipeline(const DesignConfig& config, std::ostream& err) {
   validate_design_config(config);
   DesignRun run;

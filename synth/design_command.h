@@ -89,6 +89,9 @@ LinkageCommandOptions design_linkage_options(const DesignConfig& config);
 // timing's follower profile must be the one it was made for (check
 // profile_difference_deg), and it is simulated with this linkage.
 void judge_design(const DesignConfig& config, DesignRun* run, std::ostream& err, const CamStage* machine_cam = nullptr);
+// The pipeline from the linkage stage's checks on, judging `linkage`'s
+// design (run_pipeline does this for the search's ranked designs in turn).
+DesignRun run_pipeline_from_linkage(const DesignConfig& config, LinkageStage linkage, std::ostream& err);
 
 // Patient shortcuts of the command line (turned into --set lines).
 struct DesignShortcuts {

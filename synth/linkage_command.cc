@@ -283,6 +283,16 @@ LinkageStage given_linkage_stage(const LinkageCommandOptions& o, const problems:
   return stage;
 }
 
+LinkageStage linkage_stage_of(const LinkageCommandOptions& o, problems::SynthesisSpec spec, std::string description,
+                              problems::SearchResult result) {
+  LinkageStage stage;
+  stage.spec = std::move(spec);
+  stage.result = std::move(result);
+  stage.description = std::move(description);
+  write_stage_doc(o, &stage);
+  return stage;
+}
+
 void select_ranked_design(LinkageStage* stage, size_t k) {
   problems::SearchResult& r = stage->result;
   r.design = r.ranked.at(k);

@@ -179,10 +179,16 @@ void add_sweep_command(CLI::App& app, synth::SweepPressureOptions& o, synth::Swe
   hs->add_option("--step", h.step, "Height step, m")->capture_default_str();
   hs->add_option("--thigh-ratio", h.thigh_ratio, "Thigh / H values A:B:STEP (default Winter's 0.245)");
   hs->add_option("--shank-ratio", h.shank_ratio, "Shank / H values A:B:STEP (default Winter's 0.246)");
+  hs->add_flag("--independent", h.independent,
+               "Search every design on its own (default: each leg proportion's middle height is searched and "
+               "scaled to the others, every copy re-checked)");
   add_grid_run_options(hs, h, {"synth sweep merge", "the table", "the table",
                                "the key numbers against the swept variable"});
   CLI::App* ps = sweep->add_subcommand("patients", "Whole designs, one per patient of a CSV file (id, height_m or thigh_m and shank_m)");
   ps->add_option("FILE", p.patients_file, "Patients CSV: id,height_m or id,thigh_m,shank_m (at most 10000 rows)")->required();
+  ps->add_flag("--independent", p.independent,
+               "Search every design on its own (default: patients of one leg proportion share the search of its "
+               "middle patient, scaled to each and re-checked)");
   add_grid_run_options(ps, p, {"synth sweep merge", "the table", "the table", "the key numbers against the patients' heights"});
   add_merge_subcommand(sweep, "Join the JSON tables of sweep shards (heights or patients)", "the merged table", m);
   CLI::App* c = sweep->add_subcommand("pressure", "Smallest cam against the pressure-angle limit (Table 3.6)");

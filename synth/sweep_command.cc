@@ -20,6 +20,7 @@
 #include "synth/patients_file.h"
 #include "synth/shard.h"
 #include "synth/sweep_report.h"
+#include "synth/sweep_similar.h"
 
 namespace synth {
 namespace {
@@ -289,9 +290,10 @@ int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostr
       for (double s : shank) cases.push_back({h, t * h, s * h, measured, ""});
     }
   }
-  const std::vector<json> rows = design_cases(shard.slice(cases), base, o.jobs, o.quiet, err);
+  const std::vector<json> rows = design_cases(cases, shard.slice(cases), base, o.jobs, o.independent, o.quiet, err);
   json input = {{"from", o.from}, {"to", o.to}, {"step", o.step}, {"thigh_ratio", o.thigh_ratio},
-                {"shank_ratio", o.shank_ratio}, {"config", config_to_json(base)}, {"shard", o.shard}};
+                {"shank_ratio", o.shank_ratio}, {"config", config_to_json(base)}, {"shard", o.shard},
+                {"mode", o.independent ? "independent" : "similar"}};
   return write_table(json(rows), input, false, o.output_file, o.csv_file, o.report_file, o.json_stdout, {o.config_file}, out, err);
 }
 
@@ -300,10 +302,10 @@ int run_sweep_patients(const SweepPatientsOptions& o, std::ostream& out, std::os
   const std::vector<DesignCase> cases = load_patients_file(o.patients_file, "FILE");
   const DesignConfig base = sweep_base_config(o);
   const std::vector<DesignCase> mine = shard.slice(cases);
-  std::vector<json> rows = design_cases(mine, base, o.jobs, o.quiet, err);
+  std::vector<json> rows = design_cases(cases, mine, base, o.jobs, o.independent, o.quiet, err);
   for (size_t i = 0; i < rows.size(); ++i) rows[i]["id"] = mine[i].id;
   json input = {{"patients_file", o.patients_file}, {"patients", patients_json(cases)}, {"config", config_to_json(base)},
-                {"shard", o.shard}};
+                {"shard", o.shard}, {"mode", o.independent ? "independent" : "similar"}};
   return write_table(json(rows), input, true, o.output_file, o.csv_file, o.report_file, o.json_stdout,
                      {o.config_file, o.patients_file}, out, err);
 }
@@ -370,6 +372,9 @@ MergedSweep merge_sweep_shards(const std::vector<std::pair<std::string, json>>& 
       throw InputError(f + ": input.config", "", "differs from the first shard's: these shards are not one sweep");
     } else if (patients && doc.at("input").value("patients", json()) != input.value("patients", json())) {
       throw InputError(f + ": input.patients", "", "differs from the first shard's: these shards are not of one patients file");
+    } else if (doc.value("input", json()).value("mode", json()) != input.value("mode", json())) {
+      throw InputError(f + ": input.mode", doc.value("input", json()).value("mode", json()).dump(),
+                       "differs from the first shard's (" + input.value("mode", json()).dump() + "): these shards are not one sweep");
     }
     for (const json& r : doc.at("rows")) rows.push_back(r);
   }

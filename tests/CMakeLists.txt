@@ -31,12 +31,14 @@ target_compile_definitions(machine_drawing_test PRIVATE SYNTH_TEST_DATA="${CMAKE
 synth_test(tradeoff_front_test)
 synth_test(patients_file_test)
 synth_test(adjustable_test)
+synth_test(sweep_similar_test)
 target_compile_definitions(cam_test PRIVATE SYNTH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:synth>)
 add_test(NAME report_browser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_browser.sh $<TARGET_FILE:synth>
          ${CMAKE_BINARY_DIR}/report-screenshot.png)
 add_test(NAME cli_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sweep.sh $<TARGET_FILE:synth>)
+add_test(NAME cli_sweep_similar COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sweep_similar.sh $<TARGET_FILE:synth>)
 add_test(NAME cli_tradeoff COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_tradeoff.sh $<TARGET_FILE:synth>)
 add_test(NAME cli_codesign COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_codesign.sh $<TARGET_FILE:synth>)
 add_test(NAME cli_interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_interrupt.sh $<TARGET_FILE:synth>)
