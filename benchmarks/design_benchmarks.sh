@@ -10,16 +10,7 @@ set -eu
 synth=${1:-build/synth}
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
-seconds() {  # seconds COMMAND...: wall time of one run
-  local t0 t1
-  t0=$(date +%s.%N)
-  "$@" > /dev/null 2>&1
-  t1=$(date +%s.%N)
-  awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }'
-}
-median3() {  # median3 COMMAND...
-  { seconds "$@"; seconds "$@"; seconds "$@"; } | sort -g | sed -n 2p
-}
+. "$(dirname "$0")/wall_time.sh"
 linkage=$(median3 "$synth" linkage -q -o "$dir/l.json")
 timing=$(median3 "$synth" timing -q --linkage "$dir/l.json" -o "$dir/t.json")
 cam=$(median3 "$synth" cam -q --timing "$dir/t.json" -o "$dir/c.json")

@@ -11,15 +11,8 @@ synth=${1:-build/synth}
 jobs=${JOBS:-2}
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
-seconds() {  # seconds COMMAND...: wall time of one run
-  local t0 t1
-  t0=$(date +%s.%N)
-  "$@" > /dev/null 2>&1
-  t1=$(date +%s.%N)
-  awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }'
-}
-linkage=$({ seconds "$synth" linkage -q --height 1.75 -o "$dir/l.json"; seconds "$synth" linkage -q --height 1.75 -o "$dir/l.json";
-            seconds "$synth" linkage -q --height 1.75 -o "$dir/l.json"; } | sort -g | sed -n 2p)
+. "$(dirname "$0")/wall_time.sh"
+linkage=$(median3 "$synth" linkage -q --height 1.75 -o "$dir/l.json")
 independent=$(seconds "$synth" sweep heights -q --independent --jobs "$jobs" -o "$dir/independent.json")
 similar=$(seconds "$synth" sweep heights -q --jobs "$jobs" -o "$dir/similar.json")
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f", a / b }'; }
