@@ -18,9 +18,10 @@ done
 # npm bundles the report's charting library at build time; the tests open
 # the report in Debian's Chromium. Either may come from elsewhere already.
 command -v npm > /dev/null || missing+=(nodejs npm)
-# The tests also run sweeps on GNU parallel (Debian's parallel).
+# The tests also run sweeps on GNU parallel (Debian's parallel) and read JSON with python3.
 if [ "$mode" = test ]; then
   command -v chromium > /dev/null || missing+=(chromium)
+  command -v python3 > /dev/null || missing+=(python3)  # the CLI tests check their JSON with it
   case "$(parallel --version 2>&1 || true)" in *"GNU parallel"*) ;; *) missing+=(parallel) ;; esac  # not moreutils' parallel
 fi
 if [ ${#missing[@]} -gt 0 ]; then

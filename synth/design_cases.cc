@@ -1,7 +1,6 @@
 #include "synth/design_cases.h"
 
 #include <optional>
-#include <stdexcept>
 
 #include "synth/sweep_similar.h"
 
@@ -33,14 +32,6 @@ DesignConfig case_config(const DesignConfig& base, const DesignCase& c) {
   return config;
 }
 
-SweepPatient patient_of(const DesignCase& c) { return {c.height, c.thigh, c.shank}; }
-
-std::vector<SweepPatient> patients_of(const std::vector<DesignCase>& cases) {
-  std::vector<SweepPatient> out;
-  for (const DesignCase& c : cases) out.push_back(patient_of(c));
-  return out;
-}
-
 }  // namespace
 
 std::vector<json> design_cases(const std::vector<DesignCase>& grid, const std::vector<DesignCase>& cases, const DesignConfig& base,
@@ -51,14 +42,7 @@ std::vector<json> design_cases(const std::vector<DesignCase>& grid, const std::v
   std::optional<SweepAnchors> anchors;
   if (!independent && !cases.empty()) {
     if (!quiet) err << "  designing the anchor of each leg proportion (the grid's middle patient)\n";
-    // An anchor is a patient of the grid: its configuration is that case's.
-    const auto config_of = [&](const SweepPatient& p) {
-      for (const DesignCase& c : grid) {
-        if (c.height == p.height && c.thigh == p.thigh && c.shank == p.shank) return case_config(base, c);
-      }
-      throw std::logic_error("an anchor that is not a patient of the grid");
-    };
-    anchors.emplace(patients_of(grid), patients_of(cases), config_of, jobs);
+    anchors.emplace(grid, cases, [&](const DesignCase& c) { return case_config(base, c); }, jobs);
   }
 #pragma omp parallel for schedule(dynamic) num_threads(jobs)
   for (long i = 0; i < static_cast<long>(cases.size()); ++i) {
@@ -66,7 +50,7 @@ std::vector<json> design_cases(const std::vector<DesignCase>& grid, const std::v
     const DesignConfig config = case_config(base, c);
     std::ostringstream quiet_log;
     try {
-      const DesignRun run = anchors ? anchors->design(patient_of(c), config, quiet_log) : run_pipeline(config, quiet_log);
+      const DesignRun run = anchors ? anchors->design(c, config, quiet_log) : run_pipeline(config, quiet_log);
       rows[static_cast<size_t>(i)] = sweep_row(c.height, c.thigh, c.shank, &run, "");
     } catch (const InfeasibleError& e) {
       rows[static_cast<size_t>(i)] = sweep_row(c.height, c.thigh, c.shank, nullptr, e.what());

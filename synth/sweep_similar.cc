@@ -14,11 +14,11 @@ namespace synth {
 namespace {
 
 // The class of a patient: thigh / H and shank / H, to 1e-9 (as the grids' values are rounded).
-std::pair<long long, long long> proportions(const SweepPatient& p) {
+std::pair<long long, long long> proportions(const DesignCase& p) {
   return {std::llround(p.thigh / p.height * 1e9), std::llround(p.shank / p.height * 1e9)};
 }
 
-bool same_patient(const SweepPatient& a, const SweepPatient& b) {
+bool same_patient(const DesignCase& a, const DesignCase& b) {
   return a.height == b.height && a.thigh == b.thigh && a.shank == b.shank;
 }
 
@@ -95,8 +95,8 @@ DesignRun design_from_anchor(const DesignRun& anchor, const DesignConfig& config
   }
 }
 
-SweepAnchors::SweepAnchors(const std::vector<SweepPatient>& grid, const std::vector<SweepPatient>& mine,
-                           const std::function<DesignConfig(const SweepPatient&)>& config_of, int jobs) {
+SweepAnchors::SweepAnchors(const std::vector<DesignCase>& grid, const std::vector<DesignCase>& mine,
+                           const std::function<DesignConfig(const DesignCase&)>& config_of, int jobs) {
   std::vector<std::pair<std::pair<long long, long long>, std::vector<size_t>>> classes;
   for (size_t i = 0; i < grid.size(); ++i) {
     const auto key = proportions(grid[i]);
@@ -106,7 +106,7 @@ SweepAnchors::SweepAnchors(const std::vector<SweepPatient>& grid, const std::vec
   }
   for (const auto& [key, members] : classes) {
     const bool needed =
-        std::any_of(mine.begin(), mine.end(), [&, k = key](const SweepPatient& p) { return proportions(p) == k; });
+        std::any_of(mine.begin(), mine.end(), [&, k = key](const DesignCase& p) { return proportions(p) == k; });
     if (needed) anchors_.push_back({grid[members[(members.size() - 1) / 2]], std::nullopt, nullptr});
   }
 #pragma omp parallel for schedule(dynamic) num_threads(jobs)
@@ -122,7 +122,7 @@ SweepAnchors::SweepAnchors(const std::vector<SweepPatient>& grid, const std::vec
   }
 }
 
-const SweepAnchors::Anchor* SweepAnchors::anchor_of(const SweepPatient& p) const {
+const SweepAnchors::Anchor* SweepAnchors::anchor_of(const DesignCase& p) const {
   const auto key = proportions(p);
   for (const Anchor& a : anchors_) {
     if (proportions(a.patient) == key) return &a;
@@ -130,7 +130,7 @@ const SweepAnchors::Anchor* SweepAnchors::anchor_of(const SweepPatient& p) const
   return nullptr;
 }
 
-DesignRun SweepAnchors::design(const SweepPatient& p, const DesignConfig& config, std::ostream& err) const {
+DesignRun SweepAnchors::design(const DesignCase& p, const DesignConfig& config, std::ostream& err) const {
   const Anchor* a = anchor_of(p);
   if (a && same_patient(a->patient, p)) {
     if (a->error) std::rethrow_exception(a->error);

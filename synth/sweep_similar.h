@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "synth/design_command.h"
+#include "synth/design_cases.h"
 
 namespace synth {
 
@@ -30,10 +31,6 @@ enum class SimilarOutcome {
 DesignRun design_from_anchor(const DesignRun& anchor, const DesignConfig& config, std::ostream& err,
                              SimilarOutcome* outcome = nullptr);
 
-// A patient of a sweep: the height and the leg lengths its configuration gets.
-struct SweepPatient {
-  double height = 0, thigh = 0, shank = 0;
-};
 
 // The anchors of a sweep: patients with the same leg proportions (thigh /
 // H, shank / H) form a class, and the class's middle patient of the WHOLE
@@ -44,22 +41,22 @@ class SweepAnchors {
   // `grid`: every patient of the sweep; `mine`: the ones this run designs
   // (only their classes' anchors are designed); `config_of`: a patient's
   // configuration. Anchors run in parallel with `jobs` threads.
-  SweepAnchors(const std::vector<SweepPatient>& grid, const std::vector<SweepPatient>& mine,
-               const std::function<DesignConfig(const SweepPatient&)>& config_of, int jobs);
+  SweepAnchors(const std::vector<DesignCase>& grid, const std::vector<DesignCase>& mine,
+               const std::function<DesignConfig(const DesignCase&)>& config_of, int jobs);
   // The patient's design (`config` is config_of(p)); throws what
   // run_pipeline would.
-  DesignRun design(const SweepPatient& p, const DesignConfig& config, std::ostream& err) const;
+  DesignRun design(const DesignCase& p, const DesignConfig& config, std::ostream& err) const;
   // Designs scaled from an anchor (its own included) and searched.
   int scaled() const { return scaled_; }
   int searched() const { return searched_; }
 
  private:
   struct Anchor {
-    SweepPatient patient;
+    DesignCase patient;
     std::optional<DesignRun> run;
     std::exception_ptr error;
   };
-  const Anchor* anchor_of(const SweepPatient& p) const;
+  const Anchor* anchor_of(const DesignCase& p) const;
   std::vector<Anchor> anchors_;
   mutable std::atomic<int> scaled_{0}, searched_{0};
 };
