@@ -22,6 +22,7 @@ double wrap_360(double x) { return std::fmod(std::fmod(x, 360.0) + 360.0, 360.0)
 
 // One leg's timing mechanism in its carrier's frame (physical): follower
 // pivot at the origin, cam centre C, the pitch curve turning with the cam.
+// The dense pitch polyline is built once and shared by every run.
 class Mechanism {
  public:
   Mechanism(const CamSpec& spec, const CamDesign& d) : spec_(spec), center_(d.center) {
@@ -34,12 +35,13 @@ class Mechanism {
 
   // Arm angle relative to the carrier (rad) with the cam turned by `turn`
   // (rad) relative to the carrier: where the arm circle meets the pitch
-  // polyline, the meeting nearest `previous`.
-  double arm_angle(double turn, double previous) {
+  // polyline, the meeting nearest `previous`. `last_segment` is the
+  // segment of the last contact of this run (-1: none yet, search all).
+  double arm_angle(double turn, double previous, int* last_segment) const {
     const double L = spec_.follower_length;
     const int m = static_cast<int>(pitch_.size());
-    const bool full = last_segment_ < 0;
-    const int lo = full ? 0 : last_segment_ - kWindow, hi = full ? m : last_segment_ + kWindow;
+    const bool full = *last_segment < 0;
+    const int lo = full ? 0 : *last_segment - kWindow, hi = full ? m : *last_segment + kWindow;
     double best = std::numeric_limits<double>::infinity(), angle = previous;
     int seg = -1;
     for (int j = lo; j < hi; ++j) {
@@ -62,7 +64,7 @@ class Mechanism {
       }
     }
     if (seg < 0) throw InfeasibleError("cam simulation: the roller found no contact with the cam");
-    last_segment_ = seg;
+    *last_segment = seg;
     return angle;
   }
 
@@ -74,24 +76,23 @@ class Mechanism {
   const CamSpec& spec_;
   Point2 center_;
   std::vector<Point2> pitch_;
-  int last_segment_ = -1;
 };
 
 // Crank angles (rad, absolute) of a mechanism assembled at gait time x0
 // (deg), at each of `times` (its own gait time, deg, increasing from x0).
-std::vector<double> run(const TimingDocument& t, const CamSpec& spec, const CamDesign& d, double x0,
+std::vector<double> run(const TimingDocument& t, const CamSpec& spec, const Mechanism& m, double x0,
                         const std::vector<double>& times) {
-  Mechanism m(spec, d);
   const CarrierMotion motion = carrier_motion(t, spec);
   // Assembly: the arm put where the profile says at x0; contact from then on.
+  int contact = -1;
   double arm = -spec.crank_direction * deg_to_rad(spec.follower(wrap_360(x0 - t.rotation_deg)));
-  arm = m.arm_angle(motion.cam_turn(x0), arm);
+  arm = m.arm_angle(motion.cam_turn(x0), arm, &contact);
   std::vector<double> out;
   double at = x0;
   for (double x : times) {
     // Sub-steps keep the contact within the search window of the last one.
     const int sub = std::max(1, static_cast<int>(std::ceil((x - at) / kMaxStepDeg)));
-    for (int k = 1; k <= sub; ++k) arm = m.arm_angle(motion.cam_turn(at + (x - at) * k / sub), arm);
+    for (int k = 1; k <= sub; ++k) arm = m.arm_angle(motion.cam_turn(at + (x - at) * k / sub), arm, &contact);
     at = x;
     out.push_back(motion.carrier(x) + arm);
   }
@@ -164,9 +165,10 @@ CamSimulation simulate_cam(const TimingDocument& t, const CamSpec& spec, const C
   s.steps = steps;
   const TimingContext& ctx = t.context;
   const size_t n = ctx.targets.size();
+  const Mechanism m(spec, d);
   // Right leg over one cycle, densely: crank against the design and the timing function.
   for (int k = 0; k <= steps; ++k) s.x_deg.push_back(360.0 * k / steps);
-  const std::vector<double> crank = run(t, spec, d, 0.0, s.x_deg);
+  const std::vector<double> crank = run(t, spec, m, 0.0, s.x_deg);
   for (size_t k = 0; k < s.x_deg.size(); ++k) {
     const double x = s.x_deg[k];
     s.crank_deg.push_back(rad_to_deg(crank[k]));
@@ -181,18 +183,18 @@ CamSimulation simulate_cam(const TimingDocument& t, const CamSpec& spec, const C
     s.sample_x_deg.push_back(360.0 * j / n);
     left_times.push_back(360.0 * j / n + 180.0);
   }
-  s.right = trace_leg(ctx, run(t, spec, d, 0.0, s.sample_x_deg), 0);
-  s.left = trace_leg(ctx, run(t, spec, d, 180.0, left_times), n / 2);
+  s.right = trace_leg(ctx, run(t, spec, m, 0.0, s.sample_x_deg), 0);
+  s.left = trace_leg(ctx, run(t, spec, m, 180.0, left_times), n / 2);
   // The linkage alone, crank at the timing map's angles: what the cam is measured against.
   s.linkage_outside_band = trace_leg(ctx, t.map_theta, 0).outside_band;
   // Phase: when each ankle passes gait point 1, in the right leg's time.
   std::vector<double> dense_left;
   for (double x : s.x_deg) dense_left.push_back(x + 180.0);
-  const std::vector<double> crank_left = run(t, spec, d, 180.0, dense_left);
+  const std::vector<double> crank_left = run(t, spec, m, 180.0, dense_left);
   // Search the right leg's pass near its start (either side of the seam) and the left's near 180.
   std::vector<double> around, crank_around;
   for (int k = -steps / 4; k <= steps / 4; ++k) around.push_back(360.0 * k / steps);
-  crank_around = run(t, spec, d, around.front(), around);
+  crank_around = run(t, spec, m, around.front(), around);
   const double t_right = passing_time(ctx, around, crank_around, ctx.targets[0]);
   const double t_left = passing_time(ctx, s.x_deg, crank_left, ctx.targets[0]);
   s.phase_shift_percent = wrap_360(t_left - t_right) / 3.6;

@@ -461,7 +461,11 @@ constexpr double kCamStartSlack = 1.3;  // start bounds above what the start nee
 constexpr double kCamStartClearance = 0.05;  // m, the start's shaft clearance bound below what it has
 constexpr int kCamHalvings = 3;
 constexpr int kCamRescreens = 4;
-constexpr int kCamMinSteps = 6;  // the bounds shrink by a large factor: small steps converge in fewer iterations in all
+// Two steps at least (the bounds shrink by a large factor): over designs at
+// 1.37-2.13 m and alpha_max 35-60 deg, two steps reach the same J as six to
+// 1e-6 in fewer iterations in all, and six make the compact follower state
+// stop (and the walk run again with the full one) at 1.37 and 2.13 m.
+constexpr int kCamMinSteps = 2;
 
 bool walk_cam(const SynthesisSpec& spec, int cam_direction, Refined* r, SearchResult::CamReach* reach) {
   const CamProxy& target = *spec.cam;
