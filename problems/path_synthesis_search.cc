@@ -466,6 +466,10 @@ constexpr int kCamRescreens = 4;
 // 1e-6 in fewer iterations in all, and six make the compact follower state
 // stop (and the walk run again with the full one) at 1.37 and 2.13 m.
 constexpr int kCamMinSteps = 2;
+// A step's solve stops at 400 Ipopt iterations (solve_local's unit is a
+// fifth of Ipopt's): the steps that arrive take at most 260 over those
+// designs, and a step that cannot be met would run to 1000 before halving.
+constexpr int kCamStepIterations = 80;
 
 bool walk_cam(const SynthesisSpec& spec, int cam_direction, Refined* r, SearchResult::CamReach* reach) {
   const CamProxy& target = *spec.cam;
@@ -502,15 +506,17 @@ bool walk_cam(const SynthesisSpec& spec, int cam_direction, Refined* r, SearchRe
       c.min_shaft_clearance = start.min_shaft_clearance + (target.min_shaft_clearance - start.min_shaft_clearance) * next_t;
     }
     LinkageState next = r->state;
-    const solvers::SolveResult sr = solve_local(s, Objective::kDistance, ConstraintSet::kAll, Backend::kIpopt, &next);
+    const solvers::SolveResult sr =
+        solve_local(s, Objective::kDistance, ConstraintSet::kAll, Backend::kIpopt, &next, kCamStepIterations);
     std::string status = sr.status;
     bool ok = evaluate_linkage(s, next).feasible();
     // The points that carry conditions were chosen at the step's start: a
-    // step that fails is solved again from its result, whose near-active
-    // points are chosen anew.
-    if (!ok && rescreens < kCamRescreens) {
+    // step that converges and fails the evaluation is solved again from its
+    // result, whose near-active points are chosen anew (one that did not
+    // converge, infeasible or out of iterations, is halved instead).
+    if (!ok && sr.converged && rescreens < kCamRescreens) {
       ++rescreens;
-      status = solve_local(s, Objective::kDistance, ConstraintSet::kAll, Backend::kIpopt, &next).status;
+      status = solve_local(s, Objective::kDistance, ConstraintSet::kAll, Backend::kIpopt, &next, kCamStepIterations).status;
       ok = evaluate_linkage(s, next).feasible();
     }
     if (ok) {
@@ -519,7 +525,7 @@ bool walk_cam(const SynthesisSpec& spec, int cam_direction, Refined* r, SearchRe
       t = next_t;
       const bool nearer = !reach->any || c.alpha_max < reach->alpha_max ||
                           (c.alpha_max == reach->alpha_max && c.max_pivot_distance < reach->max_pivot_distance);
-      if (nearer) *reach = {true, c.alpha_max, c.max_pivot_distance, c.max_prime_radius};
+      if (nearer) *reach = {true, c.alpha_max, c.max_pivot_distance, c.max_prime_radius, r->state};
       continue;
     }
     if (++halvings > kCamHalvings) return false;

@@ -43,6 +43,7 @@ struct SearchResult {
   struct CamReach {
     bool any = false;
     double alpha_max = 0, max_pivot_distance = 0, max_prime_radius = 0;  // rad, m, m
+    LinkageState design;  // the linkage of that step, for the exact stages to judge
   } cam_reach;
 };
 

@@ -403,8 +403,45 @@ void run_timing_and_cam(const DesignConfig& config, TimingCommandOptions timing_
              std::abs(sim.phase_shift_percent - 50.0) <= 1.0);
 }
 
+// The nearest linkage of a cam-aware search that missed, judged by the
+// exact stages: its timing, the smallest cam the cam stage builds for it at
+// the walk's alpha_max (rounded up to 0.01 deg) with no size bound, and
+// every other check.
+constexpr double kUnboundedPivotM = 10.0;
+std::string judged_reach(const DesignConfig& config, const LinkageStage& linkage,
+                         const problems::SearchResult::CamReach& reach) {
+  DesignConfig c = config;
+  const double alpha_deg = std::ceil(rad_to_deg(reach.alpha_max) * 100.0 - 1e-6) / 100.0;
+  c.cam.alpha_max_deg = alpha_deg;
+  c.cam.max_pivot_distance_m = kUnboundedPivotM;
+  c.cam.max_base_radius_m.reset();
+  c.cam.min_shaft_clearance_m.reset();
+  DesignRun run;
+  run.linkage = linkage;
+  select_design(&run.linkage, reach.design);
+  std::ostringstream m, quiet;
+  m << "judged by the exact stages, that linkage (J " << number_text(run.linkage.result.evaluation.sum_distance)
+    << " m) ";
+  try {
+    judge_design(c, &run, quiet);
+  } catch (const InfeasibleError& e) {
+    m << "gets no machine at alpha_max " << number_text(alpha_deg) << " deg: " << e.what();
+    return m.str();
+  }
+  const problems::CamDesign& d = run.cam.design;
+  m << "makes a machine that passes every check at alpha_max " << number_text(alpha_deg) << " deg with a cam of pivot distance "
+    << number_text(d.pivot_distance) << " m and base radius " << number_text(d.base_radius) << " m";
+  if (config.cam.min_shaft_clearance_m) m << ", shaft clearance " << number_text(run.cam.simulation.shaft_clearance_m) << " m";
+  m << ": the least the search reached; raise cam.alpha_max_deg, cam.max_pivot_distance_m, cam.max_base_radius_m";
+  if (config.cam.min_shaft_clearance_m) m << " or lower cam.min_shaft_clearance_m";
+  m << " to these, or run synth tradeoff over such bounds";
+  return m.str();
+}
+
 // Why no cam-aware linkage was found, with the nearest the search came.
-std::string cam_unreached(const problems::CamProxy& want, const problems::SearchResult::CamReach& reach) {
+std::string cam_unreached(const DesignConfig& config, const LinkageStage& linkage) {
+  const problems::CamProxy& want = *linkage.spec.cam;
+  const problems::SearchResult::CamReach& reach = linkage.result.cam_reach;
   std::ostringstream m;
   m << "stage linkage: no linkage of the search meets its cam's conditions (alpha_max " << number_text(rad_to_deg(want.alpha_max))
     << " deg, pivot distance <= " << number_text(want.max_pivot_distance) << " m";
@@ -414,8 +451,7 @@ std::string cam_unreached(const problems::CamProxy& want, const problems::Search
     m << "; its cam model came nearest at alpha_max " << number_text(rad_to_deg(reach.alpha_max)) << " deg with pivot distance <= "
       << number_text(reach.max_pivot_distance) << " m";
     if (std::isfinite(reach.max_prime_radius)) m << " and prime radius <= " << number_text(reach.max_prime_radius) << " m";
-    m << " (a model's figure, not judged by the exact stages: raise cam.alpha_max_deg, cam.max_pivot_distance_m or "
-         "cam.max_base_radius_m towards it, or run synth tradeoff over such bounds)";
+    m << "; " << judged_reach(config, linkage, reach);
   } else {
     m << "; no walk from the search's designs met any cam condition (no search design met every other "
          "condition, or no permissible region exists below 89 deg for their timing)";
@@ -500,7 +536,7 @@ DesignRun run_pipeline(const DesignConfig& config, std::ostream& err) {
   run.linkage = in_stage("linkage", config, [&] { return linkage_stage(linkage_options, err); });
   const problems::SearchResult& result = run.linkage.result;
   if (!result.found) {
-    if (run.linkage.spec.cam) throw InfeasibleError(cam_unreached(*run.linkage.spec.cam, result.cam_reach));
+    if (run.linkage.spec.cam) throw InfeasibleError(cam_unreached(config, run.linkage));
     const problems::LinkageEvaluation& ev = result.evaluation;
     const std::string first = ev.violations.empty() ? "no design found" : problems::describe(ev.violations.front());
     throw InfeasibleError("stage linkage: no design meets every condition; closest misses " + first);

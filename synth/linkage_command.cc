@@ -293,12 +293,14 @@ LinkageStage linkage_stage_of(const LinkageCommandOptions& o, problems::Synthesi
   return stage;
 }
 
-void select_ranked_design(LinkageStage* stage, size_t k) {
+void select_design(LinkageStage* stage, const problems::LinkageState& design) {
   problems::SearchResult& r = stage->result;
-  r.design = r.ranked.at(k);
+  r.design = design;
   r.evaluation = problems::evaluate_linkage(stage->spec, r.design);
   stage->doc.update(problems::design_to_json(stage->spec, r));
 }
+
+void select_ranked_design(LinkageStage* stage, size_t k) { select_design(stage, stage->result.ranked.at(k)); }
 
 int run_linkage(const LinkageCommandOptions& o, std::ostream& out, std::ostream& err) {
   const std::vector<std::string> inputs{o.points_file, o.gait_file};

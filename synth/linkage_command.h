@@ -74,7 +74,9 @@ LinkageStage given_linkage_stage(const LinkageCommandOptions& o, const problems:
 // otherwise): its document as linkage_stage writes it.
 LinkageStage linkage_stage_of(const LinkageCommandOptions& o, problems::SynthesisSpec spec, std::string description,
                               problems::SearchResult result);
-// Makes result.ranked[k] the stage's design (and its document).
+// Makes `design` (or result.ranked[k]) the stage's design, evaluated
+// against the stage's spec, and its document's.
+void select_design(LinkageStage* stage, const problems::LinkageState& design);
 void select_ranked_design(LinkageStage* stage, size_t k);
 
 // Returns the process exit status: 0 design found, 3 no design meets every

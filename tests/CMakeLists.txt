@@ -41,6 +41,7 @@ add_test(NAME cli_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sweep.sh $<
 add_test(NAME cli_sweep_similar COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sweep_similar.sh $<TARGET_FILE:synth>)
 add_test(NAME cli_tradeoff COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_tradeoff.sh $<TARGET_FILE:synth>)
 add_test(NAME cli_codesign COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_codesign.sh $<TARGET_FILE:synth>)
+add_test(NAME cli_cam_unreached COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_cam_unreached.sh $<TARGET_FILE:synth>)
 add_test(NAME cli_interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_interrupt.sh $<TARGET_FILE:synth>)
 add_test(NAME cli_determinism COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_determinism.sh $<TARGET_FILE:synth>)
 add_test(NAME cli_sizes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sizes.sh $<TARGET_FILE:synth>)
