@@ -39,6 +39,7 @@ target_compile_definitions(synth_common INTERFACE SYNTH_VERSION="${PROJECT_VERSI
 add_library(synth_geometry STATIC
   geometry/fourbar.cc
   geometry/ordered_match.cc
+  geometry/crank_match.cc
   geometry/cognates.cc
   geometry/curve_topology.cc
   geometry/function_basis.cc

@@ -38,24 +38,6 @@ constexpr double kMinSd = 1e-3;
 constexpr double kAngleMargin = 1e-5;  // rad
 constexpr double kRatioMargin = 1e-6;  // dimensionless (cosines, scaled lengths)
 
-// Hip and knee flexion of a leg whose ankle is at (x, y), with the knee
-// clamped at `knee_floor` where the point is out of reach: smooth inside the
-// reachable band, bounded outside it (the reach constraint handles that side).
-template <typename T>
-void clamped_leg_angles(const geometry::LegLengths& leg, double cos_knee_floor, const T& x, const T& y,
-                        T* hip, T* knee) {
-  using std::acos;
-  using std::atan2;
-  using std::cos;
-  using std::sin;
-  const double l1 = leg.thigh, l2 = leg.shank;
-  T ck = (x * x + y * y - l1 * l1 - l2 * l2) / (2.0 * l1 * l2);
-  if (ck > T(cos_knee_floor)) ck = T(cos_knee_floor);
-  if (ck < T(-cos_knee_floor)) ck = T(-cos_knee_floor);
-  *knee = acos(ck);
-  *hip = atan2(x, -y) + atan2(l2 * sin(*knee), l1 + l2 * cos(*knee));
-}
-
 struct DistanceResidual {
   geometry::Point2 q;
   double scale;  // sqrt(w_i / W) / length_scale
@@ -80,7 +62,7 @@ struct JointResidual {
     FourBarPose<T> pose;
     if (!fourbar_pose(p, branch, theta[0], &pose)) return false;
     T hip, knee;
-    clamped_leg_angles(leg, cos_floor, pose.px, pose.py, &hip, &knee);
+    geometry::leg_inverse_clamped(leg, cos_floor, pose.px, pose.py, &hip, &knee);
     r[0] = scale * (hip - hip_mean) / hip_sd;
     r[1] = scale * (knee - knee_mean) / knee_sd;
     return true;
@@ -99,7 +81,7 @@ struct LegConstraint {
     const double full = leg.thigh + leg.shank;
     g[0] = (pose.px * pose.px + pose.py * pose.py) / (full * full);
     T knee;
-    clamped_leg_angles(leg, cos_floor, pose.px, pose.py, &g[1], &knee);
+    geometry::leg_inverse_clamped(leg, cos_floor, pose.px, pose.py, &g[1], &knee);
     return true;
   }
 };
@@ -172,11 +154,17 @@ int add_linkage_block(const SynthesisSpec& spec, geometry::FourBar* linkage, sol
                 geometry::kPointDistance}) {
     problem->set_bounds(lb, k, spec.min_link, spec.max_link);
   }
-  problem->set_bounds(lb, geometry::kPivotX, std::max(spec.region.x_min, spec.size_center.x - spec.max_pivot_radius),
-                      std::min(spec.region.x_max, spec.size_center.x + spec.max_pivot_radius));
-  problem->set_bounds(lb, geometry::kPivotY, std::max(spec.region.y_min, spec.size_center.y - spec.max_pivot_radius),
-                      std::min(spec.region.y_max, spec.size_center.y + spec.max_pivot_radius));
+  for (int axis : {0, 1}) {
+    const PivotBounds b = pivot_bounds(spec, axis);
+    problem->set_bounds(lb, axis == 0 ? geometry::kPivotX : geometry::kPivotY, b.lo, b.hi);
+  }
   return lb;
+}
+
+PivotBounds pivot_bounds(const SynthesisSpec& spec, int axis) {
+  const double r = spec.max_pivot_radius;
+  if (axis == 0) return {std::max(spec.region.x_min, spec.size_center.x - r), std::min(spec.region.x_max, spec.size_center.x + r)};
+  return {std::max(spec.region.y_min, spec.size_center.y - r), std::min(spec.region.y_max, spec.size_center.y + r)};
 }
 
 namespace {

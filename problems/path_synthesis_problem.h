@@ -96,6 +96,13 @@ enum class ConstraintSet {
 solvers::ConstrainedLeastSquares build_path_problem(const SynthesisSpec& spec, Objective objective,
                                                     ConstraintSet constraints, LinkageState* state);
 
+// Bounds on the crank pivot's coordinate (axis 0: x, 1: y): inside both
+// the pivot region and the size box about size_center.
+struct PivotBounds {
+  double lo = 0.0, hi = 0.0;
+};
+PivotBounds pivot_bounds(const SynthesisSpec& spec, int axis);
+
 // The parts of build_path_problem that concern one linkage, for problems
 // that hold several linkages (one machine at several patient heights):
 // its block (bounds: link sizes, pivot placement), and over that block and

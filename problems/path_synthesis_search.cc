@@ -7,6 +7,7 @@
 
 #include "common/units.h"
 #include "geometry/cognates.h"
+#include "geometry/crank_match.h"
 #include "geometry/ordered_match.h"
 
 namespace synth::problems {
@@ -149,11 +150,11 @@ void clamp_to_bounds(const SynthesisSpec& spec, FourBar* fb) {
   for (int k : {geometry::kCrank, geometry::kCoupler, geometry::kRocker, geometry::kFrame, geometry::kPointDistance}) {
     fb->p[static_cast<size_t>(k)] = std::clamp(fb->p[static_cast<size_t>(k)], spec.min_link, spec.max_link);
   }
-  const double r = spec.max_pivot_radius;
-  fb->p[geometry::kPivotX] = std::clamp(fb->p[geometry::kPivotX], std::max(spec.region.x_min, spec.size_center.x - r),
-                                        std::min(spec.region.x_max, spec.size_center.x + r));
-  fb->p[geometry::kPivotY] = std::clamp(fb->p[geometry::kPivotY], std::max(spec.region.y_min, spec.size_center.y - r),
-                                        std::min(spec.region.y_max, spec.size_center.y + r));
+  for (int axis : {0, 1}) {
+    const PivotBounds b = pivot_bounds(spec, axis);
+    double& v = fb->p[axis == 0 ? geometry::kPivotX : geometry::kPivotY];
+    v = std::clamp(v, b.lo, b.hi);
+  }
 }
 
 struct Candidate {
@@ -203,17 +204,11 @@ bool distinct(const std::vector<Candidate>& kept, const Candidate& c) {
 const char* to_string(Backend b) { return b == Backend::kIpopt ? "ipopt" : "ceres"; }
 
 bool match_targets(const SynthesisSpec& spec, int samples, LinkageState* state) {
-  const Sampled curve = sample(state->linkage, samples);
-  const geometry::OrderedMatch m = geometry::match_in_order(curve.pts, curve.valid, spec.targets, 24);
+  const geometry::CrankMatch m =
+      geometry::match_crank_angles(geometry::sample_coupler_curve(state->linkage, samples), spec.targets, 24);
   if (!m.ok) return false;
   state->direction = m.direction;
-  state->theta.assign(spec.targets.size(), 0.0);
-  state->theta[0] = curve.theta[static_cast<size_t>(m.sample[0])];
-  for (size_t i = 1; i < spec.targets.size(); ++i) {
-    double step = curve.theta[static_cast<size_t>(m.sample[i])] - curve.theta[static_cast<size_t>(m.sample[i - 1])];
-    step = m.direction > 0 ? std::fmod(step + 2 * kTwoPi, kTwoPi) : -std::fmod(-step + 2 * kTwoPi, kTwoPi);
-    state->theta[i] = state->theta[i - 1] + step;
-  }
+  state->theta = m.theta;
   return true;
 }
 

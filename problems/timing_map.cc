@@ -5,6 +5,7 @@
 
 #include "common/input_error.h"
 #include "common/units.h"
+#include "geometry/crank_match.h"
 #include "solvers/scalar_minimize.h"
 
 namespace synth::problems {
@@ -34,28 +35,22 @@ bool joints_at_crank(const geometry::FourBar& fb, const geometry::LegLengths& le
 
 TimingMap timing_map(const geometry::FourBar& fb, const std::vector<geometry::Point2>& targets) {
   const std::vector<geometry::CurveSample> samples = geometry::sample_coupler_curve(fb, kCurveSamples);
-  std::vector<geometry::Point2> curve;
-  std::vector<bool> valid;
   for (const auto& s : samples) {
-    curve.push_back({s.x, s.y});
-    valid.push_back(s.valid);
     if (!s.valid) {
       throw InfeasibleError("the linkage does not close at crank angle " + std::to_string(rad_to_deg(s.theta)) +
                             " deg: the crank cannot turn fully, so no timing exists");
     }
   }
-  const geometry::OrderedMatch m = geometry::match_in_order(curve, valid, targets, kStartCandidates);
+  const geometry::CrankMatch m = geometry::match_crank_angles(samples, targets, kStartCandidates);
   if (!m.ok) throw InfeasibleError("no ordered match of the gait targets to the coupler curve");
   const size_t n = targets.size();
   const double h = kTwoPi / kCurveSamples;
   // Unrolled sample positions u_i (strictly increasing, u_0 = 0) along the
   // direction of travel; theta = theta_0 + direction * u h.
   std::vector<int> u(n, 0);
-  const int s0 = m.sample[0];
-  for (size_t i = 0; i < n; ++i) {
-    u[i] = ((m.direction * (m.sample[i] - s0)) % kCurveSamples + kCurveSamples) % kCurveSamples;
-  }
-  std::vector<double> along(n);  // refined rotation from sample s0, rad, in the travel direction
+  for (size_t i = 0; i < n; ++i) u[i] = m.steps(i, kCurveSamples);
+  const double theta0 = m.theta[0];
+  std::vector<double> along(n);  // refined rotation from the first sample, rad, in the travel direction
   for (size_t i = 0; i < n; ++i) {
     const double centre = u[i] * h;
     double lo = centre - h, hi = centre + h;
@@ -63,7 +58,6 @@ TimingMap timing_map(const geometry::FourBar& fb, const std::vector<geometry::Po
     if (i > 0) lo = std::max(lo, 0.5 * (u[i - 1] + u[i]) * h);
     if (i + 1 < n) hi = std::min(hi, 0.5 * (u[i] + u[i + 1]) * h);
     if (i + 1 == n) hi = std::min(hi, 0.5 * (u[i] + kCurveSamples) * h);  // stay short of the next turn
-    const double theta0 = kTwoPi * s0 / kCurveSamples;
     const double a = theta0 + m.direction * lo, b = theta0 + m.direction * hi;
     // The bracket spans about one sample, where the distance is unimodal.
     const double best = solvers::golden_section_min([&](double th) { return dist2_at(fb, th, targets[i]); },
@@ -71,7 +65,7 @@ TimingMap timing_map(const geometry::FourBar& fb, const std::vector<geometry::Po
     along[i] = m.direction * (best - theta0);
   }
   std::vector<double> theta;
-  for (size_t i = 0; i < n; ++i) theta.push_back(kTwoPi * s0 / kCurveSamples + m.direction * along[i]);
+  for (size_t i = 0; i < n; ++i) theta.push_back(theta0 + m.direction * along[i]);
   return timing_map_from_angles(fb, targets, theta, m.direction);
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include <ceres/jet.h>
 #include <dxflib/dl_creationadapter.h>
 #include <dxflib/dl_dxf.h>
 #include <gtest/gtest.h>
@@ -106,6 +107,30 @@ TEST(CamKinematics, CurvatureMatchesFiniteDifferences) {
       const Point2 t = geometry::pitch_tangent(cam, th, skewed(th, 0.5));
       EXPECT_NEAR(t.x, dx, 1e-6);
       EXPECT_NEAR(t.y, dy, 1e-6);
+    }
+  }
+}
+
+// d kappa / d C by Jets (as the cam proxy's curvature condition is
+// differentiated) against central differences of the double version.
+TEST(CamKinematics, CurvatureJetMatchesFiniteDifferencesInTheCentre) {
+  using J = ceres::Jet<double, 2>;
+  for (int sigma : {1, -1}) {
+    for (double th = 0.1; th < kTwoPi; th += 0.53) {
+      const geometry::FollowerState s = skewed(th, 0.5);
+      const double c[2] = {1.1, -0.8};
+      const J cj[2] = {J(c[0], 0), J(c[1], 1)};
+      J kj;
+      ASSERT_TRUE(geometry::pitch_curvature_of(1.0, sigma, J(s.psi), J(s.dpsi), J(s.ddpsi), cj, &kj));
+      const double h = 1e-6;
+      for (int d = 0; d < 2; ++d) {
+        double cp[2] = {c[0], c[1]}, cm[2] = {c[0], c[1]}, kp = 0, km = 0;
+        cp[d] += h;
+        cm[d] -= h;
+        ASSERT_TRUE(geometry::pitch_curvature_of(1.0, sigma, s.psi, s.dpsi, s.ddpsi, cp, &kp));
+        ASSERT_TRUE(geometry::pitch_curvature_of(1.0, sigma, s.psi, s.dpsi, s.ddpsi, cm, &km));
+        EXPECT_NEAR(kj.v[d], (kp - km) / (2 * h), 1e-6 * (1 + std::abs(kj.v[d]))) << sigma << " " << th << " " << d;
+      }
     }
   }
 }

@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "common/units.h"
+#include "geometry/crank_match.h"
+#include "geometry/fourbar.h"
 
 namespace synth::geometry {
 namespace {
@@ -101,6 +103,37 @@ TEST(OrderedMatch, SkipsInvalidSamplesAndFailsWhenTooFew) {
   for (int s : m.sample) EXPECT_NE(s, 1);
   const std::vector<Point2> too_many{{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.5, 0.5}};
   EXPECT_FALSE(match_in_order(curve, valid, too_many).ok);
+}
+
+// Targets on a linkage's own curve at known crank angles, visited both
+// ways: the matched angles are the nearest samples' and go once round,
+// one sample's step at a time, in the direction of travel.
+TEST(CrankMatch, AnglesOfTheNearestSamplesUnwrappedOnceRound) {
+  FourBar fb;
+  fb.p = {0.25, -0.22, 0.12, 0.22, 0.30, 0.33, deg_to_rad(140.0), 0.69, deg_to_rad(42.0)};
+  fb.branch = 1;
+  const int m = 360;
+  const std::vector<CurveSample> curve = sample_coupler_curve(fb, m);
+  for (int dir : {1, -1}) {
+    std::vector<double> truth;
+    std::vector<Point2> targets;
+    for (int i = 0; i < 12; ++i) {
+      // Starts at 300 deg, so the travel crosses theta = 0 either way.
+      const double th = deg_to_rad(300.0 + dir * (29.0 * i + 0.3));
+      double x, y;
+      ASSERT_TRUE(coupler_point(fb, th, &x, &y));
+      targets.push_back({x, y});
+      truth.push_back(th);
+    }
+    const CrankMatch c = match_crank_angles(curve, targets, 0);
+    ASSERT_TRUE(c.ok);
+    EXPECT_EQ(c.direction, dir);
+    for (size_t i = 0; i < targets.size(); ++i) {
+      EXPECT_NEAR(c.theta[i] - c.theta[0], truth[i] - truth[0], 1e-9) << i;
+      EXPECT_NEAR(std::remainder(c.theta[i] - curve[static_cast<size_t>(c.sample[i])].theta, kTwoPi), 0.0, 1e-12);
+      EXPECT_EQ(c.steps(i, m), 29 * static_cast<int>(i)) << i;
+    }
+  }
 }
 
 }  // namespace

@@ -46,6 +46,31 @@ SynthesisSpec spec_from_linkage(const geometry::FourBar& fb, int n, std::vector<
   return spec;
 }
 
+// The crank pivot's bounds are the pivot region cut by the size box, and
+// they are the problem's variable bounds.
+TEST(PathSynthesis, PivotBoundsAreTheRegionWithinTheSizeBox) {
+  std::vector<double> theta;
+  SynthesisSpec spec = spec_from_linkage(known_linkage(), 20, &theta);
+  spec.max_pivot_radius = 0.5;
+  spec.region.x_min = spec.size_center.x - 0.2;  // inside the box on the left
+  spec.region.y_max = spec.size_center.y + 0.7;  // beyond it at the top
+  const PivotBounds bx = pivot_bounds(spec, 0), by = pivot_bounds(spec, 1);
+  EXPECT_EQ(bx.lo, spec.size_center.x - 0.2);
+  EXPECT_EQ(bx.hi, spec.size_center.x + 0.5);
+  EXPECT_EQ(by.lo, spec.size_center.y - 0.5);
+  EXPECT_EQ(by.hi, spec.size_center.y + 0.5);
+  LinkageState state;
+  state.linkage = known_linkage();
+  state.theta = theta;
+  const solvers::ConstrainedLeastSquares problem =
+      build_path_problem(spec, Objective::kDistance, ConstraintSet::kLinkageAndOrder, &state);
+  const solvers::ParameterBlock& b = problem.blocks()[0];
+  EXPECT_EQ(b.lower[geometry::kPivotX], bx.lo);
+  EXPECT_EQ(b.upper[geometry::kPivotX], bx.hi);
+  EXPECT_EQ(b.lower[geometry::kPivotY], by.lo);
+  EXPECT_EQ(b.upper[geometry::kPivotY], by.hi);
+}
+
 TEST(PathSynthesis, KnownLinkageSatisfiesEveryCheckAtItsOwnAngles) {
   std::vector<double> theta;
   const SynthesisSpec spec = spec_from_linkage(known_linkage(), 24, &theta);
