@@ -75,7 +75,9 @@ void pressure_conditions(double follower_length, int sigma, double alpha_max, co
 }
 
 // Signed curvature of the pitch curve (positive where convex), the one
-// definition behind pitch_curvature: with V = B' - sigma J (B - C) and
+// definition behind pitch_curvature and so of the pitch-curve radius of
+// curvature rho = 1 / kappa that the undercut check (SPEC §8) compares
+// with the roller radius on convex parts: with V = B' - sigma J (B - C) and
 // V' = B'' - sigma J B' - sigma J V (the pitch tangent and its derivative
 // before the rotation Rot(-sigma theta)), kappa = -sigma (V x V') / |V|^3.
 // Returns false where the pitch curve stops (|V| = 0).

@@ -94,6 +94,7 @@ Dual sqrt(Dual a) {
 }
 }  // namespace
 
+// Eq. 2.18 and Eq. 2.19 by the chain rule through fourbar_pose.
 bool coupler_point(const FourBar& fb, double theta, double* x, double* y, double* dx_dtheta,
                    double* dy_dtheta) {
   std::array<Dual, kNumFourBarParams> q;

@@ -39,7 +39,8 @@ struct FourBarPose {
   T px, py;  // coupler point P
 };
 
-// Position of every joint at crank angle theta on the given assembly branch.
+// Position of every joint at crank angle theta on the given assembly branch:
+// the coupler point of Eq. 2.14, with C where the loop closes (Eq. 2.15).
 // Returns false where the loop cannot close (|B - D| outside [|b - c|, b + c]).
 // Templated so that Ceres can differentiate it (T = double or ceres::Jet).
 template <typename T>
@@ -109,8 +110,8 @@ struct CurveSample {
 // n samples at theta = theta0 + 2 pi k / n, k = 0..n-1.
 std::vector<CurveSample> sample_coupler_curve(const FourBar& fb, int n, double theta0 = 0.0);
 
-// Coupler point and its derivative with respect to the crank angle (analytic,
-// via forward-mode differentiation of fourbar_pose).
+// Coupler point and its derivative with respect to the crank angle (Eq. 2.18
+// with phi' of Eq. 2.19, by forward-mode differentiation of fourbar_pose).
 bool coupler_point(const FourBar& fb, double theta, double* x, double* y,
                    double* dx_dtheta = nullptr, double* dy_dtheta = nullptr);
 

@@ -31,8 +31,8 @@ T knee_cosine(const LegLengths& leg, const T& x, const T& y) {
 }
 
 // Hip flexion for the ankle at (x, y) with the knee flexed by `knee`,
-// Eq. 2.13 (Eq. 2.10-2.12 solved by atan2): x = R sin(h - beta),
-// -y = R cos(h - beta), beta = atan2(L2 sin k, L1 + L2 cos k).
+// Eq. 2.13 (Eq. 2.10, Eq. 2.11 and Eq. 2.12 solved by atan2):
+// x = R sin(h - beta), -y = R cos(h - beta), beta = atan2(L2 sin k, L1 + L2 cos k).
 template <typename T>
 T hip_flexion(const LegLengths& leg, const T& x, const T& y, const T& knee) {
   using std::atan2;
@@ -41,7 +41,7 @@ T hip_flexion(const LegLengths& leg, const T& x, const T& y, const T& knee) {
   return atan2(x, -y) + atan2(leg.shank * sin(knee), leg.thigh + leg.shank * cos(knee));
 }
 
-// Inverse kinematics (Eq. 2.7-2.13), knee flexion taken in [0, pi).
+// Inverse kinematics (Eq. 2.7 to Eq. 2.13), knee flexion taken in [0, pi).
 // Returns false for an unreachable point (|cos k| > 1: never clamped); hip
 // and knee are then untouched.
 template <typename T>

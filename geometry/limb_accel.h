@@ -6,7 +6,7 @@
 // foot joint at r32 = (-l3, 0) from the knee; thigh frame 4 at theta04 with
 // the knee at r43 = (-l4, 0) from the hip. Two 2-axis accelerometers per
 // segment at rc1, rc2 (frame 3) and rt1, rt2 (frame 4). Readings include
-// gravity as in Eq. 4.6-4.7: reading = true acceleration - (g sin t, g cos t)
+// gravity as in Eq. 4.6 and Eq. 4.7: reading = true acceleration - (g sin t, g cos t)
 // in the segment frame. Templated on the scalar so Ceres Jets give exact
 // derivatives for the error analysis. Any consistent units (cm/s^2 with
 // g = 980 as in the thesis's appendix, or SI).
@@ -93,7 +93,9 @@ Readings<T> accelerometer_readings(const AccelParams& p, const LimbState<T>& s) 
   using std::sin;
   const Vec2<T> a02 = foot_joint_acceleration(p, s.theta1, s.omega1, s.alpha1, s.theta2, s.omega2, s.alpha2);
   const T w3 = s.omega3 * s.omega3, w4 = s.omega4 * s.omega4;
-  // Calf: knee acceleration in frame 3, then each accelerometer (Eq. 4.1-4.7).
+  // Calf: the foot joint in frame 3 (Eq. 4.1), the knee (Eq. 4.2 and
+  // Eq. 4.3), each accelerometer (Eq. 4.4 and Eq. 4.5) less gravity
+  // commm(g, theta03) (Eq. 4.6 and Eq. 4.7; Eq. 3.9, Eq. 3.10 and Eq. 3.11).
   const Vec2<T> a02_3 = to_frame(s.theta03, a02);
   const Vec2<double> r32{-p.calf, 0.0};
   const Vec2<T> k32 = arr(r32, s.alpha3, w3);
@@ -124,7 +126,7 @@ template <typename T>
 struct SegmentSolution {
   T alpha, omega2, theta;
   Vec2<T> proximal;     // inertial acceleration of the proximal joint (knee / hip)
-  T sin_form, cos_form;  // the thesis's Eq. 3.73 and 3.35 (before any clamping)
+  T sin_form, cos_form;  // the thesis's Eq. 3.73 and Eq. 3.35 (before any clamping)
   T magnitude_mismatch;  // |a_2g| - |a_dist - g|: zero for consistent readings
 };
 
@@ -140,25 +142,27 @@ bool solve_segment(const Vec2<double>& r1, const Vec2<double>& r2, double length
   const double det = d.x * d.x + d.y * d.y;
   if (!(det > 0.0)) return false;
   const Vec2<T> da{reading2.x - reading1.x, reading2.y - reading1.y};
-  // arr(d)^-1 = [[-d_y, d_x], [-d_x, -d_y]] / |d|^2 (Eq. 3.20).
+  // The 2x2 system of Eq. 3.19 solved by arr(d)^-1 = [[-d_y, d_x],
+  // [-d_x, -d_y]] / |d|^2 (Eq. 3.20).
   out->alpha = (-d.y * da.x + d.x * da.y) / det;
   out->omega2 = (-d.x * da.x - d.y * da.y) / det;
-  // Proximal joint and distal joint with gravity (Eq. 3.21-3.28).
+  // Proximal joint and distal joint with gravity (Eq. 3.21 to Eq. 3.28).
   const Vec2<T> k1 = arr(r1, out->alpha, out->omega2);
   const Vec2<T> prox_g{reading1.x - k1.x, reading1.y - k1.y};
   const Vec2<double> rd{-length, 0.0};
   const Vec2<T> kd = arr(rd, out->alpha, out->omega2);
   const Vec2<T> dist_g{prox_g.x + kd.x, prox_g.y + kd.y};
-  // Rotation taking dist_g to (a_dist.x, a_dist.y - g) (Eq. 3.33-3.34):
+  // Rotation taking dist_g to (a_dist.x, a_dist.y - g) (Eq. 3.33 and Eq. 3.34):
   // cos and sin from the dot and cross products, the angle from both.
   const T wx = a_dist.x, wy = a_dist.y - g;
   const T n2 = dist_g.x * dist_g.x + dist_g.y * dist_g.y;
   const T c = dist_g.x * wx + dist_g.y * wy, s = dist_g.x * wy - dist_g.y * wx;
-  out->cos_form = c / n2;
-  out->sin_form = s / n2;
+  out->cos_form = c / n2;  // Eq. 3.35
+  out->sin_form = s / n2;  // Eq. 3.73
   out->theta = atan2(s, c);
   out->magnitude_mismatch = sqrt(n2) - sqrt(wx * wx + wy * wy);
-  // True proximal acceleration (Eq. 3.36-3.38).
+  // True proximal acceleration: gravity added back (Eq. 3.36 and Eq. 3.37),
+  // then to the inertial frame (Eq. 3.38).
   const Vec2<T> prox{prox_g.x + g * sin(out->theta), prox_g.y + g * cos(out->theta)};
   out->proximal = from_frame(out->theta, prox);
   return true;

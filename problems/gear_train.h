@@ -1,6 +1,6 @@
 #pragma once
 // Planetary train that turns the cam once per cycle relative to the carrier
-// (dissertation §3.5.2, Eq. 3.26-3.30, Table 3.4). The carrier turns with
+// (dissertation §3.5.2, Eq. 3.26 to Eq. 3.30, Table 3.4). The carrier turns with
 // the crank pivot at unit speed in the crank's direction; the sun is fixed.
 // Speeds are in carrier turns per cycle, + CCW.
 #include <string>

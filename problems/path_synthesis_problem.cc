@@ -38,6 +38,10 @@ constexpr double kMinSd = 1e-3;
 constexpr double kAngleMargin = 1e-5;  // rad
 constexpr double kRatioMargin = 1e-6;  // dimensionless (cosines, scaled lengths)
 
+// Eq. 2.16 as the least squares of Eq. 2.20: the two residuals f_k of
+// Eq. 2.21 at one target, their Jacobian (Eq. 2.22) by Ceres' autodiff.
+// theta_i is a variable too, so at the optimum dF/dtheta_i = 0, which is
+// the normality condition Eq. 2.17 (P_i the foot of the normal from Q_i).
 struct DistanceResidual {
   geometry::Point2 q;
   double scale;  // sqrt(w_i / W) / length_scale

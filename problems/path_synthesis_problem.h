@@ -1,6 +1,6 @@
 #pragma once
 // Four-bar path synthesis as a constrained least-squares problem
-// (dissertation §2.7, Eq. 2.14-2.17, with the feasibility conditions as
+// (dissertation §2.7, Eq. 2.14 to Eq. 2.22, with the feasibility conditions as
 // constraints). Variables: the linkage (9 parameters) and one crank angle
 // theta_i per target: at target i the coupler point is P(theta_i), so the
 // theta_i are the design's timing and must go once round the crank in order.

@@ -69,6 +69,10 @@ AngleUncertainty linear_uncertainty(const PedallingSetup& setup, double th1, con
   }
   double var3 = 0, var4 = 0, var_k = 0;
   AngleUncertainty u;
+  // Eq. 3.51 (theta03's variance from the readings' precision) and Eq. 3.67
+  // (that of k = sin theta03, Eq. 3.73), with the exact derivatives of the
+  // inverse model by Jets in place of the chain rule of Eq. 3.52 to Eq. 3.66
+  // and Eq. 3.68 to Eq. 3.71 (and Eq. 3.74 and Eq. 3.75 for the sine form).
   for (int k = 0; k < 8; ++k) {
     u.calf_bound += std::abs(sj.calf.theta.v[k]) * sigma[k];
     u.thigh_bound += std::abs(sj.thigh.theta.v[k]) * sigma[k];

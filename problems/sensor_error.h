@@ -24,7 +24,7 @@ struct SensorErrorOptions {
 struct SegmentError {
   // Standard uncertainty of the segment angle (deg) at each crank sample.
   std::vector<double> linear_deg, monte_carlo_deg;
-  std::vector<double> thesis_form_deg;  // the thesis's k = sin(theta) route (Eq. 3.67-3.75), calf only
+  std::vector<double> thesis_form_deg;  // the thesis's k = sin(theta) route (Eq. 3.67 to Eq. 3.75), calf only
   std::vector<double> bound_deg;        // worst case of the linearization: sum |d theta / d a_i| sigma_i
   double max_linear = 0, mean_linear = 0;
   double max_bound = 0;

@@ -57,7 +57,7 @@ struct DegreeRow {
   int degree = 0;
   bool ok = false;
   std::string message;  // why the fit failed
-  double objective_deg2 = 0;   // Eq. 3.6 (or 3.38 for the follower)
+  double objective_deg2 = 0;   // Eq. 3.6 (or Eq. 3.38 for the follower)
   double seam_residual = 0;
   double condition = 0;
   bool rejected = false;  // fails the sweep's own acceptance test (the follower: dips below zero)

@@ -59,7 +59,8 @@ TimingMap timing_map(const geometry::FourBar& fb, const std::vector<geometry::Po
     if (i + 1 < n) hi = std::min(hi, 0.5 * (u[i] + u[i + 1]) * h);
     if (i + 1 == n) hi = std::min(hi, 0.5 * (u[i] + kCurveSamples) * h);  // stay short of the next turn
     const double a = theta0 + m.direction * lo, b = theta0 + m.direction * hi;
-    // The bracket spans about one sample, where the distance is unimodal.
+    // The bracket spans about one sample, where the distance is unimodal;
+    // its minimum meets the normality condition Eq. 2.17.
     const double best = solvers::golden_section_min([&](double th) { return dist2_at(fb, th, targets[i]); },
                                                     std::min(a, b), std::max(a, b));
     along[i] = m.direction * (best - theta0);

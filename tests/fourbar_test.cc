@@ -60,7 +60,7 @@ TEST(FourBar, CouplerDerivativeMatchesFiniteDifference) {
 }
 
 TEST(FourBar, CouplerDerivativeMatchesEq219) {
-  // Dissertation Eq. 2.18-2.19 in the frame-aligned coordinates (A at the origin, D on +x).
+  // Dissertation Eq. 2.18 and Eq. 2.19 in the frame-aligned coordinates (A at the origin, D on +x).
   FourBar fb = sample_linkage();
   fb.p[kPivotX] = fb.p[kPivotY] = 0.0;
   fb.p[kFrameAngle] = 0.0;
