@@ -53,7 +53,6 @@ FourBar random_shape(Rng& rng, double min_transmission) {
 struct Sampled {
   std::vector<Point2> pts;
   std::vector<bool> valid;
-  std::vector<double> theta;
 };
 
 Sampled sample(const FourBar& fb, int m) {
@@ -61,7 +60,6 @@ Sampled sample(const FourBar& fb, int m) {
   for (const geometry::CurveSample& c : geometry::sample_coupler_curve(fb, m)) {
     s.pts.push_back({c.x, c.y});
     s.valid.push_back(c.valid);
-    s.theta.push_back(c.theta);
   }
   return s;
 }
