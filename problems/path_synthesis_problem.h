@@ -1,6 +1,6 @@
 #pragma once
 // Four-bar path synthesis as a constrained least-squares problem
-// (dissertation §2.7, Eq. 2.14-2.17, with the feasibility conditions as
+// (dissertation §2.7, Eq. 2.14 to Eq. 2.22, with the feasibility conditions as
 // constraints). Variables: the linkage (9 parameters) and one crank angle
 // theta_i per target: at target i the coupler point is P(theta_i), so the
 // theta_i are the design's timing and must go once round the crank in order.
@@ -95,6 +95,13 @@ enum class ConstraintSet {
 // (kDistance) or the mean squared hip/knee z-score (kJoints, needs leg).
 solvers::ConstrainedLeastSquares build_path_problem(const SynthesisSpec& spec, Objective objective,
                                                     ConstraintSet constraints, LinkageState* state);
+
+// Bounds on the crank pivot's coordinate (axis 0: x, 1: y): inside both
+// the pivot region and the size box about size_center.
+struct PivotBounds {
+  double lo = 0.0, hi = 0.0;
+};
+PivotBounds pivot_bounds(const SynthesisSpec& spec, int axis);
 
 // The parts of build_path_problem that concern one linkage, for problems
 // that hold several linkages (one machine at several patient heights):
