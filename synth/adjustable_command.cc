@@ -15,7 +15,9 @@
 #include "common/units.h"
 #include "problems/linkage_json.h"
 #include "problems/machine_family.h"
+#include "synth/adjustable_report.h"
 #include "synth/atomic_file.h"
+#include "synth/report_figures.h"
 
 namespace synth {
 namespace {
@@ -30,6 +32,11 @@ constexpr int kMaxHeights = 400;
 // from the theta_i slightly, and would carry a joint that is exactly on a
 // bound just beyond it.
 constexpr double kSolveBandMargin = 0.25;
+// The report's drawings of the machine at a setting: one frame (the start
+// of the cycle; more would multiply the document's size), and the crank
+// angles its footprint is taken over.
+constexpr int kDrawingFrames = 1;
+constexpr int kDrawingFootprintSamples = 720;
 
 double round_height(double h) { return std::round(h * 1e6) / 1e6; }
 
@@ -79,7 +86,8 @@ double band_margin(const std::vector<double>& v, const std::function<double(size
 // The exact stages at one height: the linkage's checks, then (if they pass)
 // timing, the machine's one cam (this height's follower profile held
 // against it) and simulation, with every check of synth design.
-HeightJudgement judge_height(const DesignConfig& config, double h, const problems::LinkageState& state, const CamStage& cam) {
+HeightJudgement judge_height(const DesignConfig& config, double h, const problems::LinkageState& state, const CamStage& cam,
+                             bool draw) {
   HeightJudgement j;
   j.height = h;
   j.state = state;
@@ -104,6 +112,10 @@ HeightJudgement judge_height(const DesignConfig& config, double h, const problem
     j.failure = e.what();
   }
   j.checks = run.checks;
+  problems::MachineExtent extent;
+  if (draw && j.passed() && problems::machine_extent(run.cam.machine, kDrawingFootprintSamples, &extent)) {
+    j.drawing = machine_drawing(run.linkage, run.cam, extent, kDrawingFrames);
+  }
   return j;
 }
 
@@ -172,7 +184,7 @@ json adjustable_json(const AdjustableResult& r, double machine_height, const Cam
   double worst = 0;
   for (const HeightJudgement& j : r.heights) {
     worst = std::max(worst, j.evaluation.sum_distance / j.height);
-    heights.push_back({{"height_m", j.height},
+    json one = {{"height_m", j.height},
                        {"settings", settings_json(r.problem.adjust, j.state)},
                        {"linkage", problems::linkage_to_json(j.state.linkage)},
                        {"J_m", j.evaluation.sum_distance},
@@ -182,7 +194,9 @@ json adjustable_json(const AdjustableResult& r, double machine_height, const Cam
                        {"transmission_min_deg", rad_to_deg(j.evaluation.transmission_min)},
                        {"checks", checks_json(j.checks)},
                        {"passed", j.passed()},
-                       {"failure", j.failure}});
+                       {"failure", j.failure}};
+    if (!j.drawing.is_null()) one["drawing"] = j.drawing;
+    heights.push_back(one);
   }
   json doc;
   doc["machine"] = machine;
@@ -192,6 +206,12 @@ json adjustable_json(const AdjustableResult& r, double machine_height, const Cam
   doc["worst_J_over_H"] = worst;
   doc["passed"] = r.passed();
   return doc;
+}
+
+// The design at one height stands for the per-height optimum of every
+// height: its shape, and J / H, are the same at every height.
+json optimum_json(const DesignRun& design, double height) {
+  return {{"height_m", height}, {"J_over_H", design.linkage.result.evaluation.sum_distance / height}};
 }
 
 std::string failures_text(const AdjustableResult& r) {
@@ -269,7 +289,8 @@ AdjustableResult design_adjustable(const DesignConfig& design_config, const std:
   }
   if (how.stop_at_failure && !r.solve.feasible()) return r;
   for (size_t h = 0; h < heights.size(); ++h) {
-    r.heights.push_back(judge_height(config, heights[h], r.machine[h], design.cam));
+    const bool end = h == 0 || h + 1 == heights.size();
+    r.heights.push_back(judge_height(config, heights[h], r.machine[h], design.cam, how.draw_ends && end));
     if (how.stop_at_failure && !r.heights.back().passed()) break;
   }
   return r;
@@ -284,7 +305,7 @@ int run_adjustable(const AdjustableOptions& o, std::ostream& out, std::ostream& 
   require_in_range("--nominal", nominal, *o.from, *o.to, "m (within the range)");
   DesignConfig config = load_range_config(o.config_file, o.settings);
   config.linkage.quiet = o.quiet;
-  check_outputs({{"-o", o.output_file, ""}}, {o.config_file});
+  check_outputs({{"-o", o.output_file, ""}, {"--report", o.report_file, ""}}, {o.config_file});
   if (!o.quiet) err << "synth adjustable: the machine's design at " << nominal << " m\n";
   const DesignRun design = run_pipeline(height_config(config, nominal, o.quiet), err);
   size_t start = 0;
@@ -293,13 +314,15 @@ int run_adjustable(const AdjustableOptions& o, std::ostream& out, std::ostream& 
   }
   const AdjustableResult r = design_adjustable(
       config, heights, adjust, problems::AdjustableMachine(heights.size(), design.linkage.result.design), start, start,
-      design, AdjustableRun{}, err);
+      design, AdjustableRun{true, false, problems::kSumRounds, true}, err);
   json doc = adjustable_json(r, nominal, design.cam);
+  doc["per_height_optimum"] = optimum_json(design, nominal);
   doc["synth_version"] = SYNTH_VERSION;
   doc["config"] = config_to_json(config);
   doc["range"] = {{"from_m", *o.from}, {"to_m", *o.to}, {"step_m", o.step}};
   const std::string text = doc.dump(1) + "\n";
-  write_outputs({{"-o", o.output_file, text}}, {o.config_file});
+  write_outputs({{"-o", o.output_file, text}, {"--report", o.report_file, o.report_file.empty() ? "" : adjustable_report_html(doc)}},
+                {o.config_file});
   if (o.json_stdout) {
     out << text;
   } else {
@@ -323,7 +346,7 @@ int run_family(const FamilyOptions& o, std::ostream& out, std::ostream& err) {
   const double reference = round_height(o.nominal.value_or((o.from + o.to) / 2));
   require_in_range("--nominal", reference, o.from, o.to, "m (within the range)");
   DesignConfig config = load_range_config(o.config_file, o.settings);
-  check_outputs({{"-o", o.output_file, ""}}, {o.config_file});
+  check_outputs({{"-o", o.output_file, ""}, {"--report", o.report_file, ""}}, {o.config_file});
   if (!o.quiet) err << "synth family: the design at " << reference << " m, scaled for each size\n";
   const DesignRun design = run_pipeline(height_config(config, reference, o.quiet), err);
   config.linkage.quiet = true;
@@ -364,6 +387,7 @@ int run_family(const FamilyOptions& o, std::ostream& out, std::ostream& err) {
   doc["range"] = {{"from_m", o.from}, {"to_m", o.to}, {"step_m", kStep}};
   doc["adjust"] = problems::adjustments_text(adjust);
   doc["design_height_m"] = reference;
+  doc["per_height_optimum"] = optimum_json(design, reference);
   doc["machines_tried"] = tried.size();
   json sj = json::array();
   for (const problems::SizeInterval& s : sizes) {
@@ -375,7 +399,8 @@ int run_family(const FamilyOptions& o, std::ostream& out, std::ostream& err) {
   doc["sizes"] = sj;
   doc["size_count"] = sizes.size();
   const std::string text = doc.dump(1) + "\n";
-  write_outputs({{"-o", o.output_file, text}}, {o.config_file});
+  write_outputs({{"-o", o.output_file, text}, {"--report", o.report_file, o.report_file.empty() ? "" : family_report_html(doc)}},
+                {o.config_file});
   if (o.json_stdout) {
     out << text;
     return 0;

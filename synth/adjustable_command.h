@@ -23,6 +23,7 @@ struct MachineRangeOptions {
   std::string config_file;
   std::vector<std::string> settings;
   std::string output_file;
+  std::string report_file;  // the HTML page of the document
   bool json_stdout = false;
   bool quiet = false;
 };
@@ -44,6 +45,7 @@ struct HeightJudgement {
   double hip_margin_deg = 0, knee_margin_deg = 0;  // least distance inside the bands (negative: outside)
   std::vector<DesignCheck> checks;
   std::string failure;  // the first check missed; empty if every check passed
+  nlohmann::json drawing;  // machine_drawing() of this height's machine when asked for (it passed); else null
   bool judged = false;  // the exact stages ran (not when a linkage check already fails)
   bool passed() const { return judged && failure.empty(); }
 };
@@ -64,6 +66,7 @@ struct AdjustableRun {
   bool baseline = true;
   bool stop_at_failure = false;
   int sum_rounds = problems::kSumRounds;
+  bool draw_ends = false;  // draw the machine at the lowest and highest height
 };
 AdjustableResult design_adjustable(const DesignConfig& config, const std::vector<double>& heights, unsigned adjust,
                                    problems::AdjustableMachine start, size_t lo, size_t hi, const DesignRun& design,

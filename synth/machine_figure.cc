@@ -26,8 +26,8 @@ json polyline(const std::vector<Point2>& pts) {
 
 }  // namespace
 
-size_t animation_step(int frame, int side, size_t steps) {
-  return (static_cast<size_t>(frame) * steps / kAnimationFrames + (side ? steps / 2 : 0)) % steps;
+size_t animation_step(int frame, int side, size_t steps, int frames) {
+  return (static_cast<size_t>(frame) * steps / static_cast<size_t>(frames) + (side ? steps / 2 : 0)) % steps;
 }
 
 std::vector<Point2> circle_points(const problems::Circle& c) {
@@ -67,15 +67,15 @@ std::vector<Point2> cam_outline(const std::vector<Point2>& profile) {
 }
 
 json machine_figure(const problems::MachineLayout& m, const problems::CamSimulation& sim,
-                    const problems::MachineExtent& e, const std::vector<Point2>& also_shown) {
+                    const problems::MachineExtent& e, const std::vector<Point2>& also_shown, int count) {
   const size_t steps = sim.crank_deg.size() - 1;
   const std::vector<Point2> outline = cam_outline(m.cam_profile);
   json frames = json::array();
-  for (int fr = 0; fr < kAnimationFrames; ++fr) {
+  for (int fr = 0; fr < count; ++fr) {
     json frame;
     for (int side = 0; side < 2; ++side) {
       // The left mechanism at the right's time x is the right one at x + 180 deg.
-      const size_t k = animation_step(fr, side, steps);
+      const size_t k = animation_step(fr, side, steps, count);
       const problems::MachinePose p = problems::machine_pose(m, sim.x_deg[k], deg_to_rad(sim.crank_deg[k]));
       json gears = json::array();
       for (const problems::Circle& g : p.gears) {

@@ -322,6 +322,8 @@ void add_machine_range_options(CLI::App* c, synth::MachineRangeOptions& o) {
   c->add_option("--config", o.config_file, "Design configuration JSON (as synth design)");
   c->add_option("--set", o.settings, "Override one design option: section.key=value (repeatable)");
   c->add_option("-o,--output", o.output_file, "Write the result as JSON to this file");
+  c->add_option("--report", o.report_file, "Write a self-contained HTML page of the result (J / H, band margins and settings "
+                "against height, the settings tables)");
   c->add_flag("--json", o.json_stdout, "Print the JSON on stdout instead of the table");
   c->add_flag("-q,--quiet", o.quiet, "No progress on stderr");
 }

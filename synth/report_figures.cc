@@ -18,7 +18,48 @@ using nlohmann::json;
 json xy(double x, double y) { return {{"x", x}, {"y", y}}; }
 json xy_or_null(double x, double y) { return std::isfinite(x) && std::isfinite(y) ? xy(x, y) : json(nullptr); }
 
+constexpr int kCurveSamples = 720;
+
 }  // namespace
+
+json machine_drawing(const LinkageStage& L, const CamStage& C, const problems::MachineExtent& E, int count) {
+  const geometry::FourBar& fb = L.result.design.linkage;
+  const problems::LegConditions& leg = *L.spec.leg;
+  // Both legs and linkages through one cycle, cranks from the simulated cam.
+  const std::vector<double>& crank = C.simulation.crank_deg;  // right, at steps over one cycle
+  const size_t steps = crank.size() - 1;
+  json frames = json::array();
+  std::vector<geometry::Point2> leg_points{{0.0, 0.0}};  // the hip
+  for (int fr = 0; fr < count; ++fr) {
+    json frame;
+    for (int side = 0; side < 2; ++side) {
+      const size_t k = animation_step(fr, side, steps, count);
+      geometry::FourBarPose<double> pose;
+      if (!geometry::fourbar_pose(fb.p.data(), fb.branch, deg_to_rad(crank[k]), &pose)) continue;
+      double hip = 0, knee = 0;
+      json legs = json::array();
+      if (geometry::leg_inverse(leg.leg, pose.px, pose.py, &hip, &knee)) {
+        const double kx = leg.leg.thigh * std::sin(hip), ky = -leg.leg.thigh * std::cos(hip);
+        legs = {xy(0, 0), xy(kx, ky), xy(pose.px, pose.py)};
+        leg_points.push_back({kx, ky});
+      }
+      frame[side ? "left" : "right"] = {
+          {"linkage",
+           {xy(fb.pivot_x(), fb.pivot_y()), xy(pose.bx, pose.by), xy(pose.cx, pose.cy), xy(fb.rocker_pivot_x(), fb.rocker_pivot_y())}},
+          {"coupler", {xy(pose.bx, pose.by), xy(pose.px, pose.py), xy(pose.cx, pose.cy)}},
+          {"leg", legs}};
+    }
+    frames.push_back(frame);
+  }
+  json curve = json::array();
+  for (const geometry::CurveSample& s : geometry::sample_coupler_curve(fb, kCurveSamples)) {
+    if (s.valid) curve.push_back(xy(s.x, s.y));
+  }
+  return {{"coupler_curve", curve},
+          {"animation", {{"frames", frames}, {"cycle_percent_per_frame", 100.0 / count}}},
+          // The whole machine to scale, frame by frame with the animation.
+          {"machine", machine_figure(C.machine, C.simulation, E, leg_points, count)}};
+}
 
 json report_figures(const LinkageStage& L, const TimingStage& T, const CamStage& C, const problems::MachineExtent& E) {
   json f;
@@ -27,7 +68,7 @@ json report_figures(const LinkageStage& L, const TimingStage& T, const CamStage&
   // Path: targets, coupler curve, matched points, the points the cam makes at the gait times.
   json targets = json::array(), curve = json::array(), matched = json::array(), timed = json::array();
   for (const geometry::Point2& q : spec.targets) targets.push_back(xy(q.x, q.y));
-  for (const geometry::CurveSample& s : geometry::sample_coupler_curve(fb, 720)) {
+  for (const geometry::CurveSample& s : geometry::sample_coupler_curve(fb, kCurveSamples)) {
     if (s.valid) curve.push_back(xy(s.x, s.y));
   }
   for (const geometry::Point2& p : L.result.evaluation.matched) matched.push_back(xy(p.x, p.y));
@@ -116,35 +157,9 @@ json report_figures(const LinkageStage& L, const TimingStage& T, const CamStage&
   f["cam"] = {{"profile", profile}, {"pitch", pitch}, {"base", base}, {"pressure_deg", alpha},
               {"pitch_radius_m", rho}, {"alpha_max_deg", rad_to_deg(C.spec.alpha_max)}, {"roller_m", d.roller_radius},
               {"prime_m", d.prime_radius}};
-  // Animation: both legs and linkages through one cycle, cranks from the simulated cam.
-  const std::vector<double>& crank = C.simulation.crank_deg;  // right, at steps over one cycle
-  const size_t steps = crank.size() - 1;
-  json frames = json::array();
-  std::vector<geometry::Point2> leg_points{{0.0, 0.0}};  // the hip
-  for (int fr = 0; fr < kAnimationFrames; ++fr) {
-    json frame;
-    for (int side = 0; side < 2; ++side) {
-      const size_t k = animation_step(fr, side, steps);
-      geometry::FourBarPose<double> pose;
-      if (!geometry::fourbar_pose(fb.p.data(), fb.branch, deg_to_rad(crank[k]), &pose)) continue;
-      double hip = 0, knee = 0;
-      json legs = json::array();
-      if (geometry::leg_inverse(leg.leg, pose.px, pose.py, &hip, &knee)) {
-        const double kx = leg.leg.thigh * std::sin(hip), ky = -leg.leg.thigh * std::cos(hip);
-        legs = {xy(0, 0), xy(kx, ky), xy(pose.px, pose.py)};
-        leg_points.push_back({kx, ky});
-      }
-      frame[side ? "left" : "right"] = {
-          {"linkage",
-           {xy(fb.pivot_x(), fb.pivot_y()), xy(pose.bx, pose.by), xy(pose.cx, pose.cy), xy(fb.rocker_pivot_x(), fb.rocker_pivot_y())}},
-          {"coupler", {xy(pose.bx, pose.by), xy(pose.px, pose.py), xy(pose.cx, pose.cy)}},
-          {"leg", legs}};
-    }
-    frames.push_back(frame);
-  }
-  f["animation"] = {{"frames", frames}, {"cycle_percent_per_frame", 100.0 / kAnimationFrames}};
-  // The whole machine to scale, frame by frame with the animation.
-  f["machine"] = machine_figure(C.machine, C.simulation, E, leg_points);
+  const json drawing = machine_drawing(L, C, E, kAnimationFrames);
+  f["animation"] = drawing["animation"];
+  f["machine"] = drawing["machine"];
   return f;
 }
 

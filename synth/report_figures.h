@@ -10,6 +10,12 @@
 
 namespace synth {
 
+// The machine with its legs through one cycle in `frames` steps:
+// {"coupler_curve", "animation": {"frames": [{"right"|"left": {"linkage",
+// "coupler", "leg"}}], "cycle_percent_per_frame"}, "machine": machine_figure()}.
+nlohmann::json machine_drawing(const LinkageStage& linkage, const CamStage& cam, const problems::MachineExtent& machine,
+                               int frames);
+
 nlohmann::json report_figures(const LinkageStage& linkage, const TimingStage& timing, const CamStage& cam,
                               const problems::MachineExtent& machine);
 

@@ -13,7 +13,7 @@ const char* kScript = R"JS(
   const D = window.SYNTH_DESIGN, F = window.SYNTH_FIGURES;
   const colors = { target: '#d62728', curve: '#1f77b4', matched: '#ff7f0e', timed: '#2ca02c', mean: '#444',
                    band: 'rgba(120,120,120,0.18)', right: '#1f77b4', left: '#d62728', fit: '#9467bd' };
-  const { equalBounds, equalScale, chart, line, dots, axes, table, fmt } = window.SynthReport;
+  const { equalBounds, chart, line, dots, axes, table, fmt, machineChart } = window.SynthReport;
   // Path (Fig. 2.21 / 3.1).
   const P = F.path;
   chart('fig-path', { type: 'scatter', data: { datasets: [
@@ -89,48 +89,23 @@ const char* kScript = R"JS(
       line('left leg', [], '#777', { pointRadius: 4, borderWidth: 4 })] },
     options: Object.assign({ aspectRatio: 1 }, axes('x (m)', 'y (m)', equalBounds([all, P.coupler_curve]))) });
   // The whole machine to scale (Fig. 3.39 / 3.50): the same frames, every part placed in C++.
-  const M = F.machine;
-  const side = (name, c, fill) => [
-    line(name + ' cam', [], c, { borderWidth: 2, fill: 'shape', backgroundColor: fill }),
-    line(name + ' cam mark (its zero angle)', [], c, { borderWidth: 1 }),
-    line(name + ' gear pitch circles', [], c, { borderWidth: 1, borderDash: [3, 3], spanGaps: false }),
-    line(name + ' carrier', [], c, { borderWidth: 5, pointRadius: 3 }),
-    line(name + ' follower arm', [], '#555', { borderWidth: 3 }),
-    line(name + ' roller', [], '#555', { borderWidth: 1.5, fill: 'shape', backgroundColor: 'rgba(80,80,80,0.35)' }),
-    line(name + ' linkage', [], c, { pointRadius: 3, borderWidth: 2 }),
-    line(name + ' coupler', [], c, { borderWidth: 1 }),
-    line(name + ' leg', [], name === 'right' ? '#111' : '#777', { pointRadius: 4, borderWidth: 4 })];
-  const machine = chart('fig-machine', { type: 'scatter', data: { datasets: [
-      line('footprint of one leg\'s machine', M.footprint, '#999', { borderDash: [6, 4], borderWidth: 1 }),
-      line('coupler curve', P.coupler_curve, 'rgba(31,119,180,0.35)'),
-      line('input shaft', M.shaft, '#000', { fill: 'shape', backgroundColor: '#000' }),
-      ...side('right', colors.right, 'rgba(31,119,180,0.12)'), ...side('left', colors.left, 'rgba(214,39,40,0.12)')] },
-    options: Object.assign({ aspectRatio: 1, plugins: { title: { display: true, text: ' ' }, legend: { labels: { boxWidth: 12, font: { size: 10 },
-      filter: (item) => !item.text.startsWith('left') } } } },
-      axes('x (m, forward, hip at 0)', 'y (m)', { x: { min: M.view.x_min, max: M.view.x_max }, y: { min: M.view.y_min, max: M.view.y_max } })) });
-  equalScale(machine, M.view, 'fig-machine');
+  const showMachine = machineChart('fig-machine', { machine: F.machine, animation: F.animation, coupler_curve: P.coupler_curve });
   let frame = 0;
   function show() {
-    const i = frame % A.length, f = A[i], m = M.frames[i];
+    const i = frame % A.length, f = A[i];
     const ds = anim.data.datasets;
     ds[1].data = f.right ? f.right.linkage : []; ds[2].data = f.right ? f.right.coupler : []; ds[3].data = f.right ? f.right.leg : [];
     ds[4].data = f.left ? f.left.linkage : []; ds[5].data = f.left ? f.left.coupler : []; ds[6].data = f.left ? f.left.leg : [];
     const label = (i * F.animation.cycle_percent_per_frame).toFixed(0) + ' % of the cycle';
     document.getElementById('frame-label').textContent = label;
-    ['right', 'left'].forEach((s, j) => {
-      const md = machine.data.datasets.slice(3 + 9 * j, 12 + 9 * j), ms = m[s], ls = f[s] || { linkage: [], coupler: [], leg: [] };
-      [ms.cam, ms.cam_mark, ms.gears, ms.carrier, ms.arm, ms.roller, ls.linkage, ls.coupler, ls.leg].forEach((d, n) => { md[n].data = d; });
-    });
-    machine.options.plugins.title.text = label + ' (right leg blue, left red: half a cycle apart)';
+    showMachine(i, label + ' (right leg blue, left red: half a cycle apart)');
     anim.update('none');
-    machine.update('none');
     document.getElementById('fig-machine').setAttribute('data-frame', String(frame));
     frame++;
   }
   show();
   setInterval(show, 80);
   document.getElementById('fig-animation').setAttribute('data-rendered', '1');
-  document.getElementById('fig-machine').setAttribute('data-rendered', '1');
   const Mj = D.machine;
   table('machine-table', ['quantity', 'value'], [
     ['footprint of one leg\'s machine, w x h (m)', fmt(Mj.width_m, 3) + ' x ' + fmt(Mj.height_m, 3)],

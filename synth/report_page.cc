@@ -97,8 +97,42 @@ window.SynthReport = (function () {
     t.innerHTML = '<tr>' + head.map(h => '<th>' + h + '</th>').join('') + '</tr>' +
       rows.map(r => '<tr>' + r.map((c, i) => '<td' + (i === 0 ? ' class="l"' : '') + '>' + c + '</td>').join('') + '</tr>').join('');
   }
+  // The whole machine to scale, from machine_drawing() (machine, animation,
+  // coupler_curve): returns show(frame, title), which draws one frame.
+  function machineChart(id, D) {
+    const M = D.machine, A = D.animation.frames, colors = { right: '#1f77b4', left: '#d62728' };
+    const side = (name, c, fill) => [
+      line(name + ' cam', [], c, { borderWidth: 2, fill: 'shape', backgroundColor: fill }),
+      line(name + ' cam mark (its zero angle)', [], c, { borderWidth: 1 }),
+      line(name + ' gear pitch circles', [], c, { borderWidth: 1, borderDash: [3, 3], spanGaps: false }),
+      line(name + ' carrier', [], c, { borderWidth: 5, pointRadius: 3 }),
+      line(name + ' follower arm', [], '#555', { borderWidth: 3 }),
+      line(name + ' roller', [], '#555', { borderWidth: 1.5, fill: 'shape', backgroundColor: 'rgba(80,80,80,0.35)' }),
+      line(name + ' linkage', [], c, { pointRadius: 3, borderWidth: 2 }),
+      line(name + ' coupler', [], c, { borderWidth: 1 }),
+      line(name + ' leg', [], name === 'right' ? '#111' : '#777', { pointRadius: 4, borderWidth: 4 })];
+    const machine = chart(id, { type: 'scatter', data: { datasets: [
+        line('footprint of one leg\'s machine', M.footprint, '#999', { borderDash: [6, 4], borderWidth: 1 }),
+        line('coupler curve', D.coupler_curve, 'rgba(31,119,180,0.35)'),
+        line('input shaft', M.shaft, '#000', { fill: 'shape', backgroundColor: '#000' }),
+        ...side('right', colors.right, 'rgba(31,119,180,0.12)'), ...side('left', colors.left, 'rgba(214,39,40,0.12)')] },
+      options: Object.assign({ aspectRatio: 1, plugins: { title: { display: true, text: ' ' }, legend: { labels: { boxWidth: 12, font: { size: 10 },
+        filter: (item) => !item.text.startsWith('left') } } } },
+        axes('x (m, forward, hip at 0)', 'y (m)', { x: { min: M.view.x_min, max: M.view.x_max }, y: { min: M.view.y_min, max: M.view.y_max } })) });
+    equalScale(machine, M.view, id);
+    return function show(i, title) {
+      const m = M.frames[i], f = A[i];
+      ['right', 'left'].forEach((s, j) => {
+        const md = machine.data.datasets.slice(3 + 9 * j, 12 + 9 * j), ms = m[s], ls = f[s] || { linkage: [], coupler: [], leg: [] };
+        [ms.cam, ms.cam_mark, ms.gears, ms.carrier, ms.arm, ms.roller, ls.linkage, ls.coupler, ls.leg].forEach((d, n) => { md[n].data = d; });
+      });
+      machine.options.plugins.title.text = title;
+      machine.update('none');
+    };
+  }
   const fmt = (v, d) => (v === null || v === undefined) ? '-' : (typeof v === 'number' ? v.toFixed(d === undefined ? 3 : d) : v);
-  return { equalBounds: equalBounds, equalScale: equalScale, chart: chart, line: line, dots: dots, axes: axes, table: table, fmt: fmt };
+  return { equalBounds: equalBounds, equalScale: equalScale, chart: chart, line: line, dots: dots, axes: axes, table: table, fmt: fmt,
+           machineChart: machineChart };
 })();
 )JS";
 

@@ -559,6 +559,12 @@ expect_error "--to" adjustable --from 1.7
 expect_error "^synth: --from = 2.2: must not be above --to (2.13)" family --from 2.2
 expect_error "^synth: --adjust = crank,: none, or a comma list" family --adjust crank,
 expect_error "^synth: --to = 3: must be in \[0.5, 2.5\] m" family --to 3
+# Their --report pages: refused before any design runs, and then neither file is written.
+multi "^synth: --report = $dir/no/r.html: the folder" adjustable -q --from 1.7 --to 1.8 -o "$dir/out.json" --report "$dir/no/r.html"
+multi "^synth: --report = $dir/no/r.html: the folder" family -q -o "$dir/out.json" --report "$dir/no/r.html"
+expect_error "^synth: --report = '': must not be empty" adjustable --from 1.7 --to 1.8 --report ''
+mkdir -p "$dir/a-folder"
+expect_error "^synth: --report = $dir/a-folder: " family --report "$dir/a-folder"
 
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # The report pages in headless Chromium: the design's report.html, a
-# sweep's, a patients sweep's, the pressure sweep's and the trade-off front's --report pages
+# sweep's, a patients sweep's, the pressure sweep's, the trade-off front's,
+# an adjustable machine's and a family's --report pages
 # each load with no errors (uncaught or console.error, both shown in the
 # page's #errors), render every figure (the design's machine drawing at
 # equal scale, animating), show their passes in the rendered table, and
 # give a screenshot (argument 2, and the same name with -sweep, -patients,
-# -pressure, -tradeoff) for a person to look at.
+# -pressure, -tradeoff, -adjustable, -family) for a person to look at.
 set -u
 synth=$1
 shot=$2
@@ -60,4 +61,20 @@ check_page "pressure report" "$dir/pressure.html" rows 6 "${shot%.png}-pressure.
 "$synth" tradeoff -q --alpha 50 --size-bounds 0.291/0.086,0.5 --set linkage.starts=30 --set linkage.refine=2 --jobs 2 \
   --report "$dir/tradeoff.html" > /dev/null || { echo "FAIL: synth tradeoff --report"; exit 1; }
 check_page "tradeoff report" "$dir/tradeoff.html" cells 1 "${shot%.png}-tradeoff.png" 2000 3
+# An adjustable machine over two heights (one pass per height in its settings table, its drawings to
+# scale) and a family over the same two, on a cheap configuration.
+cat > "$dir/cheap.json" <<'JSON'
+{"linkage": {"starts": 20, "cam_aware": false}, "timing": {"degree": 24},
+ "cam": {"alpha_max_deg": 60, "max_pivot_distance_m": 0.6, "max_base_radius_m": null, "samples": 1800}}
+JSON
+"$synth" adjustable -q --from 1.74 --to 1.75 --config "$dir/cheap.json" --report "$dir/adjustable.html" > /dev/null ||
+  { echo "FAIL: synth adjustable --report"; exit 1; }
+check_page "adjustable report" "$dir/adjustable.html" settings 2 "${shot%.png}-adjustable.png" 2400 5
+for id in fig-machine-low fig-machine-high; do
+  grep -q "<div class=\"figure\" id=\"$id\"[^>]*data-equal-scale=\"1\"" "$dir/adjustable report-dom.html" ||
+    { echo "FAIL: adjustable report: $id is not drawn to equal scale"; fail=1; }
+done
+"$synth" family -q --from 1.74 --to 1.75 --config "$dir/cheap.json" --report "$dir/family.html" > /dev/null ||
+  { echo "FAIL: synth family --report"; exit 1; }
+check_page "family report" "$dir/family.html" settings-0 1 "${shot%.png}-family.png" 1800 4
 exit $fail
