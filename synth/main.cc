@@ -189,6 +189,9 @@ void add_sweep_command(CLI::App& app, synth::SweepPressureOptions& o, synth::Swe
   ps->add_flag("--independent", p.independent,
                "Search every design on its own (default: patients of one leg proportion share the search of its "
                "middle patient, scaled to each and re-checked)");
+  ps->add_option("--family", p.family_file,
+                 "A synth family JSON: each patient's size (the height interval holding it) and that size's settings "
+                 "at the nearest height of its table, as columns");
   add_grid_run_options(ps, p, {"synth sweep merge", "the table", "the table", "the key numbers against the patients' heights"});
   add_merge_subcommand(sweep, "Join the JSON tables of sweep shards (heights or patients)", "the merged table", m);
   CLI::App* c = sweep->add_subcommand("pressure", "Smallest cam against the pressure-angle limit (Table 3.6)");

@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "common/input_error.h"
@@ -15,6 +16,7 @@
 #include "common/units.h"
 #include "synth/atomic_file.h"
 #include "synth/design_cases.h"
+#include "synth/family_lookup.h"
 #include "synth/json_csv.h"
 #include "synth/number_list.h"
 #include "synth/patients_file.h"
@@ -54,15 +56,16 @@ std::vector<double> range_values(const std::string& text, const std::string& opt
   return out;
 }
 
-// The columns of a table: a patients table leads with the id.
-std::vector<std::string> columns_of(bool patients) {
+// The columns of a table: a patients table leads with the id, and ends
+// with a family's size and settings when its input names a family.
+std::vector<std::string> columns_of(bool patients, const json& input) {
   std::vector<std::string> columns = kColumns;
   if (patients) columns.insert(columns.begin(), "id");
+  for (const json& c : input.value("family", json::object()).value("columns", json::array())) columns.push_back(c.get<std::string>());
   return columns;
 }
 
-std::string csv(const json& rows, bool patients) {
-  std::vector<std::string> columns = columns_of(patients);
+std::string csv(const json& rows, std::vector<std::string> columns) {
   columns.push_back("failure");
   return json_rows_to_csv(columns, rows);
 }
@@ -162,11 +165,12 @@ int write_table(json rows, const json& input, bool patients, const std::string& 
   doc["synth_version"] = SYNTH_VERSION;
   if (patients) doc["kind"] = "patients";
   doc["input"] = input;
-  doc["columns"] = columns_of(patients);
+  const std::vector<std::string> columns = columns_of(patients, input);
+  doc["columns"] = columns;
   doc["rows"] = rows;
   const std::string text = doc.dump(1) + "\n";
   write_outputs({{"-o", output_file, text},
-                 {"--csv", csv_file, csv_file.empty() ? "" : csv(rows, patients)},
+                 {"--csv", csv_file, csv_file.empty() ? "" : csv(rows, columns)},
                  {"--report", report_file, report_file.empty() ? "" : sweep_report_html(doc)}},
                 inputs);
   int passed = 0;
@@ -195,6 +199,7 @@ int write_table(json rows, const json& input, bool patients, const std::string& 
     out << std::setprecision(2) << std::setw(7) << r.at("gamma_deg").get<double>() << std::setw(11)
         << r.at("timing_lag_range_deg").get<double>() << std::setprecision(4);
     if (r.contains("pivot_distance_m")) out << std::setw(15) << r.at("pivot_distance_m").get<double>();
+    if (r.contains("size")) out << "  size " << (r.at("size").is_string() ? r.at("size").get<std::string>() : r.at("size").dump());
     if (!r.at("passed").get<bool>()) out << "  " << r.value("failure", std::string());
     out << "\n";
   }
@@ -298,16 +303,22 @@ int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostr
 }
 
 int run_sweep_patients(const SweepPatientsOptions& o, std::ostream& out, std::ostream& err) {
-  const Shard shard = check_run_options(o, {o.config_file, o.patients_file});
+  const Shard shard = check_run_options(o, {o.config_file, o.patients_file, o.family_file});
   const std::vector<DesignCase> cases = load_patients_file(o.patients_file, "FILE");
   const DesignConfig base = sweep_base_config(o);
   const std::vector<DesignCase> mine = shard.slice(cases);
+  std::optional<FamilyLookup> family;
+  if (!o.family_file.empty()) family = load_family(read_json_file(o.family_file, "--family"), o.family_file);
   std::vector<json> rows = design_cases(cases, mine, base, o.jobs, o.independent, o.quiet, err);
-  for (size_t i = 0; i < rows.size(); ++i) rows[i]["id"] = mine[i].id;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    rows[i]["id"] = mine[i].id;
+    if (family) rows[i].update(family_fields(*family, rows[i].at("height_m").get<double>()));
+  }
   json input = {{"patients_file", o.patients_file}, {"patients", patients_json(cases)}, {"config", config_to_json(base)},
                 {"shard", o.shard}, {"mode", o.independent ? "independent" : "similar"}};
+  if (family) input["family"] = {{"file", o.family_file}, {"columns", family_columns(*family)}};
   return write_table(json(rows), input, true, o.output_file, o.csv_file, o.report_file, o.json_stdout,
-                     {o.config_file, o.patients_file}, out, err);
+                     {o.config_file, o.patients_file, o.family_file}, out, err);
 }
 
 int run_sweep_merge(const SweepMergeOptions& o, std::ostream& out, std::ostream& err) {
@@ -372,6 +383,8 @@ MergedSweep merge_sweep_shards(const std::vector<std::pair<std::string, json>>& 
       throw InputError(f + ": input.config", "", "differs from the first shard's: these shards are not one sweep");
     } else if (patients && doc.at("input").value("patients", json()) != input.value("patients", json())) {
       throw InputError(f + ": input.patients", "", "differs from the first shard's: these shards are not of one patients file");
+    } else if (doc.value("input", json()).value("family", json()) != input.value("family", json())) {
+      throw InputError(f + ": input.family", "", "differs from the first shard's: these shards are not of one family");
     } else if (doc.value("input", json()).value("mode", json()) != input.value("mode", json())) {
       throw InputError(f + ": input.mode", doc.value("input", json()).value("mode", json()).dump(),
                        "differs from the first shard's (" + input.value("mode", json()).dump() + "): these shards are not one sweep");

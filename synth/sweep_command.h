@@ -35,6 +35,7 @@ struct SweepHeightsOptions : SweepRunOptions {
 
 struct SweepPatientsOptions : SweepRunOptions {
   std::string patients_file;  // CSV, see synth/patients_file.h
+  std::string family_file;    // a synth family document: each patient's size and settings (synth/family_lookup.h)
 };
 
 // The table's columns, in order (CSV header and JSON keys of a row).

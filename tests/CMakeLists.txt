@@ -45,6 +45,7 @@ add_test(NAME cli_interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_interru
 add_test(NAME cli_determinism COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_determinism.sh $<TARGET_FILE:synth>)
 add_test(NAME cli_sizes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sizes.sh $<TARGET_FILE:synth>)
 add_test(NAME cli_adjustable COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_adjustable.sh $<TARGET_FILE:synth>)
+add_test(NAME cli_sweep_family COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sweep_family.sh $<TARGET_FILE:synth>)
 add_test(NAME cli_option_contract COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_option_contract.sh $<TARGET_FILE:synth>)
 synth_test(document_contract_test)
 target_compile_definitions(document_contract_test PRIVATE SYNTH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
