@@ -312,9 +312,11 @@ int run_adjustable(const AdjustableOptions& o, std::ostream& out, std::ostream& 
   for (size_t h = 0; h < heights.size(); ++h) {
     if (std::abs(heights[h] - nominal) < std::abs(heights[start] - nominal)) start = h;
   }
+  AdjustableRun how;
+  how.draw_ends = true;
   const AdjustableResult r = design_adjustable(
       config, heights, adjust, problems::AdjustableMachine(heights.size(), design.linkage.result.design), start, start,
-      design, AdjustableRun{true, false, problems::kSumRounds, true}, err);
+      design, how, err);
   json doc = adjustable_json(r, nominal, design.cam);
   doc["per_height_optimum"] = optimum_json(design, nominal);
   doc["synth_version"] = SYNTH_VERSION;
