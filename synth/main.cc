@@ -189,6 +189,9 @@ void add_sweep_command(CLI::App& app, synth::SweepPressureOptions& o, synth::Swe
   ps->add_flag("--independent", p.independent,
                "Search every design on its own (default: patients of one leg proportion share the search of its "
                "middle patient, scaled to each and re-checked)");
+  ps->add_option("--family", p.family_file,
+                 "A synth family JSON: each patient's size (the height interval holding it) and that size's settings "
+                 "at the nearest height of its table, as columns");
   add_grid_run_options(ps, p, {"synth sweep merge", "the table", "the table", "the key numbers against the patients' heights"});
   add_merge_subcommand(sweep, "Join the JSON tables of sweep shards (heights or patients)", "the merged table", m);
   CLI::App* c = sweep->add_subcommand("pressure", "Smallest cam against the pressure-angle limit (Table 3.6)");
@@ -322,6 +325,8 @@ void add_machine_range_options(CLI::App* c, synth::MachineRangeOptions& o) {
   c->add_option("--config", o.config_file, "Design configuration JSON (as synth design)");
   c->add_option("--set", o.settings, "Override one design option: section.key=value (repeatable)");
   c->add_option("-o,--output", o.output_file, "Write the result as JSON to this file");
+  c->add_option("--report", o.report_file, "Write a self-contained HTML page of the result (J / H, band margins and settings "
+                "against height, the settings tables)");
   c->add_flag("--json", o.json_stdout, "Print the JSON on stdout instead of the table");
   c->add_flag("-q,--quiet", o.quiet, "No progress on stderr");
 }
