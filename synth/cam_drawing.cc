@@ -66,7 +66,7 @@ std::string cam_dxf_text(const problems::CamDesign& d) {
   }
   dw->tableEnd();
   dw->tableStyle(1);
-  dxf.writeStyle(*dw, DL_StyleData("standard", 0, 2.5, 1.0, 0.0, 0, 2.5, "txt", ""));
+  dxf.writeStyle(*dw, DL_StyleData("Standard", 0, 2.5, 1.0, 0.0, 0, 2.5, "txt", ""));
   dw->tableEnd();
   dxf.writeView(*dw);
   dxf.writeUcs(*dw);

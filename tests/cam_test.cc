@@ -2,6 +2,7 @@
 // the simulation and the drawing.
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 
 #include <ceres/jet.h>
 #include <dxflib/dl_creationadapter.h>
@@ -352,6 +353,49 @@ TEST(CamDrawing, DxfReadsBackToTheProfile) {
   ASSERT_EQ(reader.circles.size(), 1u);
   EXPECT_NEAR(reader.circles[0], d.base_radius, 1e-6);
   std::remove(path.c_str());
+}
+
+// The DXF's (group code, value) pairs, values trimmed.
+std::vector<std::pair<int, std::string>> dxf_pairs(const std::string& text) {
+  std::istringstream in(text);
+  std::vector<std::pair<int, std::string>> out;
+  std::string code, value;
+  while (std::getline(in, code) && std::getline(in, value)) {
+    auto trim = [](std::string v) {
+      v.erase(0, v.find_first_not_of(" \r"));
+      v.erase(v.find_last_not_of(" \r") + 1);
+      return v;
+    };
+    out.emplace_back(std::stoi(trim(code)), trim(value));
+  }
+  return out;
+}
+
+// The dimension style names its text style by handle (group 340): it must
+// be the handle of the STYLE record the drawing writes, not whatever the
+// writer held before, so the same cam gives the same bytes on every run.
+TEST(CamDrawing, TheDimensionStyleNamesTheWrittenTextStyle) {
+  const problems::CamDesign d = problems::design_cam(cosine_spec(60.0, 40.0));
+  ASSERT_TRUE(d.feasible);
+  const std::string text = cam_dxf_text(d);
+  const auto pairs = dxf_pairs(text);
+  std::string style_handle, dimstyle_text_style, record;
+  for (size_t i = 0; i < pairs.size(); ++i) {
+    const auto& [code, value] = pairs[i];
+    if (code == 100) record = value;
+    if (record == "AcDbTextStyleTableRecord" && code == 2 && value == "Standard") {
+      for (size_t k = i; k-- > 0;) {
+        if (pairs[k].first == 5) {
+          style_handle = pairs[k].second;
+          break;
+        }
+      }
+    }
+    if (record == "AcDbDimStyleTableRecord" && code == 340) dimstyle_text_style = value;
+  }
+  ASSERT_FALSE(style_handle.empty()) << "no STYLE record named Standard";
+  EXPECT_EQ(dimstyle_text_style, style_handle);
+  EXPECT_EQ(cam_dxf_text(d), text);
 }
 
 }  // namespace
