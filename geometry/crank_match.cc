@@ -7,7 +7,7 @@
 namespace synth::geometry {
 
 int CrankMatch::steps(size_t i, int samples) const {
-  return static_cast<int>(std::lround(direction * (theta[i] - theta[0]) * samples / kTwoPi));
+  return ((direction * (sample[i] - sample[0])) % samples + samples) % samples;
 }
 
 CrankMatch match_crank_angles(const std::vector<CurveSample>& curve, const std::vector<Point2>& targets,
