@@ -155,14 +155,6 @@ json solve_json(const problems::AdjustableProblem& p, const problems::Adjustable
   return {{"objective", s.objective}, {"violations", s.violations}, {"rounds", s.rounds}, {"status", s.status}, {"heights", hs}};
 }
 
-json checks_json(const std::vector<DesignCheck>& checks) {
-  json cj = json::array();
-  for (const DesignCheck& c : checks) {
-    cj.push_back({{"stage", c.stage}, {"check", c.check}, {"value", c.value}, {"bound", c.bound}, {"pass", c.pass}});
-  }
-  return cj;
-}
-
 // The machine (shared parameters, timing, cam) and the table of settings.
 json adjustable_json(const AdjustableResult& r, double machine_height, const CamStage& cam) {
   json machine;

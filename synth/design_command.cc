@@ -514,6 +514,14 @@ LinkageCommandOptions design_linkage_options(const DesignConfig& config) {
   return linkage_options;
 }
 
+json checks_json(const std::vector<DesignCheck>& checks) {
+  json cj = json::array();
+  for (const DesignCheck& c : checks) {
+    cj.push_back({{"stage", c.stage}, {"check", c.check}, {"value", c.value}, {"bound", c.bound}, {"pass", c.pass}});
+  }
+  return cj;
+}
+
 void judge_design(const DesignConfig& config, DesignRun* run, std::ostream& err, const CamStage* machine_cam) {
   CheckList checks{&run->checks};
   run->checks.clear();
@@ -605,11 +613,7 @@ int run_design(const DesignCommandOptions& o, std::ostream& out, std::ostream& e
   doc["linkage"] = linkage.doc;
   doc["timing"] = timing.doc;
   doc["cam"] = cam.doc;
-  json cj = json::array();
-  for (const DesignCheck& c : checks) {
-    cj.push_back({{"stage", c.stage}, {"check", c.check}, {"value", c.value}, {"bound", c.bound}, {"pass", c.pass}});
-  }
-  doc["checks"] = cj;
+  doc["checks"] = checks_json(checks);
   problems::MachineExtent extent;
   if (!problems::machine_extent(cam.machine, kMachineSamples, &extent)) {
     throw InfeasibleError("machine: the linkage does not close over the turn");

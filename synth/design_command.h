@@ -70,6 +70,8 @@ struct DesignCheck {
   double value = 0, bound = 0;
   bool pass = true;
 };
+// The checks as design.json lists them ({stage, check, value, bound, pass}).
+nlohmann::json checks_json(const std::vector<DesignCheck>& checks);
 
 // One run of the pipeline: every stage, checked in order. Throws
 // InfeasibleError naming the stage (and the check and bound) that failed.
