@@ -117,6 +117,18 @@ std::vector<int> adjusted_parameters(unsigned adjust) {
   return k;
 }
 
+void share_parameters(unsigned adjust, AdjustableMachine* m) {
+  const std::vector<int> own = adjusted_parameters(adjust);
+  const double n = static_cast<double>(m->size());
+  for (int k = 0; k < kNumFourBarParams; ++k) {
+    if (std::find(own.begin(), own.end(), k) != own.end()) continue;
+    const double x0 = m->front().linkage.p[k];
+    double shift = 0.0;  // the mean as x0 plus the mean difference: x0 itself when all are equal
+    for (const LinkageState& s : *m) shift += (s.linkage.p[k] - x0) / n;
+    for (LinkageState& s : *m) s.linkage.p[k] = x0 + shift;
+  }
+}
+
 namespace {
 LinkageState placed(const SynthesisSpec& from_spec, const LinkageState& from, const SynthesisSpec& to_spec, unsigned adjust) {
   LinkageState s = from;
@@ -198,6 +210,7 @@ AdjustableSolve solve_adjustable(const AdjustableProblem& p, bool shape_frozen, 
     solvers::ConstrainedLeastSquares problem = build(p, w, hw, shape_frozen, &next);
     const solvers::SolveResult sr = solvers::solve_with_ipopt(problem, solvers::IpoptOptions{});
     for (LinkageState& s : next) s.theta = next.front().theta;
+    share_parameters(p.adjust, &next);
     AdjustableSolve e = evaluate_adjustable(p, next);
     if (!better(e, best)) {
       if (round < 0) continue;

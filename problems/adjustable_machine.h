@@ -39,6 +39,11 @@ struct AdjustableProblem {
 // state has the same theta, direction, branch and shared parameters.
 using AdjustableMachine = std::vector<LinkageState>;
 
+// Every height's shared parameters (those no adjustment sets) set to their
+// mean over the heights: one machine, whatever a solve that stopped short
+// left of the equalities tying them (exact when they are already equal).
+void share_parameters(unsigned adjust, AdjustableMachine* machine);
+
 struct AdjustableSolve {
   std::vector<LinkageEvaluation> evaluations;  // exact, per height
   int violations = 0;                          // over every height

@@ -111,6 +111,37 @@ TEST(AdjustableMachine, HipSettingsFollowTheScaledDesign) {
   }
 }
 
+// No machine serves 1.70 and 1.80 m unadjusted, and Ipopt stops short of
+// its tying equalities: what comes back is still one machine (every shared
+// parameter the same at both heights), judged as it is.
+TEST(AdjustableMachine, AnInfeasibleSolveStillReturnsOneMachine) {
+  const AdjustableProblem p = problem_of({1.70, 1.80}, kAdjustNone);
+  AdjustableMachine m(2, design_175());
+  const AdjustableSolve s = solve_adjustable(p, false, &m, 0);
+  EXPECT_FALSE(s.feasible());
+  for (int k = 0; k < geometry::kNumFourBarParams; ++k) EXPECT_EQ(m[1].linkage.p[k], m[0].linkage.p[k]) << k;
+  const AdjustableSolve again = evaluate_adjustable(p, m);
+  EXPECT_EQ(again.violations, s.violations);
+  EXPECT_EQ(again.objective, s.objective);
+}
+
+TEST(AdjustableMachine, SharedParametersTakeTheirMeanAndSettingsStay) {
+  AdjustableMachine m(3, design_175());
+  for (size_t h = 0; h < m.size(); ++h) {
+    m[h].linkage.p[geometry::kRocker] += 0.003 * static_cast<double>(h);
+    m[h].linkage.p[geometry::kPivotY] += 0.01 * static_cast<double>(h);
+  }
+  const double rocker = design_175().linkage.p[geometry::kRocker] + 0.003;
+  share_parameters(kAdjustHip, &m);
+  for (size_t h = 0; h < m.size(); ++h) {
+    EXPECT_NEAR(m[h].linkage.p[geometry::kRocker], rocker, 1e-15);
+    EXPECT_EQ(m[h].linkage.p[geometry::kPivotY], design_175().linkage.p[geometry::kPivotY] + 0.01 * static_cast<double>(h));
+  }
+  AdjustableMachine same(2, design_175());
+  share_parameters(kAdjustNone, &same);
+  for (int k = 0; k < geometry::kNumFourBarParams; ++k) EXPECT_EQ(same[1].linkage.p[k], design_175().linkage.p[k]);
+}
+
 TEST(MachineFamily, ScaledLinkageTracesTheScaledCurve) {
   const LinkageState& d = design_175();
   const LinkageState s = scaled_linkage(d, 1.1);
