@@ -142,9 +142,9 @@ LinkageState placed(const SynthesisSpec& from_spec, const LinkageState& from, co
 }  // namespace
 
 AdjustableSolve solve_adjustable_from(const AdjustableProblem& p, size_t lo, size_t hi, bool shape_frozen,
-                                      AdjustableMachine* m, int sum_rounds) {
+                                      AdjustableMachine* m, const AdjustableSolveOptions& o) {
   const size_t n = p.specs.size();
-  if (lo == 0 && hi + 1 == n) return solve_adjustable(p, shape_frozen, m, sum_rounds);
+  if (lo == 0 && hi + 1 == n) return solve_adjustable(p, shape_frozen, m, o);
   AdjustableSolve last;  // of the last window, the whole range
   for (size_t radius = 1; lo > 0 || hi + 1 < n; radius *= 2) {
     const size_t a = lo >= radius ? lo - radius : 0, b = std::min(n - 1, hi + radius);
@@ -156,8 +156,9 @@ AdjustableSolve solve_adjustable_from(const AdjustableProblem& p, size_t lo, siz
     window.specs.assign(p.specs.begin() + a, p.specs.begin() + b + 1);
     AdjustableMachine part(m->begin() + a, m->begin() + b + 1);
     // Only the whole range is polished for J; a window is made feasible.
-    const bool whole = a == 0 && b + 1 == n;
-    last = solve_adjustable(window, shape_frozen, &part, whole ? sum_rounds : 0);
+    AdjustableSolveOptions wo = o;
+    if (a > 0 || b + 1 < n) wo.sum_rounds = 0;
+    last = solve_adjustable(window, shape_frozen, &part, wo);
     std::copy(part.begin(), part.end(), m->begin() + a);
     lo = a;
     hi = b;
@@ -178,12 +179,12 @@ AdjustableSolve evaluate_adjustable(const AdjustableProblem& p, const Adjustable
 }
 
 AdjustableSolve solve_adjustable(const AdjustableProblem& p, bool shape_frozen, AdjustableMachine* machine,
-                                 int sum_rounds) {
+                                 const AdjustableSolveOptions& o) {
   const size_t nh = p.specs.size();
   AdjustableSolve best = evaluate_adjustable(p, *machine);
   // A start that misses a check is first solved for Eq. 2.16 (unit weights).
   const bool plain_first = !best.feasible();
-  for (int round = plain_first ? -1 : 0; round < sum_rounds; ++round) {
+  for (int round = plain_first ? -1 : 0; round < o.sum_rounds; ++round) {
     std::vector<std::vector<double>> w(nh);
     std::vector<double> hw(nh, 1.0);
     double wl = 0.0;
@@ -208,7 +209,9 @@ AdjustableSolve solve_adjustable(const AdjustableProblem& p, bool shape_frozen, 
     }
     AdjustableMachine next = *machine;
     solvers::ConstrainedLeastSquares problem = build(p, w, hw, shape_frozen, &next);
-    const solvers::SolveResult sr = solvers::solve_with_ipopt(problem, solvers::IpoptOptions{});
+    solvers::IpoptOptions ipopt;
+    ipopt.max_iterations = o.max_iterations;
+    const solvers::SolveResult sr = solvers::solve_with_ipopt(problem, ipopt);
     for (LinkageState& s : next) s.theta = next.front().theta;
     share_parameters(p.adjust, &next);
     AdjustableSolve e = evaluate_adjustable(p, next);

@@ -14,6 +14,7 @@
 
 #include "problems/linkage_evaluation.h"
 #include "problems/path_synthesis_problem.h"
+#include "solvers/constrained_lsq.h"
 
 namespace synth::problems {
 
@@ -60,13 +61,19 @@ struct AdjustableSolve {
 // distances, Eq. 2.16's square root per target; length_scale: the path's
 // diagonal, proportional to the height), reached as `synth design` reaches
 // J: from Eq. 2.16 summed over heights (each over its length_scale^2) by
-// up to `sum_rounds` iteratively reweighted rounds. A round is kept only if
+// up to `options.sum_rounds` iteratively reweighted rounds. A round is kept only if
 // it lowers the number of violated checks, or keeps it and lowers the
 // objective, so a machine that is already the optimum comes back unchanged.
 // `shape_frozen`: the shared parameters stay as they are (settings only).
 constexpr int kSumRounds = 8;
+struct AdjustableSolveOptions {
+  int sum_rounds = kSumRounds;
+  // Ipopt's per solve. A solve that stops at it is judged as it stands
+  // (the family's probes stop early: a served interval converges in tens).
+  int max_iterations = solvers::IpoptOptions{}.max_iterations;
+};
 AdjustableSolve solve_adjustable(const AdjustableProblem& p, bool shape_frozen, AdjustableMachine* machine,
-                                 int sum_rounds = kSumRounds);
+                                 const AdjustableSolveOptions& options = {});
 
 // The same by continuation from the heights lo..hi (indices), whose states
 // `machine` holds (the others are placed from them): windows growing by
@@ -77,7 +84,7 @@ AdjustableSolve solve_adjustable(const AdjustableProblem& p, bool shape_frozen, 
 // every band is met with a poor path; growing the range keeps the machine
 // in the nominal's.
 AdjustableSolve solve_adjustable_from(const AdjustableProblem& p, size_t lo, size_t hi, bool shape_frozen,
-                                      AdjustableMachine* machine, int sum_rounds = kSumRounds);
+                                      AdjustableMachine* machine, const AdjustableSolveOptions& options = {});
 
 // The exact evaluation of the machine at every height, and the objective.
 AdjustableSolve evaluate_adjustable(const AdjustableProblem& p, const AdjustableMachine& machine);

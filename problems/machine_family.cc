@@ -16,30 +16,22 @@ LinkageState scaled_linkage(const LinkageState& s, double factor) {
   return out;
 }
 
-std::vector<SizeInterval> greedy_cover(int count, const std::function<bool(int, int)>& serves) {
+std::vector<SizeInterval> greedy_cover(int count, const std::function<int(int, int)>& served_through) {
   std::vector<SizeInterval> sizes;
   for (int first = 0; first < count;) {
-    if (!serves(first, first)) throw InfeasibleError("no size serves height " + std::to_string(first + 1) + " of the range");
     // good: the last index known served; bad: the first known not served.
-    int good = first, bad = count;
-    for (int len = 2; first + len - 1 < count; len *= 2) {
-      if (!serves(first, first + len - 1)) {
-        bad = first + len - 1;
-        break;
-      }
-      good = first + len - 1;
+    int good = first - 1, bad = count;
+    auto ask = [&](int last) {
+      good = std::max(good, served_through(first, last));
+      if (good < last) bad = std::min(bad, last);
+      return good >= last;
+    };
+    if (!ask(first)) throw InfeasibleError("no size serves height " + std::to_string(first + 1) + " of the range");
+    for (int len = 2; first + len - 1 < count && bad == count; len *= 2) {
+      if (first + len - 1 > good) ask(first + len - 1);
     }
-    if (bad == count && good < count - 1) {
-      if (serves(first, count - 1)) {
-        good = count - 1;
-      } else {
-        bad = count - 1;
-      }
-    }
-    while (bad - good > 1) {
-      const int mid = good + (bad - good) / 2;
-      (serves(first, mid) ? good : bad) = mid;
-    }
+    if (bad == count && good < count - 1) ask(count - 1);
+    while (bad - good > 1) ask(good + (bad - good) / 2);
     sizes.push_back({first, good});
     first = good + 1;
   }

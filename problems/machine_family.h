@@ -20,11 +20,14 @@ struct SizeInterval {
 // The fewest intervals covering 0..count-1, assuming that a size serving an
 // interval serves every interval inside it (then the greedy cover from the
 // bottom, each interval as long as it can be, is optimal). Each interval is
-// extended by doubling its length and then bisecting its upper end;
-// `serves(first, last)` is asked of intervals that start at `first`, and
-// must be true for first..first (a height no size serves is an error of
-// the caller's: InfeasibleError naming the index). The next interval starts
-// one above the last.
-std::vector<SizeInterval> greedy_cover(int count, const std::function<bool(int first, int last)>& serves);
+// extended by doubling its length and then bisecting its upper end.
+// `served_through(first, last)` is asked of intervals that start at
+// `first`: it returns `last` when first..last is served, else the highest k
+// below it for which first..k is known served by what it tried (first - 1
+// if none), which the search takes as served without asking again. It must
+// serve first..first (a height no size serves is an error of the caller's:
+// InfeasibleError naming the index). The next interval starts one above
+// the last.
+std::vector<SizeInterval> greedy_cover(int count, const std::function<int(int first, int last)>& served_through);
 
 }  // namespace synth::problems

@@ -36,6 +36,11 @@ constexpr double kSolveBandMargin = 0.25;
 // of the cycle; more would multiply the document's size), and the crank
 // angles its footprint is taken over.
 constexpr int kDrawingFrames = 1;
+// Ipopt iterations per solve of a family's interval: a machine that serves
+// an interval is found in tens (19-41 over 1.37-1.59 m with the hip
+// setting); one that cannot runs to the limit (1000 iterations of a
+// 31-height problem: 4 minutes). A solve stopped here is judged as it stands.
+constexpr int kFamilySolveIterations = 200;
 constexpr int kDrawingFootprintSamples = 720;
 
 double round_height(double h) { return std::round(h * 1e6) / 1e6; }
@@ -238,6 +243,27 @@ std::string first_failure(const AdjustableResult& r) {
   return "not judged";
 }
 
+// The heights judged to pass from the bottom, before the first failure.
+size_t passed_prefix(const AdjustableResult& r) {
+  size_t k = 0;
+  while (k < r.heights.size() && r.heights[k].passed()) ++k;
+  return k;
+}
+
+// The machine of `r` over its lowest k heights only.
+AdjustableResult lowest_heights(const AdjustableResult& r, size_t k) {
+  AdjustableResult out;
+  out.problem.adjust = r.problem.adjust;
+  out.problem.heights.assign(r.problem.heights.begin(), r.problem.heights.begin() + k);
+  out.problem.specs.assign(r.problem.specs.begin(), r.problem.specs.begin() + k);
+  out.machine.assign(r.machine.begin(), r.machine.begin() + k);
+  out.solve = problems::evaluate_adjustable(out.problem, out.machine);
+  out.solve.rounds = r.solve.rounds;
+  out.solve.status = r.solve.status;
+  out.heights.assign(r.heights.begin(), r.heights.begin() + k);
+  return out;
+}
+
 }  // namespace
 
 bool AdjustableResult::passed() const {
@@ -268,18 +294,19 @@ AdjustableResult design_adjustable(const DesignConfig& design_config, const std:
   }
   if (how.baseline && adjust != problems::kAdjustNone) {
     problems::AdjustableMachine frozen = start;
-    r.baseline = problems::solve_adjustable_from(r.problem, lo, hi, true, &frozen, how.sum_rounds);
+    r.baseline = problems::solve_adjustable_from(r.problem, lo, hi, true, &frozen, how.solve);
     if (!config.linkage.quiet) {
       err << "  settings only (shape as designed): " << r.baseline->violations << " linkage conditions missed\n";
     }
   }
   r.machine = std::move(start);
-  r.solve = problems::solve_adjustable_from(r.problem, lo, hi, false, &r.machine, how.sum_rounds);
+  r.solve = problems::solve_adjustable_from(r.problem, lo, hi, false, &r.machine, how.solve);
   if (!config.linkage.quiet) {
     err << "  one machine over " << heights.size() << " heights (" << problems::adjustments_text(adjust)
         << "): " << r.solve.violations << " linkage conditions missed, sum of J/diagonal " << r.solve.objective << "\n";
   }
-  if (how.stop_at_failure && !r.solve.feasible()) return r;
+  // Judged from the bottom even when the solve missed a condition: the
+  // heights below the first that fails are served by this machine.
   for (size_t h = 0; h < heights.size(); ++h) {
     const bool end = h == 0 || h + 1 == heights.size();
     r.heights.push_back(judge_height(config, heights[h], r.machine[h], design.cam, how.draw_ends && end));
@@ -353,8 +380,19 @@ int run_family(const FamilyOptions& o, std::ostream& out, std::ostream& err) {
   AdjustableRun how;
   how.baseline = false;
   how.stop_at_failure = true;
-  how.sum_rounds = 1;
-  auto serves = [&](int first, int last) {
+  how.solve.sum_rounds = 1;
+  how.solve.max_iterations = kFamilySolveIterations;
+  int solves = 0;
+  // A machine that serves an interval is kept over one that does not.
+  auto record = [&](std::pair<int, int> key, AdjustableResult r) {
+    const auto known = tried.find(key);
+    if (known == tried.end()) {
+      tried.emplace(key, std::move(r));
+    } else if (!known->second.passed()) {
+      known->second = std::move(r);
+    }
+  };
+  auto served_through = [&](int first, int last) {
     const std::vector<double> sub(heights.begin() + first, heights.begin() + last + 1);
     problems::AdjustableMachine start(sub.size(), problems::scaled_linkage(design.linkage.result.design, heights[first] / reference));
     size_t hi = 0;
@@ -364,17 +402,27 @@ int run_family(const FamilyOptions& o, std::ostream& out, std::ostream& err) {
       std::copy(known.begin(), known.end(), start.begin());
     }
     AdjustableResult r = design_adjustable(config, sub, adjust, std::move(start), 0, hi, design, how, err);
-    const bool ok = r.passed();
-    if (!o.quiet) err << "  size " << heights[first] << "-" << heights[last] << " m: " << (ok ? "served" : "not served") << "\n";
-    if (!ok && first == last) {
+    const int served = static_cast<int>(passed_prefix(r));  // heights first .. first + served - 1
+    if (!o.quiet) {
+      err << "  size " << heights[first] << "-" << heights[last] << " m: "
+          << (served == last - first + 1 ? std::string("served")
+                                         : "not served" + (served ? " (its machine serves " + number_text(heights[first]) + "-" +
+                                                                        number_text(heights[first + served - 1]) + " m)"
+                                                                  : std::string()))
+          << "\n";
+    }
+    if (served == 0 && first == last) {
       throw InfeasibleError("height " + number_text(heights[first]) + " m is served by no size (" + problems::adjustments_text(adjust) +
                             "): " + first_failure(r));
     }
-    if (ok && (!longest.count(first) || longest[first] < last)) longest[first] = last;
-    tried.emplace(std::pair{first, last}, std::move(r));
-    return ok;
+    const int through = first + served - 1;
+    if (served > 0 && (!longest.count(first) || longest[first] < through)) longest[first] = through;
+    ++solves;
+    if (served > 0 && through < last) record({first, through}, lowest_heights(r, static_cast<size_t>(served)));
+    record({first, last}, std::move(r));
+    return through;
   };
-  const std::vector<problems::SizeInterval> sizes = problems::greedy_cover(static_cast<int>(heights.size()), serves);
+  const std::vector<problems::SizeInterval> sizes = problems::greedy_cover(static_cast<int>(heights.size()), served_through);
   json doc;
   doc["synth_version"] = SYNTH_VERSION;
   doc["config"] = config_to_json(config);
@@ -382,7 +430,7 @@ int run_family(const FamilyOptions& o, std::ostream& out, std::ostream& err) {
   doc["adjust"] = problems::adjustments_text(adjust);
   doc["design_height_m"] = reference;
   doc["per_height_optimum"] = optimum_json(design, reference);
-  doc["machines_tried"] = tried.size();
+  doc["machines_tried"] = solves;
   json sj = json::array();
   for (const problems::SizeInterval& s : sizes) {
     json one = adjustable_json(tried.at({s.first, s.last}), heights[s.first], design.cam);

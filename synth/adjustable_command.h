@@ -65,7 +65,7 @@ struct AdjustableResult {
 struct AdjustableRun {
   bool baseline = true;
   bool stop_at_failure = false;
-  int sum_rounds = problems::kSumRounds;
+  problems::AdjustableSolveOptions solve;
   bool draw_ends = false;  // draw the machine at the lowest and highest height
 };
 AdjustableResult design_adjustable(const DesignConfig& config, const std::vector<double>& heights, unsigned adjust,

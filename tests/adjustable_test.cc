@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include <gtest/gtest.h>
 
@@ -117,7 +118,7 @@ TEST(AdjustableMachine, HipSettingsFollowTheScaledDesign) {
 TEST(AdjustableMachine, AnInfeasibleSolveStillReturnsOneMachine) {
   const AdjustableProblem p = problem_of({1.70, 1.80}, kAdjustNone);
   AdjustableMachine m(2, design_175());
-  const AdjustableSolve s = solve_adjustable(p, false, &m, 0);
+  const AdjustableSolve s = solve_adjustable(p, false, &m, {0});
   EXPECT_FALSE(s.feasible());
   for (int k = 0; k < geometry::kNumFourBarParams; ++k) EXPECT_EQ(m[1].linkage.p[k], m[0].linkage.p[k]) << k;
   const AdjustableSolve again = evaluate_adjustable(p, m);
@@ -169,15 +170,6 @@ TEST(MachineFamily, GreedyCoverIsTheFewestWithNoGapOrOverlap) {
       }
       return false;
     };
-    const std::vector<SizeInterval> sizes = greedy_cover(n, monotone);
-    int next = 0;
-    for (const SizeInterval& s : sizes) {
-      EXPECT_EQ(s.first, next);
-      EXPECT_GE(s.last, s.first);
-      EXPECT_TRUE(monotone(s.first, s.last));
-      next = s.last + 1;
-    }
-    EXPECT_EQ(next, n);
     std::vector<int> fewest(n + 1, n + 1);
     fewest[n] = 0;
     for (int i = n - 1; i >= 0; --i) {
@@ -185,9 +177,39 @@ TEST(MachineFamily, GreedyCoverIsTheFewestWithNoGapOrOverlap) {
         if (monotone(i, j)) fewest[i] = std::min(fewest[i], 1 + fewest[j + 1]);
       }
     }
-    EXPECT_EQ(static_cast<int>(sizes.size()), fewest[0]);
+    // A caller that only says served or not, and one that also names the
+    // longest part of a failed interval it served.
+    int asked = 0;
+    auto yes_no = [&](int i, int j) {
+      ++asked;
+      return monotone(i, j) ? j : i - 1;
+    };
+    auto with_prefix = [&](int i, int j) {
+      ++asked;
+      while (j >= i && !monotone(i, j)) --j;
+      return j;
+    };
+    int asked_yes_no = 0;
+    for (const auto& served_through : {std::function<int(int, int)>(yes_no), std::function<int(int, int)>(with_prefix)}) {
+      asked = 0;
+      const std::vector<SizeInterval> sizes = greedy_cover(n, served_through);
+      int next = 0;
+      for (const SizeInterval& s : sizes) {
+        EXPECT_EQ(s.first, next);
+        EXPECT_GE(s.last, s.first);
+        EXPECT_TRUE(monotone(s.first, s.last));
+        next = s.last + 1;
+      }
+      EXPECT_EQ(next, n);
+      EXPECT_EQ(static_cast<int>(sizes.size()), fewest[0]);
+      if (asked_yes_no == 0) {
+        asked_yes_no = asked;
+      } else {
+        EXPECT_LE(asked, asked_yes_no);  // what a failed interval served is not asked again
+      }
+    }
   }
-  EXPECT_THROW(greedy_cover(4, [](int i, int j) { return i != 2 && j - i < 2; }), InfeasibleError);
+  EXPECT_THROW(greedy_cover(4, [](int i, int j) { return i == 2 ? i - 1 : std::min(j, i + 1); }), InfeasibleError);
 }
 
 }  // namespace
