@@ -42,6 +42,10 @@ constexpr int kDrawingFrames = 1;
 // 31-height problem: 4 minutes). A solve stopped here is judged as it stands.
 constexpr int kFamilySolveIterations = 200;
 constexpr int kDrawingFootprintSamples = 720;
+// A family is drawn (each size at its lowest and highest setting) when it
+// has at most this many sizes: more is not a product line, and its
+// drawings (about 100 KB each) would be most of a large document.
+constexpr size_t kMaxDrawnSizes = 10;
 
 double round_height(double h) { return std::round(h * 1e6) / 1e6; }
 
@@ -243,6 +247,16 @@ std::string first_failure(const AdjustableResult& r) {
   return "not judged";
 }
 
+// The machine's timing is the design's: the degrees its fits chose and
+// its cam's direction, whatever the linkage at a height would select.
+DesignConfig machine_config(const DesignConfig& c, const DesignRun& design) {
+  DesignConfig config = c;
+  config.timing.degree = design.timing.timing.degree;
+  config.timing.follower_degree = design.timing.follower.fit.degree;
+  config.cam.direction = design.cam.spec.cam_direction > 0 ? "ccw" : "cw";
+  return config;
+}
+
 // The heights judged to pass from the bottom, before the first failure.
 size_t passed_prefix(const AdjustableResult& r) {
   size_t k = 0;
@@ -274,12 +288,7 @@ bool AdjustableResult::passed() const {
 AdjustableResult design_adjustable(const DesignConfig& design_config, const std::vector<double>& heights, unsigned adjust,
                                    problems::AdjustableMachine start, size_t lo, size_t hi, const DesignRun& design,
                                    const AdjustableRun& how, std::ostream& err) {
-  // The machine's timing is the design's: the degrees its fits chose and
-  // its cam's direction, whatever the linkage at a height would select.
-  DesignConfig config = design_config;
-  config.timing.degree = design.timing.timing.degree;
-  config.timing.follower_degree = design.timing.follower.fit.degree;
-  config.cam.direction = design.cam.spec.cam_direction > 0 ? "ccw" : "cw";
+  const DesignConfig config = machine_config(design_config, design);
   AdjustableResult r;
   r.problem.heights = heights;
   r.problem.adjust = adjust;
@@ -423,6 +432,16 @@ int run_family(const FamilyOptions& o, std::ostream& out, std::ostream& err) {
     return through;
   };
   const std::vector<problems::SizeInterval> sizes = problems::greedy_cover(static_cast<int>(heights.size()), served_through);
+  const bool drawn = sizes.size() <= kMaxDrawnSizes;
+  if (drawn) {
+    const DesignConfig judged = machine_config(config, design);
+    for (const problems::SizeInterval& s : sizes) {
+      std::vector<HeightJudgement>& hs = tried.at({s.first, s.last}).heights;
+      for (HeightJudgement* j : {&hs.front(), &hs.back()}) {
+        if (j->drawing.is_null()) *j = judge_height(judged, j->height, j->state, design.cam, true);
+      }
+    }
+  }
   json doc;
   doc["synth_version"] = SYNTH_VERSION;
   doc["config"] = config_to_json(config);
@@ -440,6 +459,7 @@ int run_family(const FamilyOptions& o, std::ostream& out, std::ostream& err) {
   }
   doc["sizes"] = sj;
   doc["size_count"] = sizes.size();
+  doc["drawn"] = drawn;
   const std::string text = doc.dump(1) + "\n";
   write_outputs({{"-o", o.output_file, text}, {"--report", o.report_file, o.report_file.empty() ? "" : family_report_html(doc)}},
                 {o.config_file});

@@ -80,14 +80,27 @@ window.SynthRange = (function () {
     if (rows.length === 0) rows.push(['none', 'every check passed at every height', '', '', '']);
     table(id, ['H (m)', 'stage', 'check', 'value', 'bound'], rows);
   }
-  return { palette: palette, esc: esc, fit: fit, margins: margins, settings: settings, settingsTable: settingsTable, failures: failures };
+  // The machine at the lowest and highest height of hs, to scale, in the figures idLow and idHigh.
+  function drawEnds(idLow, idHigh, hs) {
+    [[idLow, hs[0]], [idHigh, hs[hs.length - 1]]].forEach(([id, h]) => {
+      const box = document.getElementById(id);
+      if (!h.drawing) {
+        box.setAttribute('data-rendered', '1');
+        box.insertAdjacentHTML('beforeend', '<p>Not drawn: this height did not pass (' + esc(h.failure) + ').</p>');
+        return;
+      }
+      window.SynthReport.machineChart(id, h.drawing)(0, 'H = ' + h.height_m.toFixed(2) + ' m, at the start of the gait cycle (right leg blue, left red)');
+    });
+  }
+  return { palette: palette, esc: esc, fit: fit, margins: margins, settings: settings, settingsTable: settingsTable, failures: failures,
+           drawEnds: drawEnds };
 })();
 )JS";
 
 const char* kAdjustable = R"JS(
 (function () {
   const D = window.SYNTH_ADJUSTABLE;
-  const { table, fmt, machineChart } = window.SynthReport;
+  const { table, fmt } = window.SynthReport;
   const R = window.SynthRange;
   const M = D.machine, hs = D.heights;
   const ms = [{ label: 'this machine (' + M.adjust + ' set per height)', heights: hs }];
@@ -105,16 +118,7 @@ const char* kAdjustable = R"JS(
     ['cam: pivot distance / base radius (m)', fmt(M.cam.pivot_distance_m, 4) + ' / ' + fmt(M.cam.base_radius_m, 4)],
     ['cam: direction, max pressure angle (deg)', M.cam.direction + ', ' + fmt(M.cam.max_pressure_angle_deg, 2)]]
     .concat(Object.keys(M.shared).map(k => ['shared: ' + k, fmt(M.shared[k], 4)])));
-  // The machine at the lowest and highest setting, to scale.
-  [['fig-machine-low', hs[0]], ['fig-machine-high', hs[hs.length - 1]]].forEach(([id, h]) => {
-    const box = document.getElementById(id);
-    if (!h.drawing) {
-      box.setAttribute('data-rendered', '1');
-      box.insertAdjacentHTML('beforeend', '<p>Not drawn: this height did not pass (' + R.esc(h.failure) + ').</p>');
-      return;
-    }
-    machineChart(id, h.drawing)(0, 'H = ' + h.height_m.toFixed(2) + ' m, at the start of the gait cycle (right leg blue, left red)');
-  });
+  R.drawEnds('fig-machine-low', 'fig-machine-high', hs);
   document.body.setAttribute('data-ready', '1');
 })();
 )JS";
@@ -137,6 +141,7 @@ const char* kFamily = R"JS(
   R.settings('fig-settings', ms);
   R.failures('failures', ms);
   ms.forEach((m, i) => R.settingsTable('settings-' + i, m));
+  if (D.drawn) D.sizes.forEach((s, i) => R.drawEnds('fig-machine-' + i + '-low', 'fig-machine-' + i + '-high', s.heights));
   table('summary', ['quantity', 'value'], [
     ['heights (m)', D.range.from_m + ' to ' + D.range.to_m + ' at 1 cm steps'], ['set per height', D.adjust],
     ['sizes', String(D.size_count)], ['machines tried', String(D.machines_tried)],
@@ -197,7 +202,22 @@ std::string family_report_html(const json& doc) {
     h += std::string("<details") + (i == 0 ? " open" : "") + "><summary>" + title + "</summary><table id=\"settings-" +
          std::to_string(i) + "\"></table></details>\n";
   }
-  h += "<h2>Failed checks</h2><table id=\"failures\"></table>\n";
+  h += "<h2>Each size at its lowest and highest setting</h2>";
+  if (!doc.value("drawn", false)) {
+    h += "<p>Not drawn: the family has more sizes than a product line would (see synth family in the README).</p>\n";
+    h += "<h2>Failed checks</h2><table id=\"failures\"></table>\n";
+    return h + report_page_end({{"SYNTH_FAMILY", &doc}}, (std::string(kCommon) + kFamily).c_str());
+  }
+  h += "<div class=\"grid\">";
+  for (size_t i = 0; i < sizes.size(); ++i) {
+    const json& hs = sizes[i].at("heights");
+    for (const auto& [end, at] : {std::pair{"low", &hs.front()}, std::pair{"high", &hs.back()}}) {
+      char caption[96];
+      std::snprintf(caption, sizeof caption, "Size %zu at %.2f m, to scale (1 m as long across as up)", i + 1, at->value("height_m", 0.0));
+      h += report_figure("fig-machine-" + std::to_string(i) + "-" + end, caption);
+    }
+  }
+  h += "</div>\n<h2>Failed checks</h2><table id=\"failures\"></table>\n";
   return h + report_page_end({{"SYNTH_FAMILY", &doc}}, (std::string(kCommon) + kFamily).c_str());
 }
 

@@ -91,7 +91,9 @@ assert table == [1.74, 1.75, 1.76, 1.77], table
 assert all(h["passed"] for s in sizes for h in s["heights"])
 ' "$dir/family.json"
 page "the family page" SYNTH_FAMILY "$dir/family.json" "$dir/family.html" '
-assert ids == ["fig-fit", "fig-margins", "fig-settings", "fig-sizes"], ids
+drawings = [f"fig-machine-{i}-{end}" for i in range(len(d["sizes"])) for end in ("low", "high")]
+assert d["drawn"] and ids == ["fig-fit", "fig-margins", "fig-settings", "fig-sizes"] + drawings, ids
+assert all("drawing" in s["heights"][k] for s in d["sizes"] for k in (0, -1))  # each size at both ends
 tables = re.findall(r"<table id=\"settings-(\d+)\">", html)
 assert tables == [str(i) for i in range(len(d["sizes"]))], tables  # one settings table per size
 assert d["per_height_optimum"]["height_m"] == d["design_height_m"] == 1.755  # the middle of the range

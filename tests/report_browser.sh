@@ -62,7 +62,7 @@ check_page "pressure report" "$dir/pressure.html" rows 6 "${shot%.png}-pressure.
   --report "$dir/tradeoff.html" > /dev/null || { echo "FAIL: synth tradeoff --report"; exit 1; }
 check_page "tradeoff report" "$dir/tradeoff.html" cells 1 "${shot%.png}-tradeoff.png" 2000 3
 # An adjustable machine over two heights (one pass per height in its settings table, its drawings to
-# scale) and a family over the same two, on a cheap configuration.
+# scale) and a family over the same two (its one size drawn at both ends), on a cheap configuration.
 cat > "$dir/cheap.json" <<'JSON'
 {"linkage": {"starts": 20, "cam_aware": false}, "timing": {"degree": 24},
  "cam": {"alpha_max_deg": 60, "max_pivot_distance_m": 0.6, "max_base_radius_m": null, "samples": 1800}}
@@ -76,5 +76,9 @@ for id in fig-machine-low fig-machine-high; do
 done
 "$synth" family -q --from 1.74 --to 1.75 --config "$dir/cheap.json" --report "$dir/family.html" > /dev/null ||
   { echo "FAIL: synth family --report"; exit 1; }
-check_page "family report" "$dir/family.html" settings-0 1 "${shot%.png}-family.png" 1800 4
+check_page "family report" "$dir/family.html" settings-0 1 "${shot%.png}-family.png" 2600 6
+for id in fig-machine-0-low fig-machine-0-high; do
+  grep -q "<div class=\"figure\" id=\"$id\"[^>]*data-equal-scale=\"1\"" "$dir/family report-dom.html" ||
+    { echo "FAIL: family report: $id is not drawn to equal scale"; fail=1; }
+done
 exit $fail
