@@ -54,6 +54,8 @@ double pitch_curvature(const CamSetup& cam, const FollowerState& s) {
   return kappa;
 }
 
+double pitch_radius(const CamSetup& cam, const FollowerState& s) { return 1.0 / pitch_curvature(cam, s); }
+
 Point2 profile_point(const CamSetup& cam, double theta, const FollowerState& s) {
   const Point2 t = pitch_tangent(cam, theta, s);
   const double len = std::hypot(t.x, t.y);

@@ -41,6 +41,10 @@ Point2 pitch_tangent(const CamSetup& cam, double theta, const FollowerState& s);
 // Signed curvature of the pitch curve, positive where it is convex (the
 // pitch curve runs round C in direction -sigma). Analytic.
 double pitch_curvature(const CamSetup& cam, const FollowerState& s);
+// The pitch radius rho = 1 / kappa (SPEC §8: the undercut check compares it
+// with R_r on convex parts), signed like kappa: positive where convex, 0
+// where the pitch curve stops (kappa infinite), infinite where it is straight.
+double pitch_radius(const CamSetup& cam, const FollowerState& s);
 // Cam profile point (cam frame): the pitch point moved R_r towards the cam
 // along the pitch curve's normal.
 Point2 profile_point(const CamSetup& cam, double theta, const FollowerState& s);

@@ -282,9 +282,9 @@ CamDesign design_cam(const CamSpec& spec) {
     d.min_pitch_radius = std::min(d.min_pitch_radius, std::hypot(p.x, p.y) * L);
     d.min_profile_radius = std::min(d.min_profile_radius, std::hypot(q.x, q.y) * L);
     d.max_profile_radius = std::max(d.max_profile_radius, std::hypot(q.x, q.y) * L);
-    const double kappa = geometry::pitch_curvature(cam, s);
-    if (kappa > 0 && 1.0 / kappa < d.min_convex_pitch_rho) {
-      d.min_convex_pitch_rho = 1.0 / kappa;
+    const double rho = geometry::pitch_radius(cam, s);
+    if (rho >= 0 && rho < d.min_convex_pitch_rho) {  // convex, or where the pitch curve stops
+      d.min_convex_pitch_rho = rho;
       d.min_convex_pitch_at_deg = wrap_deg(fine.theta[i]);
     }
   }

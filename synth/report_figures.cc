@@ -151,8 +151,9 @@ json report_figures(const LinkageStage& L, const TimingStage& T, const CamStage&
   for (int k = 0; k <= 360; ++k) {
     const geometry::FollowerState s = problems::follower_state(C.spec.follower, deg_to_rad(k));
     alpha.push_back(xy(k, rad_to_deg(geometry::pressure_angle(cam, s))));
-    const double kappa = geometry::pitch_curvature(cam, s);
-    rho.push_back(xy(k, std::abs(kappa) > 1e-9 ? 1.0 / kappa : 0.0));
+    // JSON has no infinity: a straight piece (|rho| of 1e9 m or more) is written 0.
+    const double r = geometry::pitch_radius(cam, s);
+    rho.push_back(xy(k, std::abs(r) < 1e9 ? r : 0.0));
   }
   f["cam"] = {{"profile", profile}, {"pitch", pitch}, {"base", base}, {"pressure_deg", alpha},
               {"pitch_radius_m", rho}, {"alpha_max_deg", rad_to_deg(C.spec.alpha_max)}, {"roller_m", d.roller_radius},

@@ -112,6 +112,16 @@ TEST(CamKinematics, CurvatureMatchesFiniteDifferences) {
   }
 }
 
+// In a dwell the roller stands still and the pitch curve is the circle
+// through it about the cam centre: convex, rho = |B - C|.
+TEST(CamKinematics, PitchRadiusOfADwellIsTheDistanceToTheCentre) {
+  for (int sigma : {1, -1}) {
+    const geometry::CamSetup cam{1.0, 0.2, sigma, {1.1, -0.8}};
+    const FollowerState dwell{0.3, 0.0, 0.0};
+    EXPECT_NEAR(geometry::pitch_radius(cam, dwell), std::hypot(std::cos(0.3) - 1.1, std::sin(0.3) + 0.8), 1e-12);
+  }
+}
+
 // d kappa / d C by Jets (as the cam proxy's curvature condition is
 // differentiated) against central differences of the double version.
 TEST(CamKinematics, CurvatureJetMatchesFiniteDifferencesInTheCentre) {
