@@ -102,7 +102,9 @@ add_library(synth_problems STATIC
   problems/follower_profile.cc
   problems/gear_train.cc
   problems/timing_json.cc
+  problems/cam_center.cc
   problems/cam_design.cc
+  problems/cam_figures.cc
   problems/cam_alpha_choice.cc
   problems/cam_proxy.cc
   problems/machine_layout.cc
