@@ -115,6 +115,7 @@ add_library(synth_problems STATIC
   problems/pedalling_motion.cc
   problems/sensor_error.cc
   problems/sensor_placement.cc
+  problems/sensor_study.cc
   problems/similar_design.cc
   problems/recording.cc
   problems/adjustable_machine.cc

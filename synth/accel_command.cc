@@ -13,8 +13,7 @@
 #include "common/read_file.h"
 #include "common/read_json.h"
 #include "common/units.h"
-#include "problems/sensor_error.h"
-#include "problems/sensor_placement.h"
+#include "problems/sensor_study.h"
 #include "synth/atomic_file.h"
 #include "synth/csv_table.h"
 #include "synth/number_list.h"
@@ -253,72 +252,65 @@ int run_sensors(const SensorsCommandOptions& o, std::ostream& out, std::ostream&
   if (o.monte_carlo < 0 || o.monte_carlo > kMaxMonteCarlo) {
     throw InputError("--monte-carlo", std::to_string(o.monte_carlo), "must be in [0, " + std::to_string(kMaxMonteCarlo) + "] (0: none)");
   }
-  problems::SensorErrorOptions eo;
-  eo.crank_samples = o.samples;
-  eo.monte_carlo = o.monte_carlo;
-  eo.seed = o.seed;
+  problems::SensorStudyOptions so;
+  so.precision_percent = precision;
+  so.calf = o.segment != "thigh";
+  so.thigh = o.segment != "calf";
+  so.error.crank_samples = o.samples;
+  so.error.monte_carlo = o.monte_carlo;
+  so.error.seed = o.seed;
   if (o.basis == "full-scale") {
-    eo.basis = problems::PrecisionBasis::kFullScale;
+    so.error.basis = problems::PrecisionBasis::kFullScale;
   } else if (o.basis != "relative") {
     throw InputError("--basis", o.basis, "must be relative or full-scale");
   }
-  json rows = json::array();
+  so.optimize_placement = o.optimize;
+  if (o.optimize) {
+    so.placement.joint_margin = o.joint_margin;
+    so.placement.y_min = band[0];
+    so.placement.y_max = band[1];
+    so.placement.min_separation = o.min_separation;
+    so.placement.seed = o.seed;
+  }
+  std::vector<problems::SeparatedSetup> setups;
   const int count = static_cast<int>(std::floor((sep[1] - sep[0]) / sep[2] + 1e-9)) + 1;
   for (int k = 0; k < count; ++k) {
     const double s = sep[0] + k * sep[2];
-    problems::PedallingSetup setup = pedalling_setup(o.motion, mode, s);
-    check_params(setup.params, "--separation " + number_text(s) + " m");
-    for (double pr : precision) {
-      eo.precision = pr / 100.0;
-      if (!o.quiet) err << "  separation " << s << " m, precision " << pr << " %\n";
-      const problems::SensorError e = problems::sensor_error(setup, eo);
-      for (const char* segment : {"calf", "thigh"}) {
-        if (o.segment != "both" && o.segment != segment) continue;
-        const problems::SegmentError& x = std::string(segment) == "calf" ? e.calf : e.thigh;
-        json row = {{"precision_percent", pr},
-                    {"separation_m", s},
-                    {"segment", segment},
-                    {"max_deg_linear", x.max_linear},
-                    {"mean_deg_linear", x.mean_linear},
-                    {"max_deg_bound", x.max_bound},
-                    {"max_deg_monte_carlo", o.monte_carlo > 0 ? json(x.max_monte_carlo) : json(nullptr)},
-                    {"mean_deg_monte_carlo", o.monte_carlo > 0 ? json(x.mean_monte_carlo) : json(nullptr)}};
-        if (std::string(segment) == "calf") row["max_deg_thesis_form"] = x.max_thesis_form;
-        // Over the cycle, as the thesis's Figures 3.4-3.5 plot it.
-        row["curve"] = {{"crank_deg", e.crank_deg}, {"linear_deg", x.linear_deg}, {"monte_carlo_deg", x.monte_carlo_deg}};
-        rows.push_back(row);
-      }
-    }
+    setups.push_back({s, pedalling_setup(o.motion, mode, s)});
+    check_params(setups.back().setup.params, "--separation " + number_text(s) + " m");
+  }
+  const problems::SensorStudy study =
+      problems::sensor_study(setups, so, [&](const std::string& step) { if (!o.quiet) err << "  " << step << "\n"; });
+  const bool monte_carlo = o.monte_carlo > 0;
+  json rows = json::array();
+  for (const problems::SensorErrorRow& r : study.errors) {
+    const problems::SegmentError& x = r.error;
+    json row = {{"precision_percent", r.precision_percent},
+                {"separation_m", r.separation},
+                {"segment", r.segment},
+                {"max_deg_linear", x.max_linear},
+                {"mean_deg_linear", x.mean_linear},
+                {"max_deg_bound", x.max_bound},
+                {"max_deg_monte_carlo", monte_carlo ? json(x.max_monte_carlo) : json(nullptr)},
+                {"mean_deg_monte_carlo", monte_carlo ? json(x.mean_monte_carlo) : json(nullptr)}};
+    if (r.segment == "calf") row["max_deg_thesis_form"] = x.max_thesis_form;
+    // Over the cycle, as the thesis's Figures 3.4-3.5 plot it.
+    row["curve"] = {{"crank_deg", r.crank_deg}, {"linear_deg", x.linear_deg}, {"monte_carlo_deg", x.monte_carlo_deg}};
+    rows.push_back(row);
   }
   json placements = json::array();
-  if (o.optimize) {
-    problems::PlacementOptions po;
-    po.joint_margin = o.joint_margin;
-    po.y_min = band[0];
-    po.y_max = band[1];
-    po.min_separation = o.min_separation;
-    po.seed = o.seed;
-    po.error = eo;
-    // At the largest precision asked for, against the thesis's widest separation.
-    po.error.precision = precision.back() / 100.0;
-    const double reference_separation = sep[0] + (count - 1) * sep[2];
-    const problems::PedallingSetup setup = pedalling_setup(o.motion, mode, reference_separation);
-    for (const char* segment : {"calf", "thigh"}) {
-      if (o.segment != "both" && o.segment != segment) continue;
-      po.segment = segment;
-      if (!o.quiet) err << "  optimizing the " << segment << " placement\n";
-      const problems::Placement pl = problems::optimize_placement(setup, po);
-      placements.push_back({{"segment", segment},
-                            {"precision_percent", precision.back()},
-                            {"r1_m", {pl.r1.x, pl.r1.y}},
-                            {"r2_m", {pl.r2.x, pl.r2.y}},
-                            {"separation_m", std::hypot(pl.r2.x - pl.r1.x, pl.r2.y - pl.r1.y)},
-                            {"max_deg", pl.max_deg},
-                            {"reference_separation_m", reference_separation},
-                            {"reference_max_deg", pl.reference_max_deg},
-                            {"status", pl.status},
-                            {"starts", pl.starts}});
-    }
+  for (const problems::PlacementRow& r : study.placements) {
+    const problems::Placement& pl = r.placement;
+    placements.push_back({{"segment", pl.segment},
+                          {"precision_percent", r.precision_percent},
+                          {"r1_m", {pl.r1.x, pl.r1.y}},
+                          {"r2_m", {pl.r2.x, pl.r2.y}},
+                          {"separation_m", r.separation},
+                          {"max_deg", pl.max_deg},
+                          {"reference_separation_m", r.reference_separation},
+                          {"reference_max_deg", pl.reference_max_deg},
+                          {"status", pl.status},
+                          {"starts", pl.starts}});
   }
   json doc;
   doc["synth_version"] = SYNTH_VERSION;
@@ -338,19 +330,17 @@ int run_sensors(const SensorsCommandOptions& o, std::ostream& out, std::ostream&
   }
   out << "segment  separation  precision   max (linear)  mean (linear)  max (Monte Carlo)  max (bound)   deg\n"
       << std::fixed << std::setprecision(3);
-  for (const json& r : rows) {
-    out << std::setw(7) << r.at("segment").get<std::string>() << std::setw(12) << r.at("separation_m").get<double>()
-        << std::setw(10) << r.at("precision_percent").get<double>() << " %" << std::setw(13)
-        << r.at("max_deg_linear").get<double>() << std::setw(15) << r.at("mean_deg_linear").get<double>();
-    if (r.at("max_deg_monte_carlo").is_null()) out << std::setw(19) << "-"; else out << std::setw(19) << r.at("max_deg_monte_carlo").get<double>();
-    out << std::setw(13) << r.at("max_deg_bound").get<double>() << "\n";
+  for (const problems::SensorErrorRow& r : study.errors) {
+    out << std::setw(7) << r.segment << std::setw(12) << r.separation << std::setw(10) << r.precision_percent << " %"
+        << std::setw(13) << r.error.max_linear << std::setw(15) << r.error.mean_linear;
+    if (monte_carlo) out << std::setw(19) << r.error.max_monte_carlo; else out << std::setw(19) << "-";
+    out << std::setw(13) << r.error.max_bound << "\n";
   }
-  for (const json& p : placements) {
-    out << "optimal " << p.at("segment").get<std::string>() << " placement at " << p.at("precision_percent").get<double>()
-        << " %: r1 (" << p.at("r1_m")[0].get<double>() << ", " << p.at("r1_m")[1].get<double>() << "), r2 ("
-        << p.at("r2_m")[0].get<double>() << ", " << p.at("r2_m")[1].get<double>() << ") m, worst case "
-        << p.at("max_deg").get<double>() << " deg against " << p.at("reference_max_deg").get<double>()
-        << " deg for the thesis's placement at " << p.at("reference_separation_m").get<double>() << " m\n";
+  for (const problems::PlacementRow& r : study.placements) {
+    const problems::Placement& pl = r.placement;
+    out << "optimal " << pl.segment << " placement at " << r.precision_percent << " %: r1 (" << pl.r1.x << ", " << pl.r1.y
+        << "), r2 (" << pl.r2.x << ", " << pl.r2.y << ") m, worst case " << pl.max_deg << " deg against "
+        << pl.reference_max_deg << " deg for the thesis's placement at " << r.reference_separation << " m\n";
   }
   if (!o.output_file.empty()) out << "written to " << o.output_file << "\n";
   return 0;

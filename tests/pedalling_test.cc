@@ -1,5 +1,7 @@
 // Pedalling motion model and the accelerometer error analysis.
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -8,6 +10,7 @@
 #include "geometry/limb_accel.h"
 #include "problems/pedalling_motion.h"
 #include "problems/sensor_error.h"
+#include "problems/sensor_study.h"
 
 namespace synth::problems {
 namespace {
@@ -167,6 +170,63 @@ TEST(SensorError, NearSingularPlacementGivesALargeFiniteError) {
   const SensorError tiny = sensor_error(thesis_setup(1e-5, MotionMode::kThesis), o);
   EXPECT_TRUE(std::isfinite(tiny.calf.max_linear));
   EXPECT_GT(tiny.calf.max_linear, 1000 * normal.calf.max_linear);
+}
+
+// Two precisions, one segment, a coarse cycle, no Monte Carlo.
+SensorStudyOptions small_study(const char* segment) {
+  SensorStudyOptions o;
+  o.precision_percent = {1, 5};
+  o.calf = std::string(segment) == "calf";
+  o.thigh = !o.calf;
+  o.error.monte_carlo = 0;
+  o.error.crank_samples = 36;
+  return o;
+}
+
+// The study is the error analysis of each separation and precision, in
+// that order, for the segments asked for; each step is announced first.
+TEST(SensorStudy, RowsAreTheErrorOfEachSeparationAndPrecision) {
+  const SensorStudyOptions o = small_study("calf");
+  const std::vector<SeparatedSetup> setups = {{0.2, thesis_setup(0.2, MotionMode::kThesis)},
+                                              {0.3, thesis_setup(0.3, MotionMode::kThesis)}};
+  std::vector<std::string> steps;
+  const SensorStudy study = sensor_study(setups, o, [&](const std::string& step) { steps.push_back(step); });
+  ASSERT_EQ(study.errors.size(), 4u);
+  EXPECT_TRUE(study.placements.empty());
+  EXPECT_EQ(steps.front(), "separation 0.2 m, precision 1 %");
+  EXPECT_EQ(steps.back(), "separation 0.3 m, precision 5 %");
+  for (size_t i = 0; i < study.errors.size(); ++i) {
+    const SensorErrorRow& r = study.errors[i];
+    EXPECT_EQ(r.segment, "calf");
+    EXPECT_EQ(r.separation, i < 2 ? 0.2 : 0.3);
+    EXPECT_EQ(r.precision_percent, i % 2 ? 5.0 : 1.0);
+    SensorErrorOptions e = o.error;
+    e.precision = r.precision_percent / 100;
+    EXPECT_EQ(r.error.max_linear, sensor_error(thesis_setup(r.separation, MotionMode::kThesis), e).calf.max_linear);
+  }
+}
+
+// The placement is optimized at the largest precision, against the last
+// (widest) separation's own placement.
+TEST(SensorStudy, PlacementIsAgainstTheWidestSeparation) {
+  SensorStudyOptions o = small_study("thigh");
+  o.optimize_placement = true;
+  o.placement.starts = 1;
+  o.placement.crank_samples = 24;
+  const PedallingSetup wide = thesis_setup(0.3, MotionMode::kThesis);
+  const SensorStudy study = sensor_study({{0.2, thesis_setup(0.2, MotionMode::kThesis)}, {0.3, wide}}, o);
+  ASSERT_EQ(study.placements.size(), 1u);
+  const PlacementRow& p = study.placements[0];
+  EXPECT_EQ(p.placement.segment, "thigh");
+  EXPECT_EQ(p.precision_percent, 5.0);
+  EXPECT_EQ(p.reference_separation, 0.3);
+  EXPECT_NEAR(p.separation, std::hypot(p.placement.r2.x - p.placement.r1.x, p.placement.r2.y - p.placement.r1.y), 1e-15);
+  SensorErrorOptions e = o.error;
+  e.precision = 0.05;
+  PlacementOptions po = o.placement;
+  po.segment = "thigh";
+  po.error = e;
+  EXPECT_EQ(p.placement.reference_max_deg, optimize_placement(wide, po).reference_max_deg);
 }
 
 }  // namespace
