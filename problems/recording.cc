@@ -171,6 +171,22 @@ void smooth_derivatives(const std::vector<double>& t, const std::vector<double>&
   }
 }
 
+std::optional<TruthErrors> truth_errors(const std::vector<RecordingSample>& samples,
+                                        const std::vector<KinematicsSample>& k) {
+  double sq3 = 0, sq4 = 0, sw3 = 0, sw4 = 0;
+  int nt = 0;
+  for (size_t i = 0; i < k.size(); ++i) {
+    if (!samples[i].has_truth) continue;
+    sq3 += std::pow(std::remainder(k[i].theta03 - samples[i].theta03_true, kTwoPi), 2);
+    sq4 += std::pow(std::remainder(k[i].theta04 - samples[i].theta04_true, kTwoPi), 2);
+    sw3 += std::pow(k[i].omega3 - samples[i].omega3_true, 2);
+    sw4 += std::pow(k[i].omega4 - samples[i].omega4_true, 2);
+    ++nt;
+  }
+  if (nt == 0) return std::nullopt;
+  return TruthErrors{std::sqrt(sq3 / nt), std::sqrt(sq4 / nt), std::sqrt(sw3 / nt), std::sqrt(sw4 / nt), nt};
+}
+
 std::vector<KinematicsSample> process_recording(const geometry::AccelParams& p, const std::vector<RecordingSample>& s,
                                                 double half_window) {
   std::vector<double> t, c, q;

@@ -10,6 +10,7 @@
 // measured alpha, and fixed for the whole series by the sign under which
 // d omega / dt agrees with alpha.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -66,6 +67,17 @@ void smooth_derivatives(const std::vector<double>& t, const std::vector<double>&
 
 std::vector<KinematicsSample> process_recording(const geometry::AccelParams& params,
                                                 const std::vector<RecordingSample>& samples, double half_window);
+
+// RMS errors of the processed calf and thigh angles (wrapped to within
+// +-pi, rad) and rates (rad/s) against the truth of the `samples` that carry
+// it (simulated recordings); `kinematics` is process_recording of them.
+// nullopt when no sample carries the truth.
+struct TruthErrors {
+  double theta03 = 0, theta04 = 0, omega3 = 0, omega4 = 0;
+  int samples = 0;
+};
+std::optional<TruthErrors> truth_errors(const std::vector<RecordingSample>& samples,
+                                        const std::vector<KinematicsSample>& kinematics);
 
 // A recording of the pedalling model (for end-to-end tests): `rate` Hz for
 // `seconds`, reading noise sigma = noise * |a_i|, encoders quantized to

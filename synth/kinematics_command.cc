@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -157,16 +158,6 @@ int run_kinematics(const KinematicsCommandOptions& o, std::ostream& out, std::os
       throw at_file_line(e, t, o.recording_file);
     }
   }();
-  double sq3 = 0, sq4 = 0, sw3 = 0, sw4 = 0;
-  int nt = 0;
-  for (size_t i = 0; i < k.size(); ++i) {
-    if (!samples[i].has_truth) continue;
-    sq3 += std::pow(std::remainder(k[i].theta03 - samples[i].theta03_true, kTwoPi), 2);
-    sq4 += std::pow(std::remainder(k[i].theta04 - samples[i].theta04_true, kTwoPi), 2);
-    sw3 += std::pow(k[i].omega3 - samples[i].omega3_true, 2);
-    sw4 += std::pow(k[i].omega4 - samples[i].omega4_true, 2);
-    ++nt;
-  }
   std::vector<std::string> header = {"time_s",  "theta1_deg", "omega1",      "alpha1",  "theta2_deg", "omega2",
                                      "alpha2",  "omega3",     "alpha3",      "theta03_deg", "omega4", "alpha4",
                                      "theta04_deg", "knee_ax", "knee_ay",    "hip_ax",  "hip_ay"};
@@ -181,11 +172,11 @@ int run_kinematics(const KinematicsCommandOptions& o, std::ostream& out, std::os
                   {"issues_filled", issues.size()},
                   {"omega_sign", "continuity (alpha integrated), overall sign from d omega/dt against alpha"},
                   {"differentiator", "local quadratic least squares over +-" + std::to_string(o.half_window) + " s"}};
-  if (nt > 0) {
-    summary["theta03_rms_error_deg"] = rad_to_deg(std::sqrt(sq3 / nt));
-    summary["theta04_rms_error_deg"] = rad_to_deg(std::sqrt(sq4 / nt));
-    summary["omega3_rms_error"] = std::sqrt(sw3 / nt);
-    summary["omega4_rms_error"] = std::sqrt(sw4 / nt);
+  if (const std::optional<problems::TruthErrors> e = problems::truth_errors(samples, k)) {
+    summary["theta03_rms_error_deg"] = rad_to_deg(e->theta03);
+    summary["theta04_rms_error_deg"] = rad_to_deg(e->theta04);
+    summary["omega3_rms_error"] = e->omega3;
+    summary["omega4_rms_error"] = e->omega4;
   }
   require_finite_rows(header, rows, samples.size() == t.rows.size() ? t.lines : std::vector<int>{}, o.recording_file);
   const bool as_json = o.json_stdout || (o.output_file.size() >= 5 && o.output_file.substr(o.output_file.size() - 5) == ".json");

@@ -1,5 +1,6 @@
 // Ergometer recordings: integrity checks, the differentiator, end to end.
 #include <cmath>
+#include <optional>
 
 #include <gtest/gtest.h>
 
@@ -79,22 +80,47 @@ TEST(Recording, NonMonotoneTimeIsAnError) {
   EXPECT_THROW(check_integrity(s, IntegrityOptions{}), InputError);
 }
 
+// Angle errors wrap (a whole turn off is no error), samples without the
+// truth are left out, and without any there are no figures.
+TEST(Recording, TruthErrorsAreTheRmsOverTheSamplesWithTruth) {
+  std::vector<RecordingSample> s(3);
+  std::vector<KinematicsSample> k(3);
+  s[0].has_truth = s[1].has_truth = true;
+  k[0].theta03 = 0.3;
+  k[1].theta03 = kTwoPi - 0.1;  // -0.1 off
+  k[0].omega3 = 1.0;
+  k[1].omega3 = -3.0;
+  k[1].theta04 = 0.2;
+  k[2].theta03 = k[2].omega3 = 100.0;  // no truth: ignored
+  const std::optional<TruthErrors> e = truth_errors(s, k);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->samples, 2);
+  EXPECT_NEAR(e->theta03, std::sqrt((0.09 + 0.01) / 2), 1e-12);
+  EXPECT_NEAR(e->theta04, std::sqrt(0.04 / 2), 1e-12);
+  EXPECT_NEAR(e->omega3, std::sqrt((1.0 + 9.0) / 2), 1e-12);
+  EXPECT_EQ(e->omega4, 0.0);
+  s[0].has_truth = s[1].has_truth = false;
+  EXPECT_FALSE(truth_errors(s, k).has_value());
+}
+
 TEST(Recording, EndToEndOrientationError) {
   const PedallingSetup setup = thesis_setup(0.2, MotionMode::kConsistent);
   for (double rate : {200.0, 1000.0}) {
     const std::vector<RecordingSample> s = recording(0.005, rate);
     const std::vector<KinematicsSample> k = process_recording(setup.params, s, 0.1);
-    double sq = 0, sq_omega = 0;
+    double sq_omega = 0;
     int nw = 0;
     for (size_t i = 0; i < k.size(); ++i) {
-      sq += std::pow(std::remainder(k[i].theta03 - s[i].theta03_true, kTwoPi), 2);
       const double w = pedalling_state(setup, setup.crank_speed * s[i].time).omega3;
       if (std::abs(w) > 0.5) {  // away from the sign changes
         sq_omega += std::pow(k[i].omega3 - w, 2);
         ++nw;
       }
     }
-    EXPECT_LT(rad_to_deg(std::sqrt(sq / static_cast<double>(k.size()))), 0.5) << "rate " << rate;
+    const std::optional<TruthErrors> e = truth_errors(s, k);
+    ASSERT_TRUE(e.has_value());
+    EXPECT_EQ(e->samples, static_cast<int>(k.size()));
+    EXPECT_LT(rad_to_deg(e->theta03), 0.5) << "rate " << rate;
     EXPECT_LT(std::sqrt(sq_omega / nw), 0.3) << "rate " << rate;
   }
 }
