@@ -50,7 +50,8 @@ UnitCamProblem unit_problem(const CamSpec& spec) {
 
 CamSamples sample_follower(const CamProfile& follower, int n) {
   CamSamples out;
-  for (int i = 0; i < n; ++i) out.add(kTwoPi * i / n, follower_state(follower, kTwoPi * i / n));
+  out.state = follower_states(follower, n);
+  for (int i = 0; i < n; ++i) out.theta.push_back(kTwoPi * i / n);
   return out;
 }
 
