@@ -102,7 +102,9 @@ add_library(synth_problems STATIC
   problems/follower_profile.cc
   problems/gear_train.cc
   problems/timing_json.cc
+  problems/cam_center.cc
   problems/cam_design.cc
+  problems/cam_figures.cc
   problems/cam_alpha_choice.cc
   problems/cam_proxy.cc
   problems/machine_layout.cc
@@ -113,6 +115,7 @@ add_library(synth_problems STATIC
   problems/pedalling_motion.cc
   problems/sensor_error.cc
   problems/sensor_placement.cc
+  problems/sensor_study.cc
   problems/similar_design.cc
   problems/recording.cc
   problems/adjustable_machine.cc
