@@ -23,7 +23,6 @@ struct SearchOptions {
   int refine = 4;          // distinct stage-1 designs refined in stage 2
   Backend backend = Backend::kCeres;
   Objective objective = Objective::kDistance;
-  int match_samples = 720; // coupler-curve samples for ordered matching
   std::function<void(const std::string&)> progress;  // stderr lines; may be empty
 };
 

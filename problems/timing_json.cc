@@ -160,7 +160,7 @@ TimingContext timing_context_from_json(const json& doc, const std::string& origi
     if (std::hypot(x - q.x, y - q.y) > kTargetTolerance) {
       throw InputError(at, "(" + std::to_string(x) + ", " + std::to_string(y) + ")",
                        "differs from the ankle path of the gait table " + table.source + " and leg (" +
-                           std::to_string(q.x) + ", " + std::to_string(q.y) + "): pass the table with --gait");
+                           std::to_string(q.x) + ", " + std::to_string(q.y) + "): give the gait table it was designed with");
     }
     ctx.targets.push_back(q);
     ctx.hip_mean.push_back(path.samples[i].hip_mean);
