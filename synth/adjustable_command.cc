@@ -36,16 +36,16 @@ constexpr double kSolveBandMargin = 0.25;
 // of the cycle; more would multiply the document's size), and the crank
 // angles its footprint is taken over.
 constexpr int kDrawingFrames = 1;
-// Ipopt iterations per solve of a family's interval: a machine that serves
-// an interval is found in tens (19-41 over 1.37-1.59 m with the hip
-// setting); one that cannot runs to the limit (1000 iterations of a
-// 31-height problem: 4 minutes). A solve stopped here is judged as it stands.
-constexpr int kFamilySolveIterations = 200;
 constexpr int kDrawingFootprintSamples = 720;
 // A family is drawn (each size at its lowest and highest setting) when it
 // has at most this many sizes: more is not a product line, and its
 // drawings (about 100 KB each) would be most of a large document.
 constexpr size_t kMaxDrawnSizes = 10;
+// Ipopt iterations per solve of a family's interval: a machine that serves
+// an interval is found in tens (9-82 over 1.37-2.13 m with the hip
+// setting); one that cannot runs to the limit (1000 iterations of a
+// 31-height problem: 4 minutes). A solve stopped here is judged as it stands.
+constexpr int kFamilySolveIterations = 200;
 
 double round_height(double h) { return std::round(h * 1e6) / 1e6; }
 
