@@ -23,6 +23,9 @@ json num_or_null(double v) { return std::isfinite(v) ? json(clean(v)) : json(nul
 constexpr double kMaxDocumentLength = 100.0;
 
 double wrap_deg(double rad) { return rad_to_deg(std::remainder(rad, kTwoPi)); }
+// How a document records a linkage angle and a design's crank angle (deg).
+double recorded_angle_deg(double rad) { return clean(wrap_deg(rad)); }
+double recorded_crank_deg(double rad) { return clean(rad_to_deg(rad)); }
 
 json transmission_json(const geometry::FourBar& fb) {
   double lo = 0, hi = 0;
@@ -71,11 +74,23 @@ json linkage_to_json(const geometry::FourBar& fb) {
           {"coupler_m", clean(fb.coupler())},
           {"rocker_m", clean(fb.rocker())},
           {"frame_m", clean(fb.frame())},
-          {"frame_angle_deg", clean(wrap_deg(fb.p[geometry::kFrameAngle]))},
+          {"frame_angle_deg", recorded_angle_deg(fb.p[geometry::kFrameAngle])},
           {"coupler_point_m", clean(fb.p[geometry::kPointDistance])},
-          {"coupler_point_angle_deg", clean(wrap_deg(fb.p[geometry::kPointAngle]))},
+          {"coupler_point_angle_deg", recorded_angle_deg(fb.p[geometry::kPointAngle])},
           {"branch", fb.branch}};
 }
+
+geometry::FourBar recorded_linkage(const geometry::FourBar& fb) {
+  geometry::FourBar r = fb;
+  for (int k : {geometry::kPivotX, geometry::kPivotY, geometry::kCrank, geometry::kCoupler, geometry::kRocker,
+                geometry::kFrame, geometry::kPointDistance}) {
+    r.p[k] = clean(fb.p[k]);
+  }
+  for (int k : {geometry::kFrameAngle, geometry::kPointAngle}) r.p[k] = deg_to_rad(recorded_angle_deg(fb.p[k]));
+  return r;
+}
+
+double recorded_crank_angle(double theta) { return deg_to_rad(recorded_crank_deg(theta)); }
 
 geometry::FourBar linkage_from_json(const json& j, const std::string& where) {
   if (!j.is_object()) throw InputError(where, j.dump().substr(0, 40), "must be an object");
@@ -162,7 +177,7 @@ json design_to_json(const SynthesisSpec& spec, const SearchResult& result) {
   }
   json targets = json::array();
   for (size_t i = 0; i < spec.targets.size(); ++i) {
-    targets.push_back({{"crank_deg", clean(rad_to_deg(d.theta[i]))},
+    targets.push_back({{"crank_deg", recorded_crank_deg(d.theta[i])},
                        {"target", {{"x_m", clean(spec.targets[i].x)}, {"y_m", clean(spec.targets[i].y)}}},
                        {"coupler", {{"x_m", num_or_null(ev.matched[i].x)}, {"y_m", num_or_null(ev.matched[i].y)}}},
                        {"distance_m", num_or_null(ev.distance[i])}});

@@ -34,6 +34,7 @@ struct LegConditions {
   std::vector<double> hip_mean, hip_sd, knee_mean, knee_sd;  // rad, one per target
   double band_sd = 1.0;   // hip and knee within mean +- band_sd * SD
   double knee_min = 0.0;  // rad: the knee may not straighten beyond this (reach margin)
+  std::string gait_source;  // the gait table's name (reported by the later stages)
   double hip_lower(size_t i) const { return hip_mean[i] - band_sd * hip_sd[i]; }
   double hip_upper(size_t i) const { return hip_mean[i] + band_sd * hip_sd[i]; }
   double knee_lower(size_t i) const;

@@ -101,7 +101,53 @@ double crank_angle(const json& j, const std::string& key, const std::string& whe
   return deg_to_rad(deg);
 }
 
+void require_crank_rocker(const geometry::FourBar& fb, const std::string& where) {
+  const geometry::GrashofClass g = geometry::grashof_class(fb.crank(), fb.coupler(), fb.rocker(), fb.frame());
+  if (g != geometry::GrashofClass::kCrankRocker) {
+    throw InputError(where, geometry::to_string(g),
+                     "is not a crank-rocker: the crank cannot turn fully, so it has no timing function");
+  }
+}
+
+// The crank angle and theta_ref as a timing document records them (deg).
+double recorded_deg(double rad) { return rad_to_deg(rad); }
+
 }  // namespace
+
+TimingContext timing_context(const SynthesisSpec& spec, const LinkageState& design) {
+  if (!spec.leg || !spec.closed) {
+    throw InputError("targets", "", "the linkage was synthesized for a point path, not a gait: timing needs gait samples");
+  }
+  TimingContext ctx;
+  ctx.linkage = recorded_linkage(design.linkage);
+  require_crank_rocker(ctx.linkage, "linkage");
+  const LegConditions& leg = *spec.leg;
+  ctx.leg = leg.leg;
+  ctx.targets = spec.targets;
+  ctx.hip_mean = leg.hip_mean;
+  ctx.knee_mean = leg.knee_mean;
+  ctx.hip_sd = leg.hip_sd;
+  ctx.knee_sd = leg.knee_sd;
+  for (double theta : design.theta) ctx.design_theta.push_back(recorded_crank_angle(theta));
+  ctx.design_direction = design.direction > 0 ? 1 : -1;
+  return ctx;
+}
+
+TimingDocument timing_document(const TimingContext& ctx, const TimingResult& timing, const FollowerResult& follower) {
+  TimingDocument d;
+  d.context = ctx;
+  const TimingMap& map = timing.map;
+  d.direction = map.direction;
+  d.theta_ref = deg_to_rad(recorded_deg(map.theta_ref));
+  for (size_t i = 0; i < ctx.targets.size(); ++i) {
+    d.map_theta.push_back(deg_to_rad(recorded_deg(map.crank_at(map.crank_out_deg[i]))));
+  }
+  d.timing = timing.fit.function;
+  d.follower = follower.fit.fit.function;
+  d.shift_deg = follower.shift_deg;
+  d.rotation_deg = follower.rotation_deg;
+  return d;
+}
 
 bool is_design_document(const json& doc) {
   return doc.is_object() && doc.contains("checks") && doc.contains("linkage") && doc.contains("timing") &&
@@ -113,12 +159,7 @@ TimingContext timing_context_from_json(const json& doc, const std::string& origi
   const std::string where = origin;
   TimingContext ctx;
   ctx.linkage = linkage_from_json(field(doc, "linkage", where), where + ": linkage");
-  const geometry::FourBar& fb = ctx.linkage;
-  const geometry::GrashofClass g = geometry::grashof_class(fb.crank(), fb.coupler(), fb.rocker(), fb.frame());
-  if (g != geometry::GrashofClass::kCrankRocker) {
-    throw InputError(where + ": linkage", geometry::to_string(g),
-                     "is not a crank-rocker: the crank cannot turn fully, so it has no timing function");
-  }
+  require_crank_rocker(ctx.linkage, where + ": linkage");
   const json& input = field(doc, "input", where);
   const json& points = field(input, "points_file", where + ": input");
   if (!points.is_string() || !points.get<std::string>().empty()) {
@@ -272,7 +313,7 @@ json timing_to_json(const TimingResult& t, const TimingOptions& o) {
     const size_t k = i % t.map.theta.size();
     json s = {{"x_deg", t.map.x_deg[i]},
               {"crank_deg", t.map.crank_out_deg[i]},
-              {"crank_absolute_deg", rad_to_deg(t.map.crank_at(t.map.crank_out_deg[i]))},
+              {"crank_absolute_deg", recorded_deg(t.map.crank_at(t.map.crank_out_deg[i]))},
               {"distance_m", t.map.distance[k]}};
     s["fitted_deg"] = t.fit.function(t.map.x_deg[i]);
     samples.push_back(s);
@@ -280,7 +321,7 @@ json timing_to_json(const TimingResult& t, const TimingOptions& o) {
   const geometry::FittedFunction& f = t.fit.function;
   json j;
   j["direction"] = t.map.direction > 0 ? "ccw" : "cw";
-  j["theta_ref_deg"] = rad_to_deg(t.map.theta_ref);
+  j["theta_ref_deg"] = recorded_deg(t.map.theta_ref);
   j["samples"] = samples;
   j["basis"] = to_string(o.basis);
   j["continuity"] = o.continuity;

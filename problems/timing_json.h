@@ -5,6 +5,7 @@
 #include "geometry/function_basis.h"
 #include "problems/follower_profile.h"
 #include "problems/gear_train.h"
+#include "problems/path_synthesis_problem.h"
 #include "problems/timing_function.h"
 
 namespace synth::problems {
@@ -25,6 +26,11 @@ bool is_design_document(const nlohmann::json& doc);
 // InputError naming `origin` and the field.
 TimingContext timing_context_from_json(const nlohmann::json& doc, const std::string& origin,
                                        const std::string& gait_override, std::string* gait_source);
+// The same context of a design handed over directly (the pipeline): what
+// timing_context_from_json reads from its document, bit for bit (the
+// linkage and crank angles as recorded). Throws InputError if the design
+// is not a crank-rocker or was made for points rather than a gait.
+TimingContext timing_context(const SynthesisSpec& spec, const LinkageState& design);
 
 // What later stages read back from a `synth timing` document.
 struct TimingDocument {
@@ -39,6 +45,9 @@ struct TimingDocument {
 // The cam profile of a timing document.
 CamProfile cam_profile(const TimingDocument& t, CamProfile::Source source);
 TimingDocument timing_document_from_json(const nlohmann::json& doc, const std::string& origin);
+// The same of a timing handed over directly: what timing_document_from_json
+// reads from the document timing_to_json and follower_to_json write, bit for bit.
+TimingDocument timing_document(const TimingContext& ctx, const TimingResult& timing, const FollowerResult& follower);
 
 nlohmann::json timing_to_json(const TimingResult& t, const TimingOptions& o);
 nlohmann::json follower_to_json(const FollowerResult& f, const FollowerOptions& o);

@@ -108,11 +108,10 @@ problems::CamSpec cam_options_spec(const CamCommandOptions& o) {
   return spec;
 }
 
-CamStage cam_stage(const CamCommandOptions& o, const json& timing_doc, const std::string& origin, std::ostream& err) {
+CamStage cam_stage(const CamCommandOptions& o, const problems::TimingDocument& t, const std::string& origin, std::ostream& err) {
   CamStage stage;
   problems::CamSpec& spec = stage.spec;
   spec = cam_options_spec(o);
-  const problems::TimingDocument t = problems::timing_document_from_json(timing_doc, origin);
   spec.follower = problems::cam_profile(t, profile_source(o.profile));
   spec.crank_direction = t.direction;
   // The design (rather than the search) decides when the request is infeasible.
@@ -168,10 +167,9 @@ namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 }  // namespace
 
-CamStage cam_stage_with(const CamCommandOptions& o, const json& timing_doc, const std::string& origin, const CamStage& cam,
+CamStage cam_stage_with(const CamCommandOptions& o, const problems::TimingDocument& t, const CamStage& cam,
                         double* profile_difference_deg) {
   CamStage stage = cam;
-  const problems::TimingDocument t = problems::timing_document_from_json(timing_doc, origin);
   const problems::CamProfile follower = problems::cam_profile(t, profile_source(o.profile));
   double diff = t.direction == cam.spec.crank_direction ? 0.0 : kInfinity;
   for (int k = 0; k < 3600; ++k) diff = std::max(diff, std::abs(follower(0.1 * k) - cam.spec.follower(0.1 * k)));
@@ -187,7 +185,9 @@ int run_cam(const CamCommandOptions& o, std::ostream& out, std::ostream& err) {
   check_outputs({{"-o", o.output_file, ""}, {"--dxf", o.dxf_file, ""}, {"--csv", o.csv_file, ""}}, inputs);
   const CamStage stage = [&] {
     try {
-      return cam_stage(o, load_timing_json(o.timing_file), o.timing_file, err);
+      const json doc = load_timing_json(o.timing_file);
+      cam_options_spec(o);  // the options are checked before the file's contents
+      return cam_stage(o, problems::timing_document_from_json(doc, o.timing_file), o.timing_file, err);
     } catch (const InputError& e) {
       throw named_as_flag(e, "cam");
     }

@@ -10,6 +10,7 @@
 #include "problems/cam_design.h"
 #include "problems/cam_simulation.h"
 #include "problems/machine_layout.h"
+#include "problems/timing_json.h"
 
 namespace synth {
 
@@ -41,7 +42,8 @@ struct CamCommandOptions {
 // (throws InputError naming the option); the follower motion is unset.
 problems::CamSpec cam_options_spec(const CamCommandOptions& o);
 
-// The cam stage on a `synth timing` document: design, drawing and
+// The cam stage on a timing (read from a `synth timing` document, or the
+// timing stage's handoff; `origin` names it in messages): design, drawing and
 // simulation. Throws InfeasibleError if no cam exists within the limits.
 struct CamStage {
   nlohmann::json doc;
@@ -50,16 +52,16 @@ struct CamStage {
   problems::CamSimulation simulation;
   problems::MachineLayout machine;  // the whole mechanism, for its footprint and drawing
 };
-CamStage cam_stage(const CamCommandOptions& o, const nlohmann::json& timing_doc, const std::string& origin,
+CamStage cam_stage(const CamCommandOptions& o, const problems::TimingDocument& timing, const std::string& origin,
                    std::ostream& err);
 
 // The cam stage with its cam already designed (`cam`: one cam for a
 // machine at several settings): `cam`'s design simulated and laid out with
-// this timing document's linkage. The largest difference (deg) between this
-// document's follower profile and the one `cam` was designed for goes to
+// this timing's linkage. The largest difference (deg) between this
+// timing's follower profile and the one `cam` was designed for goes to
 // *profile_difference_deg (infinite if the crank turns the other way).
-CamStage cam_stage_with(const CamCommandOptions& o, const nlohmann::json& timing_doc, const std::string& origin,
-                        const CamStage& cam, double* profile_difference_deg);
+CamStage cam_stage_with(const CamCommandOptions& o, const problems::TimingDocument& timing, const CamStage& cam,
+                        double* profile_difference_deg);
 
 // "auto" -> unset, else the number (InputError naming --alpha-max).
 std::optional<double> parse_alpha_max(const std::string& text);

@@ -337,15 +337,15 @@ void check_linkage_stage(const LinkageStage& linkage, CheckList* c) {
 
 // The cam stage; with direction "either", both directions and the cam
 // with the shorter pivot distance (the first if only one exists).
-CamStage smaller_cam(const CamCommandOptions& o, const json& timing_doc, std::ostream& err) {
-  if (o.direction != "either") return cam_stage(o, timing_doc, "timing stage", err);
+CamStage smaller_cam(const CamCommandOptions& o, const problems::TimingDocument& timing, std::ostream& err) {
+  if (o.direction != "either") return cam_stage(o, timing, "timing stage", err);
   std::optional<CamStage> best;
   std::string why;
   for (const char* d : {"cw", "ccw"}) {
     CamCommandOptions one = o;
     one.direction = d;
     try {
-      CamStage c = cam_stage(one, timing_doc, "timing stage", err);
+      CamStage c = cam_stage(one, timing, "timing stage", err);
       if (!best || c.design.pivot_distance < best->design.pivot_distance) best = std::move(c);
     } catch (const InfeasibleError& e) {
       why += std::string(why.empty() ? "" : "; ") + d + ": " + e.what();
@@ -365,16 +365,17 @@ void run_timing_and_cam(const DesignConfig& config, TimingCommandOptions timing_
     timing_options.degree = linkage.spec.cam->interpolation->harmonics;
     cam_options.direction = linkage.result.design.cam.cam_direction > 0 ? "ccw" : "cw";
   }
-  run->timing = in_stage("timing", config, [&] { return timing_stage(timing_options, linkage.doc, "linkage stage", err); });
+  run->timing = in_stage("timing", config, [&] { return timing_stage(timing_options, timing_source(linkage), "linkage stage", err); });
+  run->timing.doc["source_linkage"] = linkage_record(linkage.doc);
   const TimingStage& timing = run->timing;
   c->require("timing", "seam_residual", timing.timing.fit.seam_residual, 1e-9, timing.timing.fit.seam_residual <= 1e-9);
   c->require("timing", "ik_failures", timing.timing.joints.ik_failures, 0, timing.timing.joints.ik_failures == 0);
   if (machine_cam) {
     double diff = 0;
-    run->cam = in_stage("cam", config, [&] { return cam_stage_with(cam_options, timing.doc, "timing stage", *machine_cam, &diff); });
+    run->cam = in_stage("cam", config, [&] { return cam_stage_with(cam_options, timing.handoff, *machine_cam, &diff); });
     c->require("cam", "profile_difference_deg", diff, kSameProfileDeg, diff <= kSameProfileDeg);
   } else {
-    run->cam = in_stage("cam", config, [&] { return smaller_cam(cam_options, timing.doc, err); });
+    run->cam = in_stage("cam", config, [&] { return smaller_cam(cam_options, timing.handoff, err); });
   }
   const problems::CamDesign& d = run->cam.design;
   const problems::CamSimulation& sim = run->cam.simulation;

@@ -129,6 +129,7 @@ problems::SynthesisSpec linkage_spec(const LinkageCommandOptions& o, std::string
     cond.leg = leg;
     cond.band_sd = o.band_sd;
     cond.knee_min = deg_to_rad(o.knee_margin_deg);
+    cond.gait_source = table.source;
     for (const problems::GaitSample& s : path.samples) {
       spec.targets.push_back(s.ankle);
       cond.hip_mean.push_back(s.hip_mean);

@@ -1,6 +1,7 @@
 #include "synth/timing_command.h"
 
 #include "synth/design_command.h"
+#include "synth/linkage_command.h"
 
 #include <cmath>
 #include <iomanip>
@@ -82,18 +83,40 @@ TimingFitOptions timing_fit_options(const TimingCommandOptions& o) {
   return fit;
 }
 
-TimingStage timing_stage(const TimingCommandOptions& o, const json& given, const std::string& origin, std::ostream& err) {
+json linkage_record(const json& given) {
+  const json& doc = problems::is_design_document(given) ? given.at("linkage") : given;
+  return {{"linkage", doc.at("linkage")},
+          {"crank_direction", doc.value("crank_direction", "")},
+          {"input", doc.at("input")},
+          {"targets", doc.at("targets")}};
+}
+
+TimingSource timing_source_from_json(const json& given, const std::string& origin, const std::string& gait_override) {
   // A design.json is read for the linkage stage's document inside it.
-  const json& source = problems::is_design_document(given) ? given.at("linkage") : given;
+  const json& doc = problems::is_design_document(given) ? given.at("linkage") : given;
+  TimingSource s;
+  s.context = problems::timing_context_from_json(doc, origin, gait_override, &s.gait_source);
+  s.feasible = doc.value("feasible", true);
+  return s;
+}
+
+TimingSource timing_source(const LinkageStage& linkage) {
+  TimingSource s;
+  s.context = problems::timing_context(linkage.spec, linkage.result.design);
+  s.gait_source = linkage.spec.leg ? linkage.spec.leg->gait_source : "";
+  s.feasible = linkage.result.found;
+  return s;
+}
+
+TimingStage timing_stage(const TimingCommandOptions& o, const TimingSource& source, const std::string& origin,
+                         std::ostream& err) {
   const TimingFitOptions fit = timing_fit_options(o);
   const problems::TimingOptions& to = fit.timing;
   const problems::FollowerOptions& fo = fit.follower;
-
-  std::string gait_source;
-  const problems::TimingContext ctx = problems::timing_context_from_json(source, origin, o.gait_file, &gait_source);
-  if (!o.quiet) err << "synth timing: " << origin << " (gait " << gait_source << ")\n";
+  const problems::TimingContext& ctx = source.context;
+  if (!o.quiet) err << "synth timing: " << origin << " (gait " << source.gait_source << ")\n";
   // The closest design of a failed synthesis has a timing too; it is computed, with a warning (also under -q).
-  if (source.value("feasible", true) == false) {
+  if (!source.feasible) {
     err << "synth timing: warning: " << origin << " records feasible: false (the linkage misses a condition of its synthesis; see its violations)\n";
   }
   TimingStage stage;
@@ -112,7 +135,7 @@ TimingStage timing_stage(const TimingCommandOptions& o, const json& given, const
   json& doc = stage.doc;
   doc["synth_version"] = SYNTH_VERSION;
   doc["input"] = {{"linkage_file", o.linkage_file},
-                  {"gait", gait_source},
+                  {"gait", source.gait_source},
                   {"crank_angles", o.crank_angles},
                   {"basis", o.basis},
                   {"continuity", o.continuity},
@@ -122,13 +145,10 @@ TimingStage timing_stage(const TimingCommandOptions& o, const json& given, const
                   {"follower_degree", o.follower_degree ? json(*o.follower_degree) : json(nullptr)},
                   {"p0_slope", o.p0_slope},
                   {"pin_start_weight", o.pin_start_weight}};
-  doc["source_linkage"] = {{"linkage", source.at("linkage")},
-                           {"crank_direction", source.value("crank_direction", "")},
-                           {"input", source.at("input")},
-                           {"targets", source.at("targets")}};
   doc["timing"] = problems::timing_to_json(stage.timing, to);
   doc["follower"] = problems::follower_to_json(stage.follower, fo);
   doc["gears"] = problems::gears_to_json(stage.gears);
+  stage.handoff = problems::timing_document(ctx, stage.timing, stage.follower);
   return stage;
 }
 
@@ -136,10 +156,13 @@ int run_timing(const TimingCommandOptions& o, std::ostream& out, std::ostream& e
   if (o.linkage_file.empty()) throw InputError("--linkage", "", "required: a JSON file written by synth linkage");
   const std::vector<std::string> inputs{o.linkage_file, o.gait_file};
   check_outputs({{"-o", o.output_file, ""}}, inputs);
-  const json source = read_json_file(o.linkage_file, "--linkage");
+  const json doc = read_json_file(o.linkage_file, "--linkage");
   const TimingStage stage = [&] {
     try {
-      return timing_stage(o, source, o.linkage_file, err);
+      timing_fit_options(o);  // the options are checked before the file's contents
+      TimingStage stage = timing_stage(o, timing_source_from_json(doc, o.linkage_file, o.gait_file), o.linkage_file, err);
+      stage.doc["source_linkage"] = linkage_record(doc);
+      return stage;
     } catch (const InputError& e) {
       if (e.field() == "gait_file") throw InputError("--gait", e.value(), e.why());
       throw named_as_flag(e, "timing");

@@ -8,6 +8,7 @@
 #include "problems/follower_profile.h"
 #include "problems/gear_train.h"
 #include "problems/timing_function.h"
+#include "problems/timing_json.h"
 #include "problems/timing_map.h"
 
 #include <nlohmann/json.hpp>
@@ -50,15 +51,34 @@ problems::DegreeRange parse_degree_range(const std::string& text, const std::str
 problems::TimingContext timing_context_from_linkage(const std::string& linkage_text, const std::string& origin,
                                                     const std::string& gait_override, std::string* gait_source);
 
-// The timing stage on a `synth linkage` document (`origin` names it in errors).
+// What the timing stage takes from its linkage.
+struct TimingSource {
+  problems::TimingContext context;
+  std::string gait_source;  // the gait table's name
+  bool feasible = true;     // the linkage met every condition of its synthesis
+};
+// From a `synth linkage` document or a design.json (`origin` names it in
+// errors); `gait_override` replaces the gait file it records.
+TimingSource timing_source_from_json(const nlohmann::json& doc, const std::string& origin, const std::string& gait_override);
+// From the linkage stage itself: the same as from its document.
+struct LinkageStage;
+TimingSource timing_source(const LinkageStage& linkage);
+
+// What a timing document records of its linkage's document (source_linkage;
+// of a design.json, its linkage stage's).
+nlohmann::json linkage_record(const nlohmann::json& linkage_doc);
+
+// The timing stage on its linkage (`origin` names it in messages); its
+// document's source_linkage is the caller's to record (linkage_record).
 struct TimingStage {
   nlohmann::json doc;
   problems::TimingMap map;
   problems::TimingResult timing;
   problems::FollowerResult follower;
   std::vector<problems::GearOption> gears;
+  problems::TimingDocument handoff;  // what the cam stage takes: the same as from the document
 };
-TimingStage timing_stage(const TimingCommandOptions& o, const nlohmann::json& linkage_doc, const std::string& origin,
+TimingStage timing_stage(const TimingCommandOptions& o, const TimingSource& source, const std::string& origin,
                          std::ostream& err);
 
 // Returns the exit status (0). Throws InputError / InfeasibleError.

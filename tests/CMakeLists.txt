@@ -32,6 +32,7 @@ synth_test(tradeoff_front_test)
 synth_test(patients_file_test)
 synth_test(adjustable_test)
 synth_test(sweep_similar_test)
+synth_test(stage_handoff_test)
 target_compile_definitions(cam_test PRIVATE SYNTH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:synth>)

@@ -243,7 +243,8 @@ TEST(DocumentContract, TimingDocumentReadByTheCamStage) {
   std::ostringstream quiet;
   Contract c;
   c.document = "timing";
-  c.valid = timing_stage(o, fixture_linkage(), "linkage.json", quiet).doc;
+  c.valid = timing_stage(o, timing_source_from_json(fixture_linkage(), "linkage.json", ""), "linkage.json", quiet).doc;
+  c.valid["source_linkage"] = linkage_record(fixture_linkage());
   c.read = [](const json& d) {
     const problems::TimingDocument t = problems::timing_document_from_json(d, "timing.json");
     problems::cam_profile(t, problems::CamProfile::Source::kRefit);
