@@ -12,7 +12,7 @@ namespace {
 using namespace synth;
 
 const problems::SynthesisSpec& default_spec() {
-  static const problems::SynthesisSpec spec = linkage_spec(LinkageCommandOptions{}, nullptr);
+  static const problems::SynthesisSpec spec = linkage_spec(LinkageStageOptions{}, nullptr);
   return spec;
 }
 
@@ -45,7 +45,7 @@ void BM_LocalSolveAllConstraints(benchmark::State& state) {
 BENCHMARK(BM_LocalSolveAllConstraints)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_DefaultSynthesis(benchmark::State& state) {
-  const LinkageCommandOptions defaults;
+  const LinkageStageOptions defaults;
   for (auto _ : state) {
     problems::SearchOptions o;
     o.seed = defaults.seed;

@@ -7,10 +7,10 @@
 namespace synth::problems {
 
 geometry::LegLengths leg_from_height(double height_m) {
-  return {0.245 * height_m, 0.246 * height_m};
+  return {kThighOverHeight * height_m, kShankOverHeight * height_m};
 }
 
-double height_from_leg(const geometry::LegLengths& leg) { return (leg.thigh + leg.shank) / (0.245 + 0.246); }
+double height_from_leg(const geometry::LegLengths& leg) { return (leg.thigh + leg.shank) / (kThighOverHeight + kShankOverHeight); }
 
 AnklePath ankle_path(const GaitTable& table, const geometry::LegLengths& leg) {
   if (!table.closed) throw std::logic_error("ankle_path needs a closed gait table");

@@ -9,7 +9,9 @@
 
 namespace synth::problems {
 
-// Winter's segment ratios: thigh 0.245 H, shank 0.246 H.
+// Winter's segment ratios: thigh and shank over body height.
+constexpr double kThighOverHeight = 0.245, kShankOverHeight = 0.246;
+// Winter's leg of a height: thigh kThighOverHeight H, shank kShankOverHeight H.
 geometry::LegLengths leg_from_height(double height_m);
 // The thigh and shank lengths a design accepts, m.
 constexpr double kMinSegmentLength = 0.1, kMaxSegmentLength = 1.0;

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/input_error.h"
+#include "common/number_list.h"
 #include "common/option_range.h"
 #include "common/number_text.h"
 #include "common/read_file.h"
@@ -16,7 +17,6 @@
 #include "problems/sensor_study.h"
 #include "synth/atomic_file.h"
 #include "synth/csv_table.h"
-#include "synth/number_list.h"
 
 namespace synth {
 namespace {

@@ -14,7 +14,7 @@
 
 namespace synth {
 
-// One patient: a height (thigh 0.245 H, shank 0.246 H) or, when measured,
+// One patient: a height (Winter's leg of it) or, when measured,
 // the thigh and shank (height then only labels the row).
 struct DesignCase {
   double height, thigh, shank;

@@ -1,83 +1,17 @@
 #pragma once
-// `synth linkage`: options, validation, and the run (kept out of main.cc so
-// that tests can drive it without the CLI parser).
-#include <cstdint>
+// `synth linkage`: the linkage stage on the command line's options, its
+// document written and its design printed.
 #include <iosfwd>
-#include <optional>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
-#include "problems/ankle_trajectory.h"
-#include "problems/path_synthesis_search.h"
+#include "trainer/linkage_stage.h"
 
 namespace synth {
 
-// The patients synth linkage (and synth design) accepts, m.
-constexpr double kMinHeightM = 0.5, kMaxHeightM = 2.5;
-constexpr double kMinSegmentM = problems::kMinSegmentLength, kMaxSegmentM = problems::kMaxSegmentLength;
-std::string height_range();   // "must be between 0.5 and 2.5 m" (kept with the constants)
-std::string segment_range();  // "must be between 0.1 and 1.0 m"
-
-struct LinkageCommandOptions {
-  std::optional<double> height_m, thigh_m, shank_m;
-  std::string gait_file;    // JSON or CSV; empty: the embedded table
-  std::string points_file;  // CSV x,y; replaces the gait path
-  bool open_path = false;
-  uint64_t seed = 1;
-  int starts = 100;
-  int refine = 4;
-  double min_transmission_deg = 30.0;
-  double band_sd = 1.0;
-  double knee_margin_deg = 0.5;  // the knee is kept this far from full extension
-  std::string pivot_region = "any";
-  // Largest range of the crank's timing lag (deg): the follower amplitude a
-  // timing cam must produce; <= 0: no limit.
-  double max_lag_range_deg = 0.0;
-  // Bound on every link and on both fixed pivots' distance from the hip
-  // (from the path's centre for --points), m; unset: 1.2 H (10x the
-  // targets' bounding-box diagonal for --points).
-  std::optional<double> max_size_m;
-  problems::Objective objective = problems::Objective::kDistance;
-  problems::Backend backend = problems::Backend::kCeres;
-  // Design the linkage for its cam (synth design, from the cam section):
-  // the proxy's conditions become constraints of the linkage problem.
-  bool cam_aware = false;
-  // Fourier degree of the timing fit the proxy assumes; unset: the most the
-  // gait samples carry ((n - 1) / 2, 24 for the shipped table).
-  std::optional<int> cam_harmonics;
-  std::optional<problems::CamProxy> cam;  // set by the design pipeline when cam_aware
+struct LinkageCommandOptions : LinkageStageOptions {
   std::string output_file;
   bool json_stdout = false;
-  bool quiet = false;
 };
-
-// Builds the synthesis problem from the options; throws InputError.
-problems::SynthesisSpec linkage_spec(const LinkageCommandOptions& o, std::string* description);
-
-// The search settings of the options (no progress reporting).
-problems::SearchOptions search_options(const LinkageCommandOptions& o);
-
-// The linkage stage: the search and its JSON document (result.found says
-// whether every condition is met).
-struct LinkageStage {
-  nlohmann::json doc;
-  problems::SynthesisSpec spec;
-  problems::SearchResult result;
-  std::string description;
-};
-LinkageStage linkage_stage(const LinkageCommandOptions& o, std::ostream& err);
-// The stage of a given design (no search): its spec, exact evaluation and
-// document, as if the search had found it.
-LinkageStage given_linkage_stage(const LinkageCommandOptions& o, const problems::LinkageState& design);
-// The stage of a given result for `spec` (the search's, or a design made
-// otherwise): its document as linkage_stage writes it.
-LinkageStage linkage_stage_of(const LinkageCommandOptions& o, problems::SynthesisSpec spec, std::string description,
-                              problems::SearchResult result);
-// Makes `design` (or result.ranked[k]) the stage's design, evaluated
-// against the stage's spec, and its document's.
-void select_design(LinkageStage* stage, const problems::LinkageState& design);
-void select_ranked_design(LinkageStage* stage, size_t k);
 
 // Returns the process exit status: 0 design found, 3 no design meets every
 // condition (the closest is still reported). Throws InputError on bad input.

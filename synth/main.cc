@@ -4,6 +4,8 @@
 #include <iostream>
 
 #include "common/input_error.h"
+#include "common/number_text.h"
+#include "problems/ankle_trajectory.h"
 #include "solvers/constrained_lsq.h"
 #include "synth/interrupt_cleanup.h"
 #include "synth/linkage_command.h"
@@ -35,7 +37,8 @@ CLI::Validator seed_validator() {
 void add_linkage_command(CLI::App& app, synth::LinkageCommandOptions& o, std::string& objective,
                          std::string& backend) {
   CLI::App* c = app.add_subcommand("linkage", "Synthesize the four-bar whose coupler point carries the ankle");
-  c->add_option("--height", o.height_m, "Patient height in m (0.5-2.5; default 1.75); thigh 0.245 H, shank 0.246 H");
+  c->add_option("--height", o.height_m, "Patient height in m (0.5-2.5; default 1.75); thigh " + synth::number_text(synth::problems::kThighOverHeight) +
+                    " H, shank " + synth::number_text(synth::problems::kShankOverHeight) + " H");
   c->add_option("--thigh", o.thigh_m, "Measured thigh length in m (with --shank, instead of --height)");
   c->add_option("--shank", o.shank_m, "Measured shank length in m (with --thigh)");
   c->add_option("--gait", o.gait_file, "Gait table, JSON (like data/normative_gait_young.json) or CSV with header");
@@ -57,7 +60,8 @@ void add_linkage_command(CLI::App& app, synth::LinkageCommandOptions& o, std::st
                 "XMIN,XMAX,YMIN,YMAX (m, hip at origin)")
       ->capture_default_str();
   c->add_option("--max-size", o.max_size_m,
-                "Bound on every link and on the fixed pivots' distance from the hip, m (default 1.2 H; "
+                "Bound on every link and on the fixed pivots' distance from the hip, m (default " +
+                    synth::number_text(synth::kMaxSizeOverHeight) + " H; "
                 "--points: 10x the path's diagonal, from its centre)");
   c->add_option("--max-lag-range", o.max_lag_range_deg,
                 "Largest range of the crank's lag behind uniform timing, deg (the cam's follower amplitude; 0: free)")
@@ -177,8 +181,8 @@ void add_sweep_command(CLI::App& app, synth::SweepPressureOptions& o, synth::Swe
   hs->add_option("--from", h.from, "First height, m")->capture_default_str();
   hs->add_option("--to", h.to, "Last height, m")->capture_default_str();
   hs->add_option("--step", h.step, "Height step, m")->capture_default_str();
-  hs->add_option("--thigh-ratio", h.thigh_ratio, "Thigh / H values A:B:STEP (default Winter's 0.245)");
-  hs->add_option("--shank-ratio", h.shank_ratio, "Shank / H values A:B:STEP (default Winter's 0.246)");
+  hs->add_option("--thigh-ratio", h.thigh_ratio, "Thigh / H values A:B:STEP (default Winter's " + synth::number_text(synth::problems::kThighOverHeight) + ")");
+  hs->add_option("--shank-ratio", h.shank_ratio, "Shank / H values A:B:STEP (default Winter's " + synth::number_text(synth::problems::kShankOverHeight) + ")");
   hs->add_flag("--independent", h.independent,
                "Search every design on its own (default: each leg proportion's middle height is searched and "
                "scaled to the others, every copy re-checked)");

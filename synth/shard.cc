@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "common/input_error.h"
-#include "synth/number_list.h"
+#include "common/number_list.h"
 
 namespace synth {
 

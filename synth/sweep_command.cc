@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "common/input_error.h"
+#include "common/number_list.h"
 #include "common/option_range.h"
 #include "common/number_text.h"
 #include "common/read_file.h"
@@ -18,7 +19,6 @@
 #include "synth/design_cases.h"
 #include "synth/family_lookup.h"
 #include "synth/json_csv.h"
-#include "synth/number_list.h"
 #include "synth/patients_file.h"
 #include "synth/shard.h"
 #include "synth/sweep_report.h"
@@ -284,8 +284,8 @@ int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostr
   for (double h : heights) {
     if (h < 0.5 || h > 2.5) throw InputError("--from/--to", std::to_string(h), "heights must be within 0.5-2.5 m");
   }
-  const std::vector<double> thigh = o.thigh_ratio.empty() ? std::vector<double>{0.245} : range_values(o.thigh_ratio, "--thigh-ratio");
-  const std::vector<double> shank = o.shank_ratio.empty() ? std::vector<double>{0.246} : range_values(o.shank_ratio, "--shank-ratio");
+  const std::vector<double> thigh = o.thigh_ratio.empty() ? std::vector<double>{problems::kThighOverHeight} : range_values(o.thigh_ratio, "--thigh-ratio");
+  const std::vector<double> shank = o.shank_ratio.empty() ? std::vector<double>{problems::kShankOverHeight} : range_values(o.shank_ratio, "--shank-ratio");
   const DesignConfig base = sweep_base_config(o);
   // The whole grid, then this shard's interleaved slice of it.
   const bool measured = !o.thigh_ratio.empty() || !o.shank_ratio.empty();

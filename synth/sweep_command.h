@@ -1,7 +1,8 @@
 #pragma once
 // `synth sweep heights` (whole designs over patient heights and leg
 // proportions, in parallel, shardable), `synth sweep patients` (one design
-// per patient of a CSV file, likewise) and `synth sweep merge`.
+// per patient of a CSV file, likewise), `synth sweep merge` and `synth
+// sweep pressure` (the cam over a range of alpha_max, for one timing).
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -30,7 +31,7 @@ struct SweepRunOptions {
 
 struct SweepHeightsOptions : SweepRunOptions {
   double from = 1.37, to = 2.13, step = 0.02;
-  std::string thigh_ratio, shank_ratio;  // A:B:STEP; empty: Winter's 0.245 and 0.246
+  std::string thigh_ratio, shank_ratio;  // A:B:STEP; empty: Winter's ratios
 };
 
 struct SweepPatientsOptions : SweepRunOptions {
@@ -62,5 +63,24 @@ struct MergedSweep {
   bool patients = false;
 };
 MergedSweep merge_sweep_shards(const std::vector<std::pair<std::string, nlohmann::json>>& shards);
+
+struct SweepPressureOptions {
+  std::string timing_file;
+  std::string alpha = "43:60:1";  // A:B:STEP, degrees
+  std::string direction = "both";
+  double follower_length_m = 0.2;
+  double roller_ratio = 0.2;
+  std::string objective = "prime-radius";
+  std::string profile = "timing";
+  bool allow_undercut = false;
+  bool unit_length = false;  // report lengths in units of L
+  int samples = 3600;
+  std::string output_file, csv_file, report_file;
+  bool json_stdout = false;
+  bool quiet = false;
+};
+
+// A cam for each alpha_max and direction, from a `synth timing` document.
+int run_sweep_pressure(const SweepPressureOptions& o, std::ostream& out, std::ostream& err);
 
 }  // namespace synth

@@ -1,5 +1,6 @@
 #include "synth/sweep_report.h"
 
+#include "problems/ankle_trajectory.h"
 #include "synth/report_page.h"
 
 namespace synth {
@@ -10,6 +11,7 @@ namespace {
 const char* kScript = R"JS(
 (function () {
   const S = window.SYNTH_SWEEP;
+  const W = window.SYNTH_LEG_MODEL;  // Winter's segment ratios, the heights' leg model
   const { chart, line, axes, table, fmt } = window.SynthReport;
   const rows = S.rows;
   const palette = ['#1f77b4', '#d62728', '#2ca02c', '#ff7f0e', '#9467bd', '#8c564b', '#e377c2', '#17becf', '#7f7f7f', '#bcbd22'];
@@ -18,7 +20,7 @@ const char* kScript = R"JS(
   const heights = new Set(rows.map(r => r.height_m));
   const byHeight = patients || heights.size > 1;
   const xOf = byHeight ? (r => r.height_m) : (r => r.thigh_m / r.height_m);
-  const xTitle = patients ? 'patient height H (m; measured legs: (thigh + shank) / 0.491)' : byHeight ? 'patient height H (m)' : 'thigh / H';
+  const xTitle = patients ? 'patient height H (m; measured legs: (thigh + shank) / ' + fmt(W.thigh_over_height + W.shank_over_height, 3) + ')' : byHeight ? 'patient height H (m)' : 'thigh / H';
   const groupOf = patients ? (r => 'patients')
                 : byHeight ? (r => 'thigh/H ' + (r.thigh_m / r.height_m).toFixed(3) + ', shank/H ' + (r.shank_m / r.height_m).toFixed(3))
                            : (r => 'shank/H ' + (r.shank_m / r.height_m).toFixed(3));
@@ -62,7 +64,7 @@ const char* kScript = R"JS(
   const I = S.input;
   const grid = patients ? [['patients file', esc(I.patients_file)]]
     : [['heights (m)', I.from + ' to ' + I.to + ' step ' + I.step],
-       ['thigh / H, shank / H', (I.thigh_ratio || '0.245 (Winter)') + ', ' + (I.shank_ratio || '0.246 (Winter)')]];
+       ['thigh / H, shank / H', (I.thigh_ratio || W.thigh_over_height + ' (Winter)') + ', ' + (I.shank_ratio || W.shank_over_height + ' (Winter)')]];
   table('summary', ['quantity', 'value'], [['designs', rows.length + ' (' + passed + ' passed every check)']].concat(grid,
     [['shard', I.shard], ['synth', S.synth_version]]));
   table('rows', (patients ? ['id'] : []).concat(['H (m)', 'thigh (m)', 'shank (m)', 'result', 'J (m)', 'b/a', 'e/a', 'gamma (deg)',
@@ -96,7 +98,9 @@ std::string sweep_report_html(const nlohmann::json& sweep) {
   h += report_figure("fig-alpha", "Pressure-angle limit and the cam's maximum");
   h += report_figure("fig-cam", "Cam size");
   h += "</div>\n<h2>Designs</h2><table id=\"rows\"></table>\n";
-  return h + report_page_end({{"SYNTH_SWEEP", &sweep}}, kScript);
+  const nlohmann::json leg_model = {{"thigh_over_height", problems::kThighOverHeight},
+                                    {"shank_over_height", problems::kShankOverHeight}};
+  return h + report_page_end({{"SYNTH_SWEEP", &sweep}, {"SYNTH_LEG_MODEL", &leg_model}}, kScript);
 }
 
 }  // namespace synth

@@ -23,7 +23,7 @@ bool same_patient(const DesignCase& a, const DesignCase& b) {
 }
 
 // The linkage stage of a design made here (scaled or polished), not by the search.
-LinkageStage stage_of(const LinkageCommandOptions& options, problems::SynthesisSpec spec, std::string description,
+LinkageStage stage_of(const LinkageStageOptions& options, problems::SynthesisSpec spec, std::string description,
                       const problems::LinkageState& design, const std::string& status) {
   problems::SearchResult result;
   result.design = design;
@@ -68,7 +68,7 @@ DesignRun design_from_anchor(const DesignRun& anchor, const DesignConfig& config
     if (outcome) *outcome = why;
     return run_pipeline(config, err);
   };
-  LinkageCommandOptions options;
+  LinkageStageOptions options;
   problems::SynthesisSpec spec;
   std::string description;
   try {

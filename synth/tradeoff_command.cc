@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "common/input_error.h"
+#include "common/number_list.h"
 #include "common/number_text.h"
 #include "common/option_range.h"
 #include "common/read_json.h"
@@ -16,7 +17,6 @@
 #include "synth/atomic_file.h"
 #include "synth/design_cases.h"
 #include "synth/json_csv.h"
-#include "synth/number_list.h"
 #include "synth/shard.h"
 #include "synth/sweep_command.h"
 #include "synth/tradeoff_report.h"

@@ -15,7 +15,7 @@ namespace synth::problems {
 namespace {
 
 SynthesisSpec spec_at(double h) {
-  LinkageCommandOptions o;
+  LinkageStageOptions o;
   o.height_m = h;
   return linkage_spec(o, nullptr);
 }

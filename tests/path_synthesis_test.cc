@@ -96,7 +96,7 @@ TEST(PathSynthesis, GlobalSearchRecoversAKnownLinkageFromItsCouplerPoints) {
 
 TEST(PathSynthesis, CeresAndIpoptAgreeOnASharedInstance) {
   // The default H = 1.75 gait problem, refined with every constraint from the same start.
-  LinkageCommandOptions opt;
+  LinkageStageOptions opt;
   const SynthesisSpec spec = linkage_spec(opt, nullptr);
   SearchOptions o;  // the default search's start count: its design is the instance
   o.refine = 1;
@@ -131,7 +131,7 @@ TEST(PathSynthesis, CeresAndIpoptAgreeOnASharedInstance) {
 
 TEST(PathSynthesis, ConstraintsBindWhereTheyShould) {
   // With a band of +- 0.5 SD the search still meets it everywhere, at no better fit than +- 1 SD.
-  LinkageCommandOptions opt;
+  LinkageStageOptions opt;
   opt.band_sd = 0.5;
   const SynthesisSpec spec = linkage_spec(opt, nullptr);
   SearchOptions o;
@@ -142,7 +142,7 @@ TEST(PathSynthesis, ConstraintsBindWhereTheyShould) {
   EXPECT_EQ(r.evaluation.outside_band, 0);
   EXPECT_EQ(r.evaluation.ik_failures, 0);
   // Tighter band, worse (or equal) fit than the default band's: the constraint is active.
-  LinkageCommandOptions wide;
+  LinkageStageOptions wide;
   SearchOptions ow = o;
   const SearchResult rw = synthesize_path(linkage_spec(wide, nullptr), ow);
   ASSERT_TRUE(rw.found);

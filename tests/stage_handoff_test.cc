@@ -92,13 +92,13 @@ TEST_F(StageHandoff, TheStageCommandsOnTheDesignsFilesRemakeItsDocuments) {
   // What `synth timing --linkage design.json` and `synth cam --timing` compute,
   // with the options the pipeline gave its stages.
   std::ostringstream err;
-  TimingCommandOptions timing_options = config_->timing;
+  TimingStageOptions timing_options = config_->timing;
   timing_options.degree = run_->linkage.spec.cam->interpolation->harmonics;
   const json linkage_doc = through_file(run_->linkage.doc);
   TimingStage timing = timing_stage(timing_options, timing_source_from_json(linkage_doc, "linkage stage", ""), "linkage stage", err);
   timing.doc["source_linkage"] = linkage_record(linkage_doc);
   EXPECT_EQ(timing.doc, run_->timing.doc);
-  CamCommandOptions cam_options = config_->cam;
+  CamStageOptions cam_options = config_->cam;
   cam_options.direction = run_->cam.spec.cam_direction > 0 ? "ccw" : "cw";
   const CamStage cam = cam_stage(cam_options, problems::timing_document_from_json(through_file(timing.doc), "timing stage"),
                                  "timing stage", err);

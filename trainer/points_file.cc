@@ -1,4 +1,4 @@
-#include "synth/points_file.h"
+#include "trainer/points_file.h"
 
 #include <cmath>
 #include <map>

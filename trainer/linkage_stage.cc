@@ -1,0 +1,308 @@
+#include "trainer/linkage_stage.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <ostream>
+#include <sstream>
+
+#include "common/input_error.h"
+#include "common/number_list.h"
+#include "common/option_range.h"
+#include "common/number_text.h"
+#include "common/units.h"
+#include "problems/ankle_trajectory.h"
+#include "problems/gait_data.h"
+#include "problems/linkage_json.h"
+#include "trainer/points_file.h"
+
+namespace synth {
+namespace {
+
+constexpr double kFloorClearance = 0.05;  // m below the lowest ankle point
+constexpr size_t kMinPoints = 5;
+// The search's time grows with the square of the target count (about 100 s
+// at this limit with the default 100 starts).
+constexpr size_t kMaxPoints = 1000;
+constexpr double kMinKneeMarginDeg = 0.05;
+// Points: the bound over the targets' bounding-box diagonal, and the
+// shortest link (either path) over it.
+constexpr double kMaxSizeOverDiagonal = 10.0, kMinLinkOverDiagonal = 0.01;
+
+void require_finite(const char* field, double v) {
+  if (!std::isfinite(v)) throw InputError(field, number_text(v), "must be a finite number");
+}
+
+problems::PivotRegion parse_region(const std::string& text, double lowest_y) {
+  problems::PivotRegion r;
+  if (text == "any") return r;
+  if (text == "floor" || text.rfind("floor:", 0) == 0) {
+    double clearance = kFloorClearance;
+    if (text != "floor") {
+      try {
+        clearance = parse_number_list(text.substr(6), ',', 1, "--pivot-region", "")[0];
+      } catch (const InputError&) {
+        throw InputError("--pivot-region", text, "expected floor:CLEARANCE in metres");
+      }
+      if (std::abs(clearance) > 10.0) throw InputError("--pivot-region", text, "the floor clearance must be within 10 m");
+    }
+    r.name = "floor";
+    r.y_max = lowest_y - clearance;
+    return r;
+  }
+  const std::vector<double> v = parse_number_list(text, ',', 4, "--pivot-region",
+                                                  "any, floor, floor:CLEARANCE or XMIN,XMAX,YMIN,YMAX in metres");
+  if (!(v[0] < v[1]) || !(v[2] < v[3])) throw InputError("--pivot-region", text, "needs XMIN < XMAX and YMIN < YMAX");
+  r.name = "box";
+  r.x_min = v[0];
+  r.x_max = v[1];
+  r.y_min = v[2];
+  r.y_max = v[3];
+  return r;
+}
+
+}  // namespace
+
+std::string height_range() { return "must be between 0.5 and 2.5 m"; }
+std::string segment_range() { return "must be between 0.1 and 1.0 m"; }
+
+problems::SynthesisSpec linkage_spec(const LinkageStageOptions& o, std::string* description) {
+  if (o.starts < 1) throw InputError("--starts", std::to_string(o.starts), "must be at least 1");
+  if (o.refine < 1) throw InputError("--refine", std::to_string(o.refine), "must be at least 1");
+  require_finite("--min-transmission", o.min_transmission_deg);
+  require_in_range("--min-transmission", o.min_transmission_deg, 1.0, 89.0, "degrees");
+  require_in_range("--band-sd", o.band_sd, 0.01, 10.0, "SD");
+  require_finite("--knee-margin", o.knee_margin_deg);
+  if (o.knee_margin_deg < kMinKneeMarginDeg || o.knee_margin_deg > 10.0) {
+    throw InputError("--knee-margin", number_text(o.knee_margin_deg),
+                     "must be in [" + number_text(kMinKneeMarginDeg) +
+                         ", 10] degrees (at full extension the leg's inverse kinematics is singular)");
+  }
+
+  problems::SynthesisSpec spec;
+  spec.min_transmission = deg_to_rad(o.min_transmission_deg);
+  spec.min_crank_step = deg_to_rad(0.5);
+  std::ostringstream what;
+
+  if (!o.points_file.empty()) {
+    if (o.height_m || o.thigh_m || o.shank_m || !o.gait_file.empty()) {
+      throw InputError("--points", o.points_file, "cannot be combined with --height, --thigh, --shank or --gait");
+    }
+    if (o.objective == problems::Objective::kJoints) {
+      throw InputError("--objective", "joints", "needs a gait path (not --points)");
+    }
+    std::vector<geometry::Point2> pts = load_points_file(o.points_file);
+    if (!o.open_path && pts.size() > 1 && pts.front().x == pts.back().x && pts.front().y == pts.back().y) pts.pop_back();
+    if (pts.size() < kMinPoints) {
+      throw InputError(o.points_file, std::to_string(pts.size()) + " points",
+                       "at least " + std::to_string(kMinPoints) + " distinct target points are needed");
+    }
+    if (pts.size() > kMaxPoints) {
+      throw InputError(o.points_file, std::to_string(pts.size()) + " points",
+                       "at most " + std::to_string(kMaxPoints) + " target points");
+    }
+    spec.targets = pts;
+    spec.closed = !o.open_path;
+    what << pts.size() << " target points from " << o.points_file << (o.open_path ? " (open path)" : " (closed path)");
+  } else {
+    if (o.open_path) throw InputError("--open", "", "applies to --points only");
+    geometry::LegLengths leg;
+    if (o.thigh_m || o.shank_m) {
+      if (o.height_m) throw InputError("--height", number_text(*o.height_m), "give either --height or --thigh and --shank");
+      if (!o.thigh_m || !o.shank_m) throw InputError(o.thigh_m ? "--shank" : "--thigh", "", "--thigh and --shank go together");
+      for (auto [name, v] : {std::pair{"--thigh", *o.thigh_m}, std::pair{"--shank", *o.shank_m}}) {
+        require_finite(name, v);
+        if (v < kMinSegmentM || v > kMaxSegmentM) throw InputError(name, number_text(v), segment_range());
+      }
+      leg = {*o.thigh_m, *o.shank_m};
+      what << "thigh " << leg.thigh << " m, shank " << leg.shank << " m";
+    } else {
+      const double h = o.height_m.value_or(1.75);
+      require_finite("--height", h);
+      if (h < kMinHeightM || h > kMaxHeightM) throw InputError("--height", number_text(h), height_range());
+      leg = problems::leg_from_height(h);
+      what << "height " << h << " m (thigh " << problems::kThighOverHeight << " H = " << leg.thigh << " m, shank "
+           << problems::kShankOverHeight << " H = " << leg.shank << " m)";
+    }
+    problems::GaitTable table = o.gait_file.empty() ? problems::default_gait_table() : problems::load_gait_file(o.gait_file);
+    problems::close_cycle(&table);
+    const problems::AnklePath path = problems::ankle_path(table, leg);
+    problems::LegConditions cond;
+    cond.leg = leg;
+    cond.band_sd = o.band_sd;
+    cond.knee_min = deg_to_rad(o.knee_margin_deg);
+    cond.gait_source = table.source;
+    for (const problems::GaitSample& s : path.samples) {
+      spec.targets.push_back(s.ankle);
+      cond.hip_mean.push_back(s.hip_mean);
+      cond.hip_sd.push_back(s.hip_sd);
+      cond.knee_mean.push_back(s.knee_mean);
+      cond.knee_sd.push_back(s.knee_sd);
+    }
+    for (size_t i = 0; i < path.samples.size(); ++i) {
+      if (cond.knee_lower(i) > cond.knee_upper(i)) {
+        throw InfeasibleError("gait sample " + std::to_string(i + 1) + ": knee band [" +
+                              number_text(rad_to_deg(cond.knee_mean[i] - o.band_sd * cond.knee_sd[i])) + ", " +
+                              number_text(rad_to_deg(cond.knee_upper(i))) + "] deg lies below the knee margin " +
+                              number_text(o.knee_margin_deg) + " deg: no reachable ankle position satisfies it");
+      }
+    }
+    spec.leg = cond;
+    const double height_equiv = problems::height_from_leg(leg);
+    spec.size_center = {0.0, 0.0};
+    spec.max_link = kMaxSizeOverHeight * height_equiv;
+    spec.max_pivot_radius = kMaxSizeOverHeight * height_equiv;
+    what << "; gait " << table.source << ", " << table.samples() << " samples, cycle closed (sample "
+         << table.samples() << " set equal to sample 1: hip " << table.replaced_hip_deg << " -> "
+         << table.hip.mean_deg.back() << " deg, knee " << table.replaced_knee_deg << " -> "
+         << table.knee.mean_deg.back() << " deg)";
+  }
+  spec.weights.assign(spec.targets.size(), 1.0);
+  double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin, ymin = xmin, ymax = -xmin;
+  for (const geometry::Point2& q : spec.targets) {
+    xmin = std::min(xmin, q.x);
+    xmax = std::max(xmax, q.x);
+    ymin = std::min(ymin, q.y);
+    ymax = std::max(ymax, q.y);
+  }
+  const double diag = std::hypot(xmax - xmin, ymax - ymin);
+  if (!(diag > 0.0)) throw InputError("targets", "", "all target points coincide");
+  spec.length_scale = diag;
+  if (!spec.leg) {
+    spec.size_center = {(xmin + xmax) / 2, (ymin + ymax) / 2};
+    spec.max_link = kMaxSizeOverDiagonal * diag;
+    spec.max_pivot_radius = kMaxSizeOverDiagonal * diag;
+  }
+  spec.min_link = kMinLinkOverDiagonal * diag;
+  if (o.max_size_m) {
+    require_finite("--max-size", *o.max_size_m);
+    if (!(*o.max_size_m > 2.0 * spec.min_link) || *o.max_size_m > 100.0) {
+      throw InputError("--max-size", number_text(*o.max_size_m),
+                       "must be above " + number_text(2.0 * spec.min_link) + " m (twice the shortest link) and at most 100 m");
+    }
+    spec.max_link = spec.max_pivot_radius = *o.max_size_m;
+  }
+  spec.region = parse_region(o.pivot_region, ymin);
+  require_finite("--max-lag-range", o.max_lag_range_deg);
+  if (o.max_lag_range_deg != 0) require_in_range("--max-lag-range", o.max_lag_range_deg, 1.0, 359.0, "deg (0: no limit)");
+  if (o.max_lag_range_deg > 0) {
+    if (!spec.closed) throw InputError("--max-lag-range", number_text(o.max_lag_range_deg), "needs a closed path");
+    if (o.max_lag_range_deg >= 360) throw InputError("--max-lag-range", number_text(o.max_lag_range_deg), "must be below 360 deg");
+    spec.max_lag_range = deg_to_rad(o.max_lag_range_deg);
+  }
+  if (o.cam) {
+    if (!spec.closed || !spec.leg) throw InputError("linkage.cam_aware", "true", "needs a gait path (a closed cycle)");
+    spec.cam = *o.cam;
+    const int n = static_cast<int>(spec.targets.size());
+    const int harmonics = o.cam_harmonics.value_or(problems::max_proxy_harmonics(n));
+    spec.cam->interpolation =
+        problems::follower_interpolation(n, harmonics, problems::kDefaultProxyPoints);
+    what << "; designed for its cam (alpha_max " << rad_to_deg(spec.cam->alpha_max) << " deg)";
+  }
+  if (description) *description = what.str();
+  return spec;
+}
+
+problems::SearchOptions search_options(const LinkageStageOptions& o) {
+  problems::SearchOptions so;
+  so.seed = o.seed;
+  so.starts = o.starts;
+  so.refine = o.refine;
+  so.backend = o.backend;
+  so.objective = o.objective;
+  return so;
+}
+
+namespace {
+
+// The stage's document: its input and its design.
+void write_stage_doc(const LinkageStageOptions& o, LinkageStage* stage) {
+  const std::string& description = stage->description;
+  const problems::SynthesisSpec& spec = stage->spec;
+  const problems::SearchResult& result = stage->result;
+  nlohmann::json& doc = stage->doc;
+  doc["synth_version"] = SYNTH_VERSION;
+  doc["input"] = {{"description", description},
+                  {"seed", o.seed},
+                  {"starts", o.starts},
+                  {"refine", o.refine},
+                  {"objective", problems::to_string(o.objective)},
+                  {"backend", problems::to_string(o.backend)},
+                  {"min_transmission_deg", o.min_transmission_deg},
+                  {"band_sd", o.band_sd},
+                  {"knee_margin_deg", o.knee_margin_deg},
+                  {"pivot_region", o.pivot_region},
+                  {"max_lag_range_deg", o.max_lag_range_deg},
+                  {"max_size_m", o.max_size_m ? nlohmann::json(*o.max_size_m) : nlohmann::json()},
+                  {"max_link_m", spec.max_link},
+                  {"max_pivot_radius_m", spec.max_pivot_radius},
+                  {"points_file", o.points_file},
+                  {"gait_file", o.gait_file}};
+  if (spec.leg) doc["input"]["leg"] = {{"thigh_m", spec.leg->leg.thigh}, {"shank_m", spec.leg->leg.shank}};
+  if (spec.cam) {
+    const problems::CamProxy& c = *spec.cam;
+    doc["input"]["cam_aware"] = {{"alpha_max_deg", rad_to_deg(c.alpha_max)},
+                                 {"cam_direction", c.cam_direction == 0 ? "either" : c.cam_direction > 0 ? "ccw" : "cw"},
+                                 {"follower_length_m", c.follower_length},
+                                 {"roller_ratio", c.roller_ratio},
+                                 {"max_pivot_distance_m", c.max_pivot_distance},
+                                 {"max_prime_radius_m", std::isfinite(c.max_prime_radius) ? nlohmann::json(c.max_prime_radius) : nlohmann::json()},
+                                 {"min_shaft_clearance_m", std::isfinite(c.min_shaft_clearance) ? nlohmann::json(c.min_shaft_clearance) : nlohmann::json()},
+                                 {"harmonics", c.interpolation->harmonics},
+                                 {"points", c.interpolation->points}};
+  }
+  doc.update(problems::design_to_json(spec, result));
+}
+
+}  // namespace
+
+LinkageStage linkage_stage(const LinkageStageOptions& o, std::ostream& err) {
+  LinkageStage stage;
+  stage.spec = linkage_spec(o, &stage.description);
+  const problems::SynthesisSpec& spec = stage.spec;
+  problems::SearchOptions so = search_options(o);
+  if (!o.quiet) {
+    err << "synth linkage: " << stage.description << "\n";
+    so.progress = [&err](const std::string& s) { err << "  " << s << "\n"; };
+  }
+  stage.result = problems::synthesize_path(spec, so);
+  if (stage.result.design.theta.size() != spec.targets.size()) {
+    throw InfeasibleError("no start of the search could be placed on the " + std::to_string(spec.targets.size()) +
+                          " targets (" + std::to_string(o.starts) + " starts)");
+  }
+  write_stage_doc(o, &stage);
+  return stage;
+}
+
+LinkageStage given_linkage_stage(const LinkageStageOptions& o, const problems::LinkageState& design) {
+  LinkageStage stage;
+  stage.spec = linkage_spec(o, &stage.description);
+  problems::SearchResult& r = stage.result;
+  r.design = design;
+  r.evaluation = problems::evaluate_linkage(stage.spec, design);
+  r.found = r.evaluation.feasible();
+  r.ranked = {design};
+  write_stage_doc(o, &stage);
+  return stage;
+}
+
+LinkageStage linkage_stage_of(const LinkageStageOptions& o, problems::SynthesisSpec spec, std::string description,
+                              problems::SearchResult result) {
+  LinkageStage stage;
+  stage.spec = std::move(spec);
+  stage.result = std::move(result);
+  stage.description = std::move(description);
+  write_stage_doc(o, &stage);
+  return stage;
+}
+
+void select_design(LinkageStage* stage, const problems::LinkageState& design) {
+  problems::SearchResult& r = stage->result;
+  r.design = design;
+  r.evaluation = problems::evaluate_linkage(stage->spec, r.design);
+  stage->doc.update(problems::design_to_json(stage->spec, r));
+}
+
+void select_ranked_design(LinkageStage* stage, size_t k) { select_design(stage, stage->result.ranked.at(k)); }
+
+}  // namespace synth

@@ -1,0 +1,349 @@
+#include "trainer/pipeline.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <ostream>
+#include <sstream>
+
+#include "common/input_error.h"
+#include "common/number_text.h"
+#include "common/units.h"
+#include "problems/linkage_evaluation.h"
+#include "problems/machine_extent.h"
+#include "trainer/design_config.h"
+
+namespace synth {
+
+using nlohmann::json;
+
+namespace {
+
+// The cam the linkage is designed for, from the cam section; the timing
+// stage must fit what the proxy assumes (the linkage's own crank angles,
+// the Fourier fit of cam_harmonics harmonics).
+problems::CamProxy cam_proxy_of(const DesignConfig& c) {
+  const std::string why = " when linkage.cam_aware is true";
+  if (!c.cam.alpha_max_deg) {
+    throw InputError("cam.alpha_max_deg", "null", "must be given" + why + " (the linkage is designed for one limit)");
+  }
+  if (!(*c.cam.alpha_max_deg > 0 && *c.cam.alpha_max_deg < 90)) {
+    throw InputError("cam.alpha_max_deg", number_text(*c.cam.alpha_max_deg), "must be in (0, 90) deg");
+  }
+  if (c.timing.crank_angles != "design") {
+    throw InputError("timing.crank_angles", c.timing.crank_angles,
+                     "must be \"design\"" + why + ": the cam is designed for the linkage's own crank angles");
+  }
+  if (c.timing.basis != "fourier") {
+    throw InputError("timing.basis", c.timing.basis, "must be \"fourier\"" + why + ": the proxy is the timing's Fourier fit");
+  }
+  if (c.timing.degree && c.linkage.cam_harmonics && *c.timing.degree != *c.linkage.cam_harmonics) {
+    throw InputError("timing.degree", number_text(*c.timing.degree),
+                     "must be null or linkage.cam_harmonics (" + number_text(*c.linkage.cam_harmonics) + ")" + why);
+  }
+  problems::CamProxy p;
+  p.alpha_max = deg_to_rad(*c.cam.alpha_max_deg);
+  if (c.cam.direction == "cw") {
+    p.cam_direction = -1;
+  } else if (c.cam.direction == "ccw") {
+    p.cam_direction = 1;
+  } else if (c.cam.direction == "either") {
+    p.cam_direction = 0;
+  } else {
+    throw InputError("cam.direction", c.cam.direction, "must be cw, ccw or either");
+  }
+  p.follower_length = c.cam.follower_length_m;
+  p.roller_ratio = c.cam.roller_ratio;
+  p.max_pivot_distance = c.cam.max_pivot_distance_m;
+  if (c.cam.max_base_radius_m) p.max_prime_radius = *c.cam.max_base_radius_m + c.cam.roller_ratio * c.cam.follower_length_m;
+  if (c.cam.min_shaft_clearance_m) p.min_shaft_clearance = *c.cam.min_shaft_clearance_m;
+  p.shaft_radius = c.cam.shaft_radius_m;
+  return p;
+}
+
+
+// A failed check: recorded, then the stage's InfeasibleError.
+struct CheckList {
+  std::vector<DesignCheck>* checks;
+  void require(const std::string& stage, const std::string& check, double value, double bound, bool pass) {
+    checks->push_back({stage, check, value, bound, pass});
+    if (!pass) {
+      std::ostringstream s;
+      s << "stage " << stage << ": check " << check << " failed: " << value << " (bound " << bound << ")";
+      throw InfeasibleError(s.str());
+    }
+  }
+};
+
+// Each stage's own infeasibility is reported with the stage's name, and
+// its bad input by where the value came from.
+template <typename Body>
+auto in_stage(const char* name, const DesignConfig& config, Body&& body) {
+  try {
+    return body();
+  } catch (const InfeasibleError& e) {
+    throw InfeasibleError(std::string("stage ") + name + ": " + e.what());
+  } catch (const InputError& e) {
+    throw named_by_origin(e, name, config);
+  }
+}
+
+void check_linkage_stage(const LinkageStage& linkage, CheckList* c) {
+  const problems::LinkageEvaluation& ev = linkage.result.evaluation;
+  c->require("linkage", "ik_failures", ev.ik_failures, 0, ev.ik_failures == 0);
+  c->require("linkage", "outside_band", ev.outside_band, 0, ev.outside_band == 0);
+}
+
+// The cam stage; with direction "either", both directions and the cam
+// with the shorter pivot distance (the first if only one exists).
+CamStage smaller_cam(const CamStageOptions& o, const problems::TimingDocument& timing, std::ostream& err) {
+  if (o.direction != "either") return cam_stage(o, timing, "timing stage", err);
+  std::optional<CamStage> best;
+  std::string why;
+  for (const char* d : {"cw", "ccw"}) {
+    CamStageOptions one = o;
+    one.direction = d;
+    try {
+      CamStage c = cam_stage(one, timing, "timing stage", err);
+      if (!best || c.design.pivot_distance < best->design.pivot_distance) best = std::move(c);
+    } catch (const InfeasibleError& e) {
+      why += std::string(why.empty() ? "" : "; ") + d + ": " + e.what();
+    }
+  }
+  if (!best) throw InfeasibleError(why);
+  return *best;
+}
+
+// Timing, follower profile and gears; then the cam and the simulation, each checked.
+// With `machine_cam`, its cam, which this timing's follower profile must be.
+constexpr double kSameProfileDeg = 1e-9;
+void run_timing_and_cam(const DesignConfig& config, TimingStageOptions timing_options, CamStageOptions cam_options,
+                        std::ostream& err, DesignRun* run, CheckList* c, const CamStage* machine_cam = nullptr) {
+  const LinkageStage& linkage = run->linkage;
+  if (linkage.spec.cam) {
+    timing_options.degree = linkage.spec.cam->interpolation->harmonics;
+    cam_options.direction = linkage.result.design.cam.cam_direction > 0 ? "ccw" : "cw";
+  }
+  run->timing = in_stage("timing", config, [&] { return timing_stage(timing_options, timing_source(linkage), "linkage stage", err); });
+  run->timing.doc["source_linkage"] = linkage_record(linkage.doc);
+  const TimingStage& timing = run->timing;
+  c->require("timing", "seam_residual", timing.timing.fit.seam_residual, 1e-9, timing.timing.fit.seam_residual <= 1e-9);
+  c->require("timing", "ik_failures", timing.timing.joints.ik_failures, 0, timing.timing.joints.ik_failures == 0);
+  if (machine_cam) {
+    double diff = 0;
+    run->cam = in_stage("cam", config, [&] { return cam_stage_with(cam_options, timing.handoff, *machine_cam, &diff); });
+    c->require("cam", "profile_difference_deg", diff, kSameProfileDeg, diff <= kSameProfileDeg);
+  } else {
+    run->cam = in_stage("cam", config, [&] { return smaller_cam(cam_options, timing.handoff, err); });
+  }
+  const problems::CamDesign& d = run->cam.design;
+  const problems::CamSimulation& sim = run->cam.simulation;
+  const double alpha = run->cam.spec.alpha_max;
+  c->require("cam", "max_pressure_angle_deg", rad_to_deg(d.max_pressure_angle), rad_to_deg(alpha) + 0.01,
+             d.max_pressure_angle <= alpha + deg_to_rad(0.01));
+  c->require("cam", "undercut", d.undercut ? 1 : 0, 0, config.cam.allow_undercut || !d.undercut);
+  c->require("cam", "base_radius_m", d.base_radius, 0, d.positive_base);
+  c->require("cam", "pivot_distance_m", d.pivot_distance, config.cam.max_pivot_distance_m,
+             d.pivot_distance <= config.cam.max_pivot_distance_m);
+  if (config.cam.max_base_radius_m) {
+    c->require("cam", "base_radius_max_m", d.base_radius, *config.cam.max_base_radius_m,
+               d.base_radius <= *config.cam.max_base_radius_m);
+  }
+  if (config.cam.min_shaft_clearance_m) {
+    c->require("simulation", "shaft_clearance_m", sim.shaft_clearance_m, *config.cam.min_shaft_clearance_m,
+               sim.shaft_clearance_m >= *config.cam.min_shaft_clearance_m);
+  }
+  c->require("simulation", "max_crank_error_deg", sim.max_crank_error_deg, 0.05, sim.max_crank_error_deg <= 0.05);
+  if (config.cam.profile == "timing") {
+    c->require("simulation", "max_timing_error_deg", sim.max_timing_error_deg, 0.05, sim.max_timing_error_deg <= 0.05);
+  }
+  const int outside = sim.right.outside_band + sim.left.outside_band;
+  c->require("simulation", "outside_band", outside, 2 * sim.linkage_outside_band, outside <= 2 * sim.linkage_outside_band);
+  c->require("simulation", "phase_shift_percent", sim.phase_shift_percent, 50.0,
+             std::abs(sim.phase_shift_percent - 50.0) <= 1.0);
+}
+
+// The nearest linkage of a cam-aware search that missed, judged by the
+// exact stages: its timing, the smallest cam the cam stage builds for it at
+// the walk's alpha_max (rounded up to 0.01 deg) with no size bound, and
+// every other check.
+constexpr double kUnboundedPivotM = 10.0;
+std::string judged_reach(const DesignConfig& config, const LinkageStage& linkage,
+                         const problems::SearchResult::CamReach& reach) {
+  DesignConfig c = config;
+  const double alpha_deg = std::ceil(rad_to_deg(reach.alpha_max) * 100.0 - 1e-6) / 100.0;
+  c.cam.alpha_max_deg = alpha_deg;
+  c.cam.max_pivot_distance_m = kUnboundedPivotM;
+  c.cam.max_base_radius_m.reset();
+  c.cam.min_shaft_clearance_m.reset();
+  DesignRun run;
+  run.linkage = linkage;
+  select_design(&run.linkage, reach.design);
+  std::ostringstream m, quiet;
+  m << "judged by the exact stages, that linkage (J " << number_text(run.linkage.result.evaluation.sum_distance)
+    << " m) ";
+  try {
+    judge_design(c, &run, quiet);
+  } catch (const InfeasibleError& e) {
+    m << "gets no machine at alpha_max " << number_text(alpha_deg) << " deg: " << e.what();
+    return m.str();
+  }
+  const problems::CamDesign& d = run.cam.design;
+  m << "makes a machine that passes every check at alpha_max " << number_text(alpha_deg) << " deg with a cam of pivot distance "
+    << number_text(d.pivot_distance) << " m and base radius " << number_text(d.base_radius) << " m";
+  if (config.cam.min_shaft_clearance_m) m << ", shaft clearance " << number_text(run.cam.simulation.shaft_clearance_m) << " m";
+  m << ": the least the search reached; raise cam.alpha_max_deg, cam.max_pivot_distance_m, cam.max_base_radius_m";
+  if (config.cam.min_shaft_clearance_m) m << " or lower cam.min_shaft_clearance_m";
+  m << " to these, or run synth tradeoff over such bounds";
+  return m.str();
+}
+
+// Why no cam-aware linkage was found, with the nearest the search came.
+std::string cam_unreached(const DesignConfig& config, const LinkageStage& linkage) {
+  const problems::CamProxy& want = *linkage.spec.cam;
+  const problems::SearchResult::CamReach& reach = linkage.result.cam_reach;
+  std::ostringstream m;
+  m << "stage linkage: no linkage of the search meets its cam's conditions (alpha_max " << number_text(rad_to_deg(want.alpha_max))
+    << " deg, pivot distance <= " << number_text(want.max_pivot_distance) << " m";
+  if (std::isfinite(want.max_prime_radius)) m << ", prime radius <= " << number_text(want.max_prime_radius) << " m";
+  m << ")";
+  if (reach.any) {
+    m << "; its cam model came nearest at alpha_max " << number_text(rad_to_deg(reach.alpha_max)) << " deg with pivot distance <= "
+      << number_text(reach.max_pivot_distance) << " m";
+    if (std::isfinite(reach.max_prime_radius)) m << " and prime radius <= " << number_text(reach.max_prime_radius) << " m";
+    m << "; " << judged_reach(config, linkage, reach);
+  } else {
+    m << "; no walk from the search's designs met any cam condition (no search design met every other "
+         "condition, or no permissible region exists below 89 deg for their timing)";
+  }
+  return m.str();
+}
+
+constexpr int kMachineSamples = 3600;  // crank angles and gait times for the footprint
+
+// The room one leg's mechanism takes, with the cam's size next to it.
+json machine_json(const problems::MachineLayout& m, const problems::MachineExtent& e, const problems::CamSimulation& sim) {
+  json gears = json::array();
+  for (const problems::GearPitch& g : m.gears) {
+    gears.push_back({{"gear", g.name}, {"from_pivot_m", g.from_pivot}, {"pitch_radius_m", g.pitch_radius}});
+  }
+  return {{"footprint_m", {{"x_min", e.x_min}, {"x_max", e.x_max}, {"y_min", e.y_min}, {"y_max", e.y_max}}},
+          {"width_m", e.width()},
+          {"height_m", e.height()},
+          {"cam_max_radius_m", e.cam_max_radius},
+          {"cam_swept_radius_m", e.cam_swept_radius},
+          {"shaft_clearance_m", sim.shaft_clearance_m},
+          {"gears", gears}};
+}
+
+// The cam-aware search ranks its designs; the exact stages judge them in
+// that order, and the first that passes every check is the design.
+constexpr size_t kMaxJudgedDesigns = 4;
+constexpr double kMaxCamBound = 10.0;  // m: no trainer's cam is larger
+
+}  // namespace
+
+void validate_design_config(const DesignConfig& config) {
+  in_stage("linkage", config, [&] {
+    std::string description;
+    linkage_spec(config.linkage, &description);
+    if (config.linkage.cam_aware) cam_proxy_of(config);
+  });
+  in_stage("timing", config, [&] { timing_fit_options(config.timing); });
+  in_stage("cam", config, [&] {
+    CamStageOptions cam = config.cam;
+    if (cam.direction == "either") cam.direction = "ccw";  // both are tried; each is a valid direction
+    cam_options_spec(cam);
+    const auto length = [&](const char* key, const std::optional<double>& v, double lo) {
+      if (v && !(*v >= lo && *v <= kMaxCamBound)) {
+        throw InputError(std::string("cam.") + key, number_text(*v),
+                         std::string("must be null or a length in ") + (lo > 0 ? "(0" : "[0") + ", " + number_text(kMaxCamBound) + "] m");
+      }
+    };
+    length("max_base_radius_m", config.cam.max_base_radius_m, std::numeric_limits<double>::min());
+    length("min_shaft_clearance_m", config.cam.min_shaft_clearance_m, 0.0);
+  });
+}
+
+LinkageStageOptions design_linkage_options(const DesignConfig& config) {
+  LinkageStageOptions linkage_options = config.linkage;
+  if (config.linkage.cam_aware) {
+    linkage_options.cam = in_stage("linkage", config, [&] { return cam_proxy_of(config); });
+    if (!linkage_options.cam_harmonics) linkage_options.cam_harmonics = config.timing.degree;
+  }
+  return linkage_options;
+}
+
+json checks_json(const std::vector<DesignCheck>& checks) {
+  json cj = json::array();
+  for (const DesignCheck& c : checks) {
+    cj.push_back({{"stage", c.stage}, {"check", c.check}, {"value", c.value}, {"bound", c.bound}, {"pass", c.pass}});
+  }
+  return cj;
+}
+
+void judge_design(const DesignConfig& config, DesignRun* run, std::ostream& err, const CamStage* machine_cam) {
+  CheckList checks{&run->checks};
+  run->checks.clear();
+  check_linkage_stage(run->linkage, &checks);
+  run_timing_and_cam(config, config.timing, config.cam, err, run, &checks, machine_cam);
+}
+
+DesignRun run_pipeline_from_linkage(const DesignConfig& config, LinkageStage linkage, std::ostream& err) {
+  DesignRun run;
+  run.linkage = std::move(linkage);
+  judge_design(config, &run, err);
+  return run;
+}
+
+DesignRun run_pipeline(const DesignConfig& config, std::ostream& err) {
+  validate_design_config(config);
+  DesignRun run;
+  // 1. Linkage (designed for its cam when linkage.cam_aware).
+  const LinkageStageOptions linkage_options = design_linkage_options(config);
+  run.linkage = in_stage("linkage", config, [&] { return linkage_stage(linkage_options, err); });
+  const problems::SearchResult& result = run.linkage.result;
+  if (!result.found) {
+    if (run.linkage.spec.cam) throw InfeasibleError(cam_unreached(config, run.linkage));
+    const problems::LinkageEvaluation& ev = result.evaluation;
+    const std::string first = ev.violations.empty() ? "no design found" : problems::describe(ev.violations.front());
+    throw InfeasibleError("stage linkage: no design meets every condition; closest misses " + first);
+  }
+  const size_t judged = std::max<size_t>(1, std::min(kMaxJudgedDesigns, result.ranked.size()));
+  for (size_t k = 0;; ++k) {
+    try {
+      judge_design(config, &run, err);
+      return run;
+    } catch (const InfeasibleError& e) {
+      if (k + 1 >= judged) throw;
+      if (!config.linkage.quiet) err << "  design " << k + 1 << " of the linkage search: " << e.what() << "; judging the next\n";
+      select_ranked_design(&run.linkage, k + 1);
+    }
+  }
+}
+
+problems::MachineExtent design_extent(const CamStage& cam) {
+  problems::MachineExtent extent;
+  if (!problems::machine_extent(cam.machine, kMachineSamples, &extent)) {
+    throw InfeasibleError("machine: the linkage does not close over the turn");
+  }
+  return extent;
+}
+
+json design_document(const DesignConfig& config, const DesignRun& run, const problems::MachineExtent& extent,
+                     const std::string& config_file, const std::vector<std::string>& settings) {
+  json doc;
+  doc["synth_version"] = SYNTH_VERSION;
+  doc["config"] = config_to_json(config);
+  doc["input"] = {{"description", run.linkage.description}, {"config_file", config_file}, {"settings", settings}};
+  doc["linkage"] = run.linkage.doc;
+  doc["timing"] = run.timing.doc;
+  doc["cam"] = run.cam.doc;
+  doc["checks"] = checks_json(run.checks);
+  doc["machine"] = machine_json(run.cam.machine, extent, run.cam.simulation);
+  doc["passed"] = true;
+  return doc;
+}
+
+}  // namespace synth

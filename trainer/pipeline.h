@@ -1,0 +1,60 @@
+#pragma once
+// The trainer design pipeline: the linkage, timing, cam and simulation
+// stages on one configuration, each checked before the next.
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "problems/machine_extent.h"
+#include "trainer/cam_stage.h"
+#include "trainer/design_config.h"
+#include "trainer/linkage_stage.h"
+#include "trainer/timing_stage.h"
+
+namespace synth {
+
+// Every stage's options and the design's own bounds, checked before any
+// stage runs: InputError named by origin (see named_by_origin).
+void validate_design_config(const DesignConfig& c);
+
+struct DesignCheck {
+  std::string stage, check;
+  double value = 0, bound = 0;
+  bool pass = true;
+};
+// The checks as design.json lists them ({stage, check, value, bound, pass}).
+nlohmann::json checks_json(const std::vector<DesignCheck>& checks);
+
+// One run of the pipeline: every stage, checked in order. Throws
+// InfeasibleError naming the stage (and the check and bound) that failed.
+struct DesignRun {
+  LinkageStage linkage;
+  TimingStage timing;
+  CamStage cam;
+  std::vector<DesignCheck> checks;
+};
+DesignRun run_pipeline(const DesignConfig& config, std::ostream& err);
+// The linkage stage's options of a configuration (with its cam when cam-aware).
+LinkageStageOptions design_linkage_options(const DesignConfig& config);
+// The stages after the linkage (timing, cam, simulation) on run->linkage and
+// every check of the pipeline (run->checks, from the linkage's own); throws
+// InfeasibleError at the first check missed, the checks so far recorded.
+// With `machine_cam`, that cam is the design's (not designed again): the
+// timing's follower profile must be the one it was made for (check
+// profile_difference_deg), and it is simulated with this linkage.
+void judge_design(const DesignConfig& config, DesignRun* run, std::ostream& err, const CamStage* machine_cam = nullptr);
+// The pipeline from the linkage stage's checks on, judging `linkage`'s
+// design (run_pipeline does this for the search's ranked designs in turn).
+DesignRun run_pipeline_from_linkage(const DesignConfig& config, LinkageStage linkage, std::ostream& err);
+
+// The room the design's mechanism takes (one leg); throws InfeasibleError
+// if its linkage does not close over the turn.
+problems::MachineExtent design_extent(const CamStage& cam);
+// design.json: the configuration, every stage's document, the checks and
+// the machine; `config_file` and `settings` as the run was given them.
+nlohmann::json design_document(const DesignConfig& config, const DesignRun& run, const problems::MachineExtent& extent,
+                               const std::string& config_file, const std::vector<std::string>& settings);
+
+}  // namespace synth
