@@ -1,5 +1,6 @@
 #include "geometry/cam.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -55,6 +56,10 @@ double pitch_curvature(const CamSetup& cam, const FollowerState& s) {
 }
 
 double pitch_radius(const CamSetup& cam, const FollowerState& s) { return 1.0 / pitch_curvature(cam, s); }
+
+double max_convex_pitch_curvature(double roller_ratio, double margin_ratio, double follower_length) {
+  return 1.0 / std::max(1e-12, roller_ratio * (1.0 + margin_ratio) * follower_length);
+}
 
 Point2 profile_point(const CamSetup& cam, double theta, const FollowerState& s) {
   const Point2 t = pitch_tangent(cam, theta, s);

@@ -45,6 +45,11 @@ double pitch_curvature(const CamSetup& cam, const FollowerState& s);
 // with R_r on convex parts), signed like kappa: positive where convex, 0
 // where the pitch curve stops (kappa infinite), infinite where it is straight.
 double pitch_radius(const CamSetup& cam, const FollowerState& s);
+// The undercut condition's bound on the convex pitch curvature (1/m, or 1/L
+// with follower_length 1): the roller, R_r = roller_ratio L, with a margin,
+// must fit inside the pitch curve, kappa <= 1 / (R_r (1 + margin_ratio)).
+// No roller (R_r = 0): a bound so large it never binds.
+double max_convex_pitch_curvature(double roller_ratio, double margin_ratio, double follower_length);
 // Cam profile point (cam frame): the pitch point moved R_r towards the cam
 // along the pitch curve's normal.
 Point2 profile_point(const CamSetup& cam, double theta, const FollowerState& s);

@@ -42,7 +42,7 @@ UnitCamProblem unit_problem(const CamSpec& spec) {
   p.sigma = -spec.crank_direction * spec.cam_direction;
   p.alpha_max = spec.alpha_max;
   p.roller_ratio = spec.roller_ratio;
-  p.kappa_max = 1.0 / std::max(1e-12, spec.roller_ratio * (1.0 + spec.undercut_margin_ratio));
+  p.kappa_max = geometry::max_convex_pitch_curvature(spec.roller_ratio, spec.undercut_margin_ratio, 1.0);
   p.box = spec.box_half_width_ratio;
   p.target = spec.objective == CamObjective::kPrimeRadius ? p.b0 : Point2{0.0, 0.0};
   return p;

@@ -262,7 +262,7 @@ std::vector<geometry::FollowerState> proxy_follower(const FollowerInterpolation&
 }
 
 double max_pitch_curvature(const CamProxy& p) {
-  return 1.0 / (p.roller_ratio * (1.0 + p.undercut_margin_ratio) * p.follower_length);
+  return geometry::max_convex_pitch_curvature(p.roller_ratio, p.undercut_margin_ratio, p.follower_length);
 }
 
 void add_cam_conditions(const CamProxy& proxy, const std::vector<int>& theta_blocks, const std::vector<double>& theta,

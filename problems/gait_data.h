@@ -34,7 +34,7 @@ GaitTable parse_gait_json(const std::string& text, const std::string& origin);
 GaitTable parse_gait_csv(const std::string& text, const std::string& origin);
 // .csv is CSV, .json JSON, any other name by content ('{' first: JSON).
 // Errors of a file that cannot be read name `option`.
-GaitTable load_gait_file(const std::string& path, const std::string& option = "--gait");
+GaitTable load_gait_file(const std::string& path, const std::string& option = "gait_file");
 GaitTable default_gait_table();
 
 // Sets the last sample equal to the first (mean and SD), recording the old values.

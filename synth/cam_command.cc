@@ -13,7 +13,7 @@
 #include "common/units.h"
 #include "synth/atomic_file.h"
 #include "synth/cam_drawing.h"
-#include "synth/design_command.h"
+#include "synth/stage_flags.h"
 
 namespace synth {
 

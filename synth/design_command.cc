@@ -74,7 +74,7 @@ void load_design_config(const std::string& config_file, const std::vector<std::s
     apply_config_json(read_json_file(config_file, "--config"), config_file, c);
   }
   for (const auto& [flag, setting] : shortcuts) apply_config_setting(setting, c, flag);
-  for (const std::string& s : settings) apply_config_setting(s, c);
+  for (const std::string& s : settings) apply_config_setting(s, c, "--set");
 }
 
 

@@ -3,15 +3,23 @@
 #include <iomanip>
 #include <iostream>
 
+#include "common/input_error.h"
 #include "common/units.h"
 #include "synth/atomic_file.h"
+#include "synth/stage_flags.h"
 
 namespace synth {
 
 int run_linkage(const LinkageCommandOptions& o, std::ostream& out, std::ostream& err) {
   const std::vector<std::string> inputs{o.points_file, o.gait_file};
   check_outputs({{"-o", o.output_file, ""}}, inputs);
-  const LinkageStage stage = linkage_stage(o, err);
+  const LinkageStage stage = [&] {
+    try {
+      return linkage_stage(o, err);
+    } catch (const InputError& e) {
+      throw named_as_flag(e, "linkage");
+    }
+  }();
   const problems::SearchResult& result = stage.result;
   const std::string text = stage.doc.dump(1) + "\n";
   write_outputs({{"-o", o.output_file, text}}, inputs);

@@ -16,11 +16,13 @@
 #include "synth/cam_command.h"
 #include "synth/json_csv.h"
 #include "synth/pressure_report.h"
+#include "synth/stage_flags.h"
 #include "trainer/cam_stage.h"
 
 namespace synth {
 
 using nlohmann::json;
+
 namespace {
 
 struct AlphaRange {
@@ -35,9 +37,7 @@ AlphaRange parse_alpha_range(const std::string& text) {
   return r;
 }
 
-}  // namespace
-
-int run_sweep_pressure(const SweepPressureOptions& o, std::ostream& out, std::ostream& err) {
+int sweep_pressure(const SweepPressureOptions& o, std::ostream& out, std::ostream& err) {
   check_outputs({{"-o", o.output_file, ""}, {"--csv", o.csv_file, ""}, {"--report", o.report_file, ""}}, {o.timing_file});
   const AlphaRange range = parse_alpha_range(o.alpha);
   std::vector<int> dirs;
@@ -117,6 +117,16 @@ int run_sweep_pressure(const SweepPressureOptions& o, std::ostream& out, std::os
   }
   if (!o.output_file.empty()) out << "written to " << o.output_file << "\n";
   return 0;
+}
+
+}  // namespace
+
+int run_sweep_pressure(const SweepPressureOptions& o, std::ostream& out, std::ostream& err) {
+  try {
+    return sweep_pressure(o, out, err);
+  } catch (const InputError& e) {
+    throw named_as_flag(e, "cam");  // the cam's options, by the same flags as synth cam's
+  }
 }
 
 }  // namespace synth

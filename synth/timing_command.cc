@@ -9,7 +9,7 @@
 #include "common/read_json.h"
 #include "common/units.h"
 #include "synth/atomic_file.h"
-#include "synth/design_command.h"
+#include "synth/stage_flags.h"
 
 namespace synth {
 namespace {
@@ -30,7 +30,6 @@ int run_timing(const TimingCommandOptions& o, std::ostream& out, std::ostream& e
       stage.doc["source_linkage"] = linkage_record(doc);
       return stage;
     } catch (const InputError& e) {
-      if (e.field() == "gait_file") throw InputError("--gait", e.value(), e.why());
       throw named_as_flag(e, "timing");
     }
   }();

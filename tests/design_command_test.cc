@@ -8,6 +8,7 @@
 
 #include "common/input_error.h"
 #include "common/read_file.h"
+#include "synth/stage_flags.h"
 
 namespace synth {
 namespace {
@@ -29,15 +30,15 @@ TEST(DesignConfig, RoundTripsThroughJson) {
 
 TEST(DesignConfig, SettingsAndErrorsNameTheField) {
   DesignConfig c;
-  apply_config_setting("cam.alpha_max_deg=57.5", &c);
-  apply_config_setting("cam.direction=ccw", &c);  // a bare word is a string
-  apply_config_setting("linkage.height_m=null", &c);
+  apply_config_setting("cam.alpha_max_deg=57.5", &c, "--set");
+  apply_config_setting("cam.direction=ccw", &c, "--set");  // a bare word is a string
+  apply_config_setting("linkage.height_m=null", &c, "--set");
   EXPECT_EQ(c.cam.alpha_max_deg, 57.5);
   EXPECT_EQ(c.cam.direction, "ccw");
   EXPECT_FALSE(c.linkage.height_m.has_value());
   auto field_of = [&](const std::string& s) {
     try {
-      apply_config_setting(s, &c);
+      apply_config_setting(s, &c, "--set");
     } catch (const InputError& e) {
       return e.field();
     }
@@ -47,6 +48,40 @@ TEST(DesignConfig, SettingsAndErrorsNameTheField) {
   EXPECT_EQ(field_of("pump.rate=1"), "--set: pump");
   EXPECT_EQ(field_of("linkage.starts=\"many\""), "--set: linkage.starts");
   EXPECT_EQ(field_of("nodot=1"), "--set");
+}
+
+// A stage names its option by key; the stage command renames it to its
+// flag, the design to where the value came from.
+TEST(DesignConfig, StageErrorsNameTheKeyTheCommandsTheFlagOrOrigin) {
+  const auto error_of = [](const auto& body) {
+    try {
+      body();
+    } catch (const InputError& e) {
+      return e;
+    }
+    return InputError("no error", "", "");
+  };
+  CamStageOptions cam;
+  cam.samples = 5;
+  const InputError e = error_of([&] { cam_options_spec(cam); });
+  EXPECT_EQ(e.field(), "samples");
+  EXPECT_EQ(named_as_flag(e, "cam").field(), "--samples");
+  EXPECT_EQ(named_as_flag(e, "timing").field(), "samples");  // not a timing option
+  DesignConfig c;
+  EXPECT_EQ(named_by_origin(e, "cam", c).field(), "cam.samples");
+  apply_config_setting("cam.samples=5", &c, "--set");
+  EXPECT_EQ(named_by_origin(e, "cam", c).field(), "--set: cam.samples");
+  apply_config_json(nlohmann::json{{"cam", {{"samples", 5}}}}, "design.json", &c);
+  EXPECT_EQ(named_by_origin(e, "cam", c).field(), "design.json: cam.samples");
+  LinkageStageOptions linkage;
+  linkage.starts = 0;
+  const InputError l = error_of([&] { linkage_spec(linkage, nullptr); });
+  EXPECT_EQ(l.field(), "starts");
+  EXPECT_EQ(named_as_flag(l, "linkage").field(), "--starts");
+  // Validation of the whole configuration names the origin before any stage runs.
+  DesignConfig bad;
+  apply_config_setting("timing.basis=\"spline\"", &bad, "--set");
+  EXPECT_EQ(error_of([&] { validate_design_config(bad); }).field(), "--set: timing.basis");
 }
 
 TEST(Design, WholePipelinePassesAndReproducesFromItsConfig) {

@@ -59,7 +59,7 @@ TEST(LinkageCommand, SumObjectiveLowersTheSumAndMeetsEveryCondition) {
   EXPECT_GE(s.evaluation.mean_square_distance, d.evaluation.mean_square_distance * (1 - 1e-9));
 }
 
-TEST(LinkageCommand, BadOptionsAreInputErrorsNamingTheField) {
+TEST(LinkageCommand, BadOptionsAreInputErrorsNamingTheKey) {
   auto expect_error = [](LinkageCommandOptions o, const std::string& field) {
     try {
       linkage_spec(o, nullptr);
@@ -70,33 +70,33 @@ TEST(LinkageCommand, BadOptionsAreInputErrorsNamingTheField) {
   };
   LinkageCommandOptions o;
   o.height_m = 3.0;
-  expect_error(o, "--height");
+  expect_error(o, "height_m");
   o.height_m = std::nan("");
-  expect_error(o, "--height");
+  expect_error(o, "height_m");
   o = {};
   o.thigh_m = 0.4;
-  expect_error(o, "--shank");
+  expect_error(o, "shank_m");
   o = {};
   o.starts = 0;
-  expect_error(o, "--starts");
+  expect_error(o, "starts");
   o = {};
   o.pivot_region = "1,2,3";
-  expect_error(o, "--pivot-region");
+  expect_error(o, "pivot_region");
   o = {};
   o.min_transmission_deg = 95;
-  expect_error(o, "--min-transmission");
+  expect_error(o, "min_transmission_deg");
   o = {};
   o.band_sd = -1;
-  expect_error(o, "--band-sd");
+  expect_error(o, "band_sd");
   o = {};
   o.knee_margin_deg = 0.0;
-  expect_error(o, "--knee-margin");
+  expect_error(o, "knee_margin_deg");
   o = {};
   o.pivot_region = "floor:x";
-  expect_error(o, "--pivot-region");
+  expect_error(o, "pivot_region");
   o = {};
   o.max_size_m = 0.0;
-  expect_error(o, "--max-size");
+  expect_error(o, "max_size_m");
 }
 
 TEST(LinkageCommand, FloorClearanceAndSizeBoundReachTheSpec) {

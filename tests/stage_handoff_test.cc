@@ -48,7 +48,7 @@ class StageHandoff : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     config_ = new DesignConfig;
-    for (const char* s : {"linkage.starts=40", "linkage.refine=2", "cam.samples=1800"}) apply_config_setting(s, config_);
+    for (const char* s : {"linkage.starts=40", "linkage.refine=2", "cam.samples=1800"}) apply_config_setting(s, config_, "--set");
     config_->linkage.quiet = config_->timing.quiet = config_->cam.quiet = true;
     std::ostringstream err;
     run_ = new DesignRun(run_pipeline(*config_, err));

@@ -29,7 +29,7 @@ const double kAlphaCeiling = deg_to_rad(80.0);
 problems::CamObjective objective_of(const std::string& s) {
   if (s == "prime-radius") return problems::CamObjective::kPrimeRadius;
   if (s == "pivot-distance") return problems::CamObjective::kPivotDistance;
-  throw InputError("--objective", s, "must be prime-radius or pivot-distance");
+  throw InputError("objective", s, "must be prime-radius or pivot-distance");
 }
 
 // Cam angles sampled: the fine check uses ten times as many, and the exact
@@ -41,13 +41,13 @@ constexpr int kMinCamSamples = 36, kMaxCamSamples = 36000;
 int cam_direction_sign(const std::string& d) {
   if (d == "cw") return -1;
   if (d == "ccw") return 1;
-  throw InputError("--direction", d, "must be cw or ccw");
+  throw InputError("direction", d, "must be cw or ccw");
 }
 
 problems::CamProfile::Source cam_profile_source(const std::string& s) {
   if (s == "timing") return problems::CamProfile::Source::kTiming;
   if (s == "refit") return problems::CamProfile::Source::kRefit;
-  throw InputError("--profile", s, "must be timing or refit");
+  throw InputError("profile", s, "must be timing or refit");
 }
 
 problems::CamSpec cam_geometry_spec(const std::string& objective, double follower_length, double roller_ratio,
@@ -55,13 +55,13 @@ problems::CamSpec cam_geometry_spec(const std::string& objective, double followe
   problems::CamSpec spec;
   spec.objective = objective_of(objective);
   // L and the roller within physical sizes (the roller ratio's own bound [0, 1) is the design's).
-  require_in_range("--follower-length", follower_length, 1e-3, 10.0, "m");
-  require_in_range("--roller-ratio", roller_ratio, 0.0, 1.0, "");
+  require_in_range("follower_length_m", follower_length, 1e-3, 10.0, "m");
+  require_in_range("roller_ratio", roller_ratio, 0.0, 1.0, "");
   spec.follower_length = follower_length;
   spec.roller_ratio = roller_ratio;
   spec.allow_undercut = allow_undercut;
   if (samples < kMinCamSamples || samples > kMaxCamSamples) {
-    throw InputError("--samples", std::to_string(samples),
+    throw InputError("samples", std::to_string(samples),
                      "must be in [" + std::to_string(kMinCamSamples) + ", " + std::to_string(kMaxCamSamples) + "]");
   }
   spec.samples = samples;
@@ -73,11 +73,11 @@ problems::CamSpec cam_options_spec(const CamStageOptions& o) {
   problems::CamSpec spec = cam_geometry_spec(o.objective, o.follower_length_m, o.roller_ratio, o.allow_undercut, o.samples);
   spec.cam_direction = direction;
   spec.cross_check = o.cross_check;
-  require_in_range("--shaft-radius", o.shaft_radius_m, 0.0, 10.0, "m");
+  require_in_range("shaft_radius_m", o.shaft_radius_m, 0.0, 10.0, "m");
   if (o.alpha_max_deg && !(*o.alpha_max_deg > 0 && *o.alpha_max_deg < 90)) {
-    throw InputError("--alpha-max", number_text(*o.alpha_max_deg), "must be between 0 and 90 deg (exclusive), or auto");
+    throw InputError("alpha_max_deg", number_text(*o.alpha_max_deg), "must be between 0 and 90 deg (exclusive), or auto");
   }
-  require_in_range("--max-pivot-distance", o.max_pivot_distance_m, 1e-3, 100.0, "m");
+  require_in_range("max_pivot_distance_m", o.max_pivot_distance_m, 1e-3, 100.0, "m");
   cam_profile_source(o.profile);
   return spec;
 }

@@ -58,14 +58,13 @@ void read(const json& j, const std::string& key, const std::string& where, std::
 
 struct Field {
   const char* name;
-  const char* flag;  // the stage command's option for it ("" if none), as its errors name it
   std::function<json(const DesignConfig&)> get;
   std::function<void(const json&, const std::string&, DesignConfig*)> set;
 };
 
-#define SYNTH_FIELD(section, key, member, flag)                                                        \
+#define SYNTH_FIELD(section, key, member)                                                              \
   Field {                                                                                              \
-    key, flag, [](const DesignConfig& c) { return json_of(c.section.member); },                        \
+    key, [](const DesignConfig& c) { return json_of(c.section.member); },                              \
         [](const json& j, const std::string& where, DesignConfig* c) { read(j, key, where, &c->section.member); } \
   }
 
@@ -102,30 +101,30 @@ void read(const json& j, const std::string& key, const std::string& where, probl
 const std::vector<std::pair<std::string, std::vector<Field>>>& sections() {
   static const std::vector<std::pair<std::string, std::vector<Field>>> s = {
       {"linkage",
-       {SYNTH_FIELD(linkage, "height_m", height_m, "--height"), SYNTH_FIELD(linkage, "thigh_m", thigh_m, "--thigh"),
-        SYNTH_FIELD(linkage, "shank_m", shank_m, "--shank"), SYNTH_FIELD(linkage, "gait_file", gait_file, "--gait"),
-        SYNTH_FIELD(linkage, "seed", seed, "--seed"), SYNTH_FIELD(linkage, "starts", starts, "--starts"), SYNTH_FIELD(linkage, "refine", refine, "--refine"),
-        SYNTH_FIELD(linkage, "min_transmission_deg", min_transmission_deg, "--min-transmission"), SYNTH_FIELD(linkage, "band_sd", band_sd, "--band-sd"),
-        SYNTH_FIELD(linkage, "knee_margin_deg", knee_margin_deg, "--knee-margin"), SYNTH_FIELD(linkage, "pivot_region", pivot_region, "--pivot-region"),
-        SYNTH_FIELD(linkage, "max_lag_range_deg", max_lag_range_deg, "--max-lag-range"),
-        SYNTH_FIELD(linkage, "max_size_m", max_size_m, "--max-size"), SYNTH_FIELD(linkage, "objective", objective, "--objective"),
-        SYNTH_FIELD(linkage, "backend", backend, "--backend"), SYNTH_FIELD(linkage, "cam_aware", cam_aware, ""),
-        SYNTH_FIELD(linkage, "cam_harmonics", cam_harmonics, "")}},
+       {SYNTH_FIELD(linkage, "height_m", height_m), SYNTH_FIELD(linkage, "thigh_m", thigh_m),
+        SYNTH_FIELD(linkage, "shank_m", shank_m), SYNTH_FIELD(linkage, "gait_file", gait_file),
+        SYNTH_FIELD(linkage, "seed", seed), SYNTH_FIELD(linkage, "starts", starts), SYNTH_FIELD(linkage, "refine", refine),
+        SYNTH_FIELD(linkage, "min_transmission_deg", min_transmission_deg), SYNTH_FIELD(linkage, "band_sd", band_sd),
+        SYNTH_FIELD(linkage, "knee_margin_deg", knee_margin_deg), SYNTH_FIELD(linkage, "pivot_region", pivot_region),
+        SYNTH_FIELD(linkage, "max_lag_range_deg", max_lag_range_deg),
+        SYNTH_FIELD(linkage, "max_size_m", max_size_m), SYNTH_FIELD(linkage, "objective", objective),
+        SYNTH_FIELD(linkage, "backend", backend), SYNTH_FIELD(linkage, "cam_aware", cam_aware),
+        SYNTH_FIELD(linkage, "cam_harmonics", cam_harmonics)}},
       {"timing",
-       {SYNTH_FIELD(timing, "crank_angles", crank_angles, "--crank-angles"), SYNTH_FIELD(timing, "degree", degree, "--degree"),
-        SYNTH_FIELD(timing, "degree_range", degree_range, "--degree-range"), SYNTH_FIELD(timing, "follower_degree", follower_degree, "--follower-degree"),
-        SYNTH_FIELD(timing, "follower_degree_range", follower_degree_range, "--follower-degree-range"), SYNTH_FIELD(timing, "continuity", continuity, "--continuity"),
-        SYNTH_FIELD(timing, "basis", basis, "--basis"), SYNTH_FIELD(timing, "p0_slope", p0_slope, "--p0-slope"),
-        SYNTH_FIELD(timing, "pin_start_weight", pin_start_weight, "--pin-start-weight")}},
+       {SYNTH_FIELD(timing, "crank_angles", crank_angles), SYNTH_FIELD(timing, "degree", degree),
+        SYNTH_FIELD(timing, "degree_range", degree_range), SYNTH_FIELD(timing, "follower_degree", follower_degree),
+        SYNTH_FIELD(timing, "follower_degree_range", follower_degree_range), SYNTH_FIELD(timing, "continuity", continuity),
+        SYNTH_FIELD(timing, "basis", basis), SYNTH_FIELD(timing, "p0_slope", p0_slope),
+        SYNTH_FIELD(timing, "pin_start_weight", pin_start_weight)}},
       {"cam",
-       {SYNTH_FIELD(cam, "alpha_max_deg", alpha_max_deg, "--alpha-max"),
-        SYNTH_FIELD(cam, "max_pivot_distance_m", max_pivot_distance_m, "--max-pivot-distance"),
-        SYNTH_FIELD(cam, "max_base_radius_m", max_base_radius_m, ""), SYNTH_FIELD(cam, "direction", direction, "--direction"),
-        SYNTH_FIELD(cam, "follower_length_m", follower_length_m, "--follower-length"), SYNTH_FIELD(cam, "roller_ratio", roller_ratio, "--roller-ratio"),
-        SYNTH_FIELD(cam, "objective", objective, "--objective"), SYNTH_FIELD(cam, "profile", profile, "--profile"),
-        SYNTH_FIELD(cam, "allow_undercut", allow_undercut, "--allow-undercut"), SYNTH_FIELD(cam, "shaft_radius_m", shaft_radius_m, "--shaft-radius"),
-        SYNTH_FIELD(cam, "min_shaft_clearance_m", min_shaft_clearance_m, ""),
-        SYNTH_FIELD(cam, "samples", samples, "--samples"), SYNTH_FIELD(cam, "cross_check", cross_check, "--no-cross-check")}}};
+       {SYNTH_FIELD(cam, "alpha_max_deg", alpha_max_deg),
+        SYNTH_FIELD(cam, "max_pivot_distance_m", max_pivot_distance_m),
+        SYNTH_FIELD(cam, "max_base_radius_m", max_base_radius_m), SYNTH_FIELD(cam, "direction", direction),
+        SYNTH_FIELD(cam, "follower_length_m", follower_length_m), SYNTH_FIELD(cam, "roller_ratio", roller_ratio),
+        SYNTH_FIELD(cam, "objective", objective), SYNTH_FIELD(cam, "profile", profile),
+        SYNTH_FIELD(cam, "allow_undercut", allow_undercut), SYNTH_FIELD(cam, "shaft_radius_m", shaft_radius_m),
+        SYNTH_FIELD(cam, "min_shaft_clearance_m", min_shaft_clearance_m),
+        SYNTH_FIELD(cam, "samples", samples), SYNTH_FIELD(cam, "cross_check", cross_check)}}};
   return s;
 }
 
@@ -178,7 +177,7 @@ void apply_config_json(const json& j, const std::string& origin, DesignConfig* c
 void apply_config_setting(const std::string& setting, DesignConfig* c, const std::string& origin) {
   const size_t eq = setting.find('='), dot = setting.find('.');
   if (eq == std::string::npos || dot == std::string::npos || dot > eq) {
-    throw InputError("--set", setting, "expected section.key=value, e.g. cam.alpha_max_deg=55");
+    throw InputError(origin, setting, "expected section.key=value, e.g. cam.alpha_max_deg=55");
   }
   const std::string section = setting.substr(0, dot), key = setting.substr(dot + 1, eq - dot - 1);
   const std::string text = setting.substr(eq + 1);
@@ -195,23 +194,13 @@ InputError named_by_origin(const InputError& e, const std::string& section, cons
   for (const auto& [name, fields] : sections()) {
     for (const Field& f : fields) {
       const std::string key = name + "." + f.name;
-      // The stage's library names the key, its command the flag.
-      const bool own = name == section && (e.field() == f.name || (*f.flag != '\0' && e.field() == f.flag));
+      // A stage names its option by key.
+      const bool own = name == section && e.field() == f.name;
       if (!own && e.field() != key) continue;
       const auto o = c.origin.find(key);
       std::string label = key;
       if (o != c.origin.end()) label = o->second != "--set" && o->second.rfind("--", 0) == 0 ? o->second : o->second + ": " + key;
       return InputError(label, e.value(), e.why());
-    }
-  }
-  return e;
-}
-
-InputError named_as_flag(const InputError& e, const std::string& section) {
-  for (const auto& [name, fields] : sections()) {
-    if (name != section) continue;
-    for (const Field& f : fields) {
-      if (*f.flag != '\0' && e.field() == f.name) return InputError(f.flag, e.value(), e.why());
     }
   }
   return e;

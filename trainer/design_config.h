@@ -18,7 +18,7 @@ namespace synth {
 
 // Every option of every stage (file paths and output flags excluded).
 struct DesignConfig {
-  DesignConfig();  // the design defaults (see design_command.cc), over each stage's own
+  DesignConfig();  // the design defaults (see design_config.cc), over each stage's own
   LinkageStageOptions linkage;
   TimingStageOptions timing;
   CamStageOptions cam;
@@ -31,16 +31,13 @@ nlohmann::json config_to_json(const DesignConfig& c);
 // Overlays the fields present in j (unknown fields are an InputError naming them).
 void apply_config_json(const nlohmann::json& j, const std::string& origin, DesignConfig* c);
 // "section.key=value": the value is parsed as JSON, or taken as a string;
-// `origin` names it in errors and in DesignConfig::origin.
-void apply_config_setting(const std::string& setting, DesignConfig* c, const std::string& origin = "--set");
+// `origin` (the command's "--set", a shortcut's flag) names it in errors and
+// in DesignConfig::origin.
+void apply_config_setting(const std::string& setting, DesignConfig* c, const std::string& origin);
 // An error about an option of one stage (`section`: linkage, timing, cam),
-// named as the stage's flag or as "section.key", renamed to where the value
+// named by its key or as "section.key", renamed to where the value
 // came from: "FILE: section.key", "--set: section.key", the shortcut's flag,
 // or "section.key" for a default. Any other error as it is.
 InputError named_by_origin(const InputError& e, const std::string& section, const DesignConfig& c);
-
-// An error of a stage's library code, which names its option by key
-// ("degree"), renamed to the stage command's flag ("--degree"); any other as it is.
-InputError named_as_flag(const InputError& e, const std::string& section);
 
 }  // namespace synth

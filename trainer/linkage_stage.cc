@@ -40,19 +40,19 @@ problems::PivotRegion parse_region(const std::string& text, double lowest_y) {
     double clearance = kFloorClearance;
     if (text != "floor") {
       try {
-        clearance = parse_number_list(text.substr(6), ',', 1, "--pivot-region", "")[0];
+        clearance = parse_number_list(text.substr(6), ',', 1, "pivot_region", "")[0];
       } catch (const InputError&) {
-        throw InputError("--pivot-region", text, "expected floor:CLEARANCE in metres");
+        throw InputError("pivot_region", text, "expected floor:CLEARANCE in metres");
       }
-      if (std::abs(clearance) > 10.0) throw InputError("--pivot-region", text, "the floor clearance must be within 10 m");
+      if (std::abs(clearance) > 10.0) throw InputError("pivot_region", text, "the floor clearance must be within 10 m");
     }
     r.name = "floor";
     r.y_max = lowest_y - clearance;
     return r;
   }
-  const std::vector<double> v = parse_number_list(text, ',', 4, "--pivot-region",
+  const std::vector<double> v = parse_number_list(text, ',', 4, "pivot_region",
                                                   "any, floor, floor:CLEARANCE or XMIN,XMAX,YMIN,YMAX in metres");
-  if (!(v[0] < v[1]) || !(v[2] < v[3])) throw InputError("--pivot-region", text, "needs XMIN < XMAX and YMIN < YMAX");
+  if (!(v[0] < v[1]) || !(v[2] < v[3])) throw InputError("pivot_region", text, "needs XMIN < XMAX and YMIN < YMAX");
   r.name = "box";
   r.x_min = v[0];
   r.x_max = v[1];
@@ -67,14 +67,14 @@ std::string height_range() { return "must be between 0.5 and 2.5 m"; }
 std::string segment_range() { return "must be between 0.1 and 1.0 m"; }
 
 problems::SynthesisSpec linkage_spec(const LinkageStageOptions& o, std::string* description) {
-  if (o.starts < 1) throw InputError("--starts", std::to_string(o.starts), "must be at least 1");
-  if (o.refine < 1) throw InputError("--refine", std::to_string(o.refine), "must be at least 1");
-  require_finite("--min-transmission", o.min_transmission_deg);
-  require_in_range("--min-transmission", o.min_transmission_deg, 1.0, 89.0, "degrees");
-  require_in_range("--band-sd", o.band_sd, 0.01, 10.0, "SD");
-  require_finite("--knee-margin", o.knee_margin_deg);
+  if (o.starts < 1) throw InputError("starts", std::to_string(o.starts), "must be at least 1");
+  if (o.refine < 1) throw InputError("refine", std::to_string(o.refine), "must be at least 1");
+  require_finite("min_transmission_deg", o.min_transmission_deg);
+  require_in_range("min_transmission_deg", o.min_transmission_deg, 1.0, 89.0, "degrees");
+  require_in_range("band_sd", o.band_sd, 0.01, 10.0, "SD");
+  require_finite("knee_margin_deg", o.knee_margin_deg);
   if (o.knee_margin_deg < kMinKneeMarginDeg || o.knee_margin_deg > 10.0) {
-    throw InputError("--knee-margin", number_text(o.knee_margin_deg),
+    throw InputError("knee_margin_deg", number_text(o.knee_margin_deg),
                      "must be in [" + number_text(kMinKneeMarginDeg) +
                          ", 10] degrees (at full extension the leg's inverse kinematics is singular)");
   }
@@ -86,10 +86,10 @@ problems::SynthesisSpec linkage_spec(const LinkageStageOptions& o, std::string* 
 
   if (!o.points_file.empty()) {
     if (o.height_m || o.thigh_m || o.shank_m || !o.gait_file.empty()) {
-      throw InputError("--points", o.points_file, "cannot be combined with --height, --thigh, --shank or --gait");
+      throw InputError("points_file", o.points_file, "cannot be combined with --height, --thigh, --shank or --gait");
     }
     if (o.objective == problems::Objective::kJoints) {
-      throw InputError("--objective", "joints", "needs a gait path (not --points)");
+      throw InputError("objective", "joints", "needs a gait path (not --points)");
     }
     std::vector<geometry::Point2> pts = load_points_file(o.points_file);
     if (!o.open_path && pts.size() > 1 && pts.front().x == pts.back().x && pts.front().y == pts.back().y) pts.pop_back();
@@ -105,12 +105,12 @@ problems::SynthesisSpec linkage_spec(const LinkageStageOptions& o, std::string* 
     spec.closed = !o.open_path;
     what << pts.size() << " target points from " << o.points_file << (o.open_path ? " (open path)" : " (closed path)");
   } else {
-    if (o.open_path) throw InputError("--open", "", "applies to --points only");
+    if (o.open_path) throw InputError("open_path", "", "applies to --points only");
     geometry::LegLengths leg;
     if (o.thigh_m || o.shank_m) {
-      if (o.height_m) throw InputError("--height", number_text(*o.height_m), "give either --height or --thigh and --shank");
-      if (!o.thigh_m || !o.shank_m) throw InputError(o.thigh_m ? "--shank" : "--thigh", "", "--thigh and --shank go together");
-      for (auto [name, v] : {std::pair{"--thigh", *o.thigh_m}, std::pair{"--shank", *o.shank_m}}) {
+      if (o.height_m) throw InputError("height_m", number_text(*o.height_m), "give either --height or --thigh and --shank");
+      if (!o.thigh_m || !o.shank_m) throw InputError(o.thigh_m ? "shank_m" : "thigh_m", "", "--thigh and --shank go together");
+      for (auto [name, v] : {std::pair{"thigh_m", *o.thigh_m}, std::pair{"shank_m", *o.shank_m}}) {
         require_finite(name, v);
         if (v < kMinSegmentM || v > kMaxSegmentM) throw InputError(name, number_text(v), segment_range());
       }
@@ -118,8 +118,8 @@ problems::SynthesisSpec linkage_spec(const LinkageStageOptions& o, std::string* 
       what << "thigh " << leg.thigh << " m, shank " << leg.shank << " m";
     } else {
       const double h = o.height_m.value_or(1.75);
-      require_finite("--height", h);
-      if (h < kMinHeightM || h > kMaxHeightM) throw InputError("--height", number_text(h), height_range());
+      require_finite("height_m", h);
+      if (h < kMinHeightM || h > kMaxHeightM) throw InputError("height_m", number_text(h), height_range());
       leg = problems::leg_from_height(h);
       what << "height " << h << " m (thigh " << problems::kThighOverHeight << " H = " << leg.thigh << " m, shank "
            << problems::kShankOverHeight << " H = " << leg.shank << " m)";
@@ -175,19 +175,19 @@ problems::SynthesisSpec linkage_spec(const LinkageStageOptions& o, std::string* 
   }
   spec.min_link = kMinLinkOverDiagonal * diag;
   if (o.max_size_m) {
-    require_finite("--max-size", *o.max_size_m);
+    require_finite("max_size_m", *o.max_size_m);
     if (!(*o.max_size_m > 2.0 * spec.min_link) || *o.max_size_m > 100.0) {
-      throw InputError("--max-size", number_text(*o.max_size_m),
+      throw InputError("max_size_m", number_text(*o.max_size_m),
                        "must be above " + number_text(2.0 * spec.min_link) + " m (twice the shortest link) and at most 100 m");
     }
     spec.max_link = spec.max_pivot_radius = *o.max_size_m;
   }
   spec.region = parse_region(o.pivot_region, ymin);
-  require_finite("--max-lag-range", o.max_lag_range_deg);
-  if (o.max_lag_range_deg != 0) require_in_range("--max-lag-range", o.max_lag_range_deg, 1.0, 359.0, "deg (0: no limit)");
+  require_finite("max_lag_range_deg", o.max_lag_range_deg);
+  if (o.max_lag_range_deg != 0) require_in_range("max_lag_range_deg", o.max_lag_range_deg, 1.0, 359.0, "deg (0: no limit)");
   if (o.max_lag_range_deg > 0) {
-    if (!spec.closed) throw InputError("--max-lag-range", number_text(o.max_lag_range_deg), "needs a closed path");
-    if (o.max_lag_range_deg >= 360) throw InputError("--max-lag-range", number_text(o.max_lag_range_deg), "must be below 360 deg");
+    if (!spec.closed) throw InputError("max_lag_range_deg", number_text(o.max_lag_range_deg), "needs a closed path");
+    if (o.max_lag_range_deg >= 360) throw InputError("max_lag_range_deg", number_text(o.max_lag_range_deg), "must be below 360 deg");
     spec.max_lag_range = deg_to_rad(o.max_lag_range_deg);
   }
   if (o.cam) {

@@ -64,7 +64,7 @@ std::vector<geometry::Point2> parse_points_csv(const std::string& text, const st
 }
 
 std::vector<geometry::Point2> load_points_file(const std::string& path) {
-  const std::string text = read_text_file(path, "--points");
+  const std::string text = read_text_file(path, "points_file");
   return parse_points_csv(text, path);
 }
 

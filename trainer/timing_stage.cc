@@ -42,7 +42,7 @@ problems::DegreeRange parse_degree_range(const std::string& text, const std::str
 
 problems::TimingContext timing_context_from_linkage(const std::string& text, const std::string& origin,
                                                     const std::string& gait_override, std::string* gait_source) {
-  return problems::timing_context_from_json(parse_json_text(text, "--linkage", origin), origin, gait_override, gait_source);
+  return problems::timing_context_from_json(parse_json_text(text, "linkage_file", origin), origin, gait_override, gait_source);
 }
 
 TimingFitOptions timing_fit_options(const TimingStageOptions& o) {
@@ -52,30 +52,30 @@ TimingFitOptions timing_fit_options(const TimingStageOptions& o) {
   } else if (o.basis == "fourier") {
     basis = problems::TimingBasis::kFourier;
   } else {
-    throw InputError("--basis", o.basis, "must be polynomial or fourier");
+    throw InputError("basis", o.basis, "must be polynomial or fourier");
   }
   if (o.crank_angles != "matched" && o.crank_angles != "design") {
-    throw InputError("--crank-angles", o.crank_angles, "must be matched or design");
+    throw InputError("crank_angles", o.crank_angles, "must be matched or design");
   }
-  if (o.continuity < 1 || o.continuity > 3) throw InputError("--continuity", std::to_string(o.continuity), "must be 1, 2 or 3");
-  for (auto [option, degree] : {std::pair{"--degree", o.degree}, std::pair{"--follower-degree", o.follower_degree}}) {
+  if (o.continuity < 1 || o.continuity > 3) throw InputError("continuity", std::to_string(o.continuity), "must be 1, 2 or 3");
+  for (auto [option, degree] : {std::pair{"degree", o.degree}, std::pair{"follower_degree", o.follower_degree}}) {
     if (degree && *degree < 0) throw InputError(option, std::to_string(*degree), "must be a whole number >= 0");
   }
   TimingFitOptions fit;
   problems::TimingOptions& to = fit.timing;
   to.basis = basis;
-  if (!o.degree_range.empty()) to.range = parse_degree_range(o.degree_range, "--degree-range");
+  if (!o.degree_range.empty()) to.range = parse_degree_range(o.degree_range, "degree_range");
   to.degree = o.degree;
   to.continuity = o.continuity;
   problems::FollowerOptions& fo = fit.follower;
   fo.basis = basis;
   if (!o.follower_degree_range.empty()) {
-    fo.range = parse_degree_range(o.follower_degree_range, "--follower-degree-range");
+    fo.range = parse_degree_range(o.follower_degree_range, "follower_degree_range");
   }
   fo.degree = o.follower_degree;
   fo.continuity = o.continuity;
-  fo.p0_slope = require_in_range("--p0-slope", o.p0_slope, -100.0, 100.0, "deg/deg");
-  fo.pin_start_weight = require_in_range("--pin-start-weight", o.pin_start_weight, 0.0, 1e6, "(0: off)");
+  fo.p0_slope = require_in_range("p0_slope", o.p0_slope, -100.0, 100.0, "deg/deg");
+  fo.pin_start_weight = require_in_range("pin_start_weight", o.pin_start_weight, 0.0, 1e6, "(0: off)");
   return fit;
 }
 
@@ -119,7 +119,7 @@ TimingStage timing_stage(const TimingStageOptions& o, const TimingSource& source
   problems::TimingMap& map = stage.map;
   if (o.crank_angles == "design") {
     if (ctx.design_theta.empty() || ctx.design_direction == 0) {
-      throw InputError("--crank-angles", "design", "the linkage file has no crank_deg per target or no crank_direction");
+      throw InputError("crank_angles", "design", "the linkage file has no crank_deg per target or no crank_direction");
     }
     map = problems::timing_map_from_angles(ctx.linkage, ctx.targets, ctx.design_theta, ctx.design_direction);
   } else {
