@@ -33,14 +33,14 @@ void BM_OrderedMatch(benchmark::State& state) {
 BENCHMARK(BM_OrderedMatch)->Unit(benchmark::kMillisecond);
 
 void BM_LocalSolveAllConstraints(benchmark::State& state) {
-  const problems::Backend backend = state.range(0) ? problems::Backend::kIpopt : problems::Backend::kCeres;
+  const solvers::Backend backend = state.range(0) ? solvers::Backend::kIpopt : solvers::Backend::kCeres;
   for (auto _ : state) {
     problems::LinkageState s = default_design();
     s.linkage.p[geometry::kCrank] *= 1.03;
     benchmark::DoNotOptimize(problems::solve_local(default_spec(), problems::Objective::kDistance,
                                                    problems::ConstraintSet::kAll, backend, &s));
   }
-  state.SetLabel(backend == problems::Backend::kIpopt ? "ipopt" : "ceres");
+  state.SetLabel(backend == solvers::Backend::kIpopt ? "ipopt" : "ceres");
 }
 BENCHMARK(BM_LocalSolveAllConstraints)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 

@@ -199,8 +199,6 @@ bool distinct(const std::vector<Candidate>& kept, const Candidate& c) {
 
 }  // namespace
 
-const char* to_string(Backend b) { return b == Backend::kIpopt ? "ipopt" : "ceres"; }
-
 bool match_targets(const SynthesisSpec& spec, int samples, LinkageState* state) {
   const geometry::CrankMatch m =
       geometry::match_crank_angles(geometry::sample_coupler_curve(state->linkage, samples), spec.targets, 24);
@@ -211,22 +209,15 @@ bool match_targets(const SynthesisSpec& spec, int samples, LinkageState* state) 
 }
 
 solvers::SolveResult solve_local(const SynthesisSpec& spec, Objective objective, ConstraintSet constraints,
-                                 Backend backend, LinkageState* state, int max_iterations) {
+                                 solvers::Backend backend, LinkageState* state, int max_iterations) {
   solvers::ConstrainedLeastSquares problem = build_path_problem(spec, objective, constraints, state);
-  if (backend == Backend::kIpopt) {
-    solvers::IpoptOptions o;
-    o.max_iterations = max_iterations * 5;
-    return solvers::solve_with_ipopt(problem, o);
-  }
-  solvers::CeresOptions o;
-  o.max_iterations = max_iterations;
-  return solvers::solve_with_ceres(problem, o);
+  return solvers::solve_with(backend, problem, max_iterations);
 }
 
 // Eq. 2.16 with weights w_i / d_i (d_i from the last round, floored at a
 // twentieth of the mean so no weight runs away) is the sum at its fixed
 // point.
-bool polish_sum_of_distances(const SynthesisSpec& spec, Backend backend, int rounds, double min_gain, LinkageState* state,
+bool polish_sum_of_distances(const SynthesisSpec& spec, solvers::Backend backend, int rounds, double min_gain, LinkageState* state,
                              std::string* status) {
   LinkageEvaluation ev = evaluate_linkage(spec, *state);
   if (!ev.feasible()) return false;
@@ -305,7 +296,7 @@ struct Refined {
 };
 
 constexpr int kSumRounds = 8;
-void polish_sum(const SynthesisSpec& spec, Backend backend, Refined* r) {
+void polish_sum(const SynthesisSpec& spec, solvers::Backend backend, Refined* r) {
   polish_sum_of_distances(spec, backend, kSumRounds, 1e-5, &r->state, &r->status);
 }
 
@@ -434,7 +425,7 @@ bool walk_to_spec(const SynthesisSpec& spec, const PivotRegion& from, Refined* r
     s.region.y_max = lerp(from.y_max, spec.region.y_max, t);
     if (lag_walk) s.max_lag_range = lag0 + (*spec.max_lag_range - lag0) * t;
     LinkageState next = r->state;
-    const solvers::SolveResult sr = solve_local(s, Objective::kDistance, ConstraintSet::kAll, Backend::kIpopt, &next);
+    const solvers::SolveResult sr = solve_local(s, Objective::kDistance, ConstraintSet::kAll, solvers::Backend::kIpopt, &next);
     if (!evaluate_linkage(s, next).feasible()) return false;
     r->state = next;
     r->status = sr.status;
@@ -500,7 +491,7 @@ bool walk_cam(const SynthesisSpec& spec, int cam_direction, Refined* r, SearchRe
     }
     LinkageState next = r->state;
     const solvers::SolveResult sr =
-        solve_local(s, Objective::kDistance, ConstraintSet::kAll, Backend::kIpopt, &next, kCamStepIterations);
+        solve_local(s, Objective::kDistance, ConstraintSet::kAll, solvers::Backend::kIpopt, &next, kCamStepIterations);
     std::string status = sr.status;
     bool ok = evaluate_linkage(s, next).feasible();
     // The points that carry conditions were chosen at the step's start: a
@@ -509,7 +500,7 @@ bool walk_cam(const SynthesisSpec& spec, int cam_direction, Refined* r, SearchRe
     // converge, infeasible or out of iterations, is halved instead).
     if (!ok && sr.converged && rescreens < kCamRescreens) {
       ++rescreens;
-      status = solve_local(s, Objective::kDistance, ConstraintSet::kAll, Backend::kIpopt, &next, kCamStepIterations).status;
+      status = solve_local(s, Objective::kDistance, ConstraintSet::kAll, solvers::Backend::kIpopt, &next, kCamStepIterations).status;
       ok = evaluate_linkage(s, next).feasible();
     }
     if (ok) {
@@ -597,7 +588,7 @@ void synthesize_with_cam(const SynthesisSpec& spec, const SearchOptions& options
   std::stable_sort(arrived.begin(), arrived.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   for (size_t k = 0; k < arrived.size(); ++k) {
     Refined& r = arrived[k].second;
-    if (options.objective == Objective::kSum && k < kCamPolished) polish_sum(spec, Backend::kIpopt, &r);
+    if (options.objective == Objective::kSum && k < kCamPolished) polish_sum(spec, solvers::Backend::kIpopt, &r);
     best->consider(r);
     arrived[k].first = options.objective == Objective::kSum ? evaluate_linkage(spec, r.state).sum_distance
                                                             : weighted_mean_square_distance(spec, r.state);

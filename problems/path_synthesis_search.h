@@ -14,14 +14,11 @@
 
 namespace synth::problems {
 
-enum class Backend { kCeres, kIpopt };
-const char* to_string(Backend b);
-
 struct SearchOptions {
   uint64_t seed = 1;
   int starts = 100;        // stage-1 random starts
   int refine = 4;          // distinct stage-1 designs refined in stage 2
-  Backend backend = Backend::kCeres;
+  solvers::Backend backend = solvers::Backend::kCeres;
   Objective objective = Objective::kDistance;
   std::function<void(const std::string&)> progress;  // stderr lines; may be empty
 };
@@ -54,14 +51,14 @@ bool match_targets(const SynthesisSpec& spec, int samples, LinkageState* state);
 
 // One local solve of the problem with the chosen backend.
 solvers::SolveResult solve_local(const SynthesisSpec& spec, Objective objective, ConstraintSet constraints,
-                                 Backend backend, LinkageState* state, int max_iterations = 200);
+                                 solvers::Backend backend, LinkageState* state, int max_iterations = 200);
 
 // Lowers the sum of distances J of a feasible design by local solves with
 // every constraint (iteratively reweighted Eq. 2.16), at most `rounds`,
 // each kept only if the design stays feasible and J falls by more than
 // `min_gain` (relative); `status` gets the last kept solve's. Returns
 // whether J fell.
-bool polish_sum_of_distances(const SynthesisSpec& spec, Backend backend, int rounds, double min_gain, LinkageState* state,
+bool polish_sum_of_distances(const SynthesisSpec& spec, solvers::Backend backend, int rounds, double min_gain, LinkageState* state,
                              std::string* status = nullptr);
 
 }  // namespace synth::problems

@@ -130,12 +130,13 @@ SolveResult solve_with_ceres(ConstrainedLeastSquares& problem, const CeresOption
   result.status = ceres::TerminationTypeToString(summary.termination_type);
   result.converged = summary.IsSolutionUsable();
   double f = 0.0;
-  if (!problem.objective(&f) || !problem.max_violation(&result.max_violation)) {
+  const bool evaluated = problem.objective(&f) && problem.max_violation(&result.max_violation);
+  if (!evaluated) {
     result.converged = false;
     result.status += " (final point does not evaluate)";
   }
   result.objective = f;
-  result.feasible = result.converged && result.max_violation <= options.feasibility_tolerance;
+  result.feasible = evaluated && feasible_within(result.max_violation, options.feasibility_tolerance);
   return result;
 }
 

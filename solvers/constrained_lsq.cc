@@ -90,4 +90,19 @@ bool ConstrainedLeastSquares::max_violation(double* value) const {
   return true;
 }
 
+bool feasible_within(double max_violation, double tolerance) { return max_violation <= tolerance; }
+
+const char* to_string(Backend b) { return b == Backend::kIpopt ? "ipopt" : "ceres"; }
+
+SolveResult solve_with(Backend backend, ConstrainedLeastSquares& problem, int max_iterations) {
+  if (backend == Backend::kIpopt) {
+    IpoptOptions o;
+    o.max_iterations = max_iterations * 5;
+    return solve_with_ipopt(problem, o);
+  }
+  CeresOptions o;
+  o.max_iterations = max_iterations;
+  return solve_with_ceres(problem, o);
+}
+
 }  // namespace synth::solvers

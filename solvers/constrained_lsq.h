@@ -68,7 +68,9 @@ class ConstrainedLeastSquares {
 
 struct SolveResult {
   bool converged = false;       // the backend reports a (local) solution
-  bool feasible = false;        // max_violation <= the backend's tolerance
+  // max_violation <= the options' feasibility_tolerance, converged or not:
+  // the same test in both backends (feasible_within).
+  bool feasible = false;
   std::string status;           // backend's own words
   int iterations = 0;
   double objective = 0.0;
@@ -99,11 +101,23 @@ struct IpoptOptions {
   int print_level = 0;
 };
 
+// The feasibility test of both backends: every constraint and bound, exact
+// (unscaled, unrelaxed), violated by at most `tolerance`.
+bool feasible_within(double max_violation, double tolerance);
+
 SolveResult solve_with_ceres(ConstrainedLeastSquares& problem, const CeresOptions& options);
 // Initializes Ceres' logging (glog) once, to stderr only and errors only:
 // no "Logging before InitGoogleLogging()" notice, no warnings, no log files.
 // The CLI calls it first thing, so a message of ours is the only line.
 void quiet_solver_logging(const char* program);
 SolveResult solve_with_ipopt(ConstrainedLeastSquares& problem, const IpoptOptions& options);
+
+// The backend of a local solve, and its name ("ceres", "ipopt").
+enum class Backend { kCeres, kIpopt };
+const char* to_string(Backend b);
+// One local solve with the backend's default options: Ceres with
+// `max_iterations` per penalty round, Ipopt with five times as many (an
+// interior-point iteration is one Newton step, a penalty round many).
+SolveResult solve_with(Backend backend, ConstrainedLeastSquares& problem, int max_iterations);
 
 }  // namespace synth::solvers

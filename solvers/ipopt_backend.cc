@@ -355,11 +355,12 @@ SolveResult solve_with_ipopt(ConstrainedLeastSquares& problem, const IpoptOption
   Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
   if (IsValid(stats)) result.iterations = stats->IterationCount();
   double f = 0.0;
-  if (!problem.objective(&f) || !problem.max_violation(&result.max_violation)) {
+  const bool evaluated = problem.objective(&f) && problem.max_violation(&result.max_violation);
+  if (!evaluated) {
     result.converged = false;
   }
   result.objective = f;
-  result.feasible = result.max_violation <= options.feasibility_tolerance * 10.0;
+  result.feasible = evaluated && feasible_within(result.max_violation, options.feasibility_tolerance);
   return result;
 }
 

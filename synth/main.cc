@@ -457,7 +457,7 @@ int main(int argc, char** argv) {
       linkage.objective = objective == "joints" ? synth::problems::Objective::kJoints
                           : objective == "sum"  ? synth::problems::Objective::kSum
                                                 : synth::problems::Objective::kDistance;
-      linkage.backend = backend == "ipopt" ? synth::problems::Backend::kIpopt : synth::problems::Backend::kCeres;
+      linkage.backend = backend == "ipopt" ? synth::solvers::Backend::kIpopt : synth::solvers::Backend::kCeres;
       return synth::run_linkage(linkage, std::cout, std::cerr);
     }
     if (app.got_subcommand("timing")) return synth::run_timing(timing, std::cout, std::cerr);

@@ -47,7 +47,7 @@ DesignRun polished_anchor(const DesignConfig& config, DesignRun run) {
   const LinkageStage& linkage = run.linkage;
   problems::LinkageState design = linkage.result.design;
   std::string status;
-  const problems::Backend backend = linkage.spec.cam ? problems::Backend::kIpopt : config.linkage.backend;
+  const solvers::Backend backend = linkage.spec.cam ? solvers::Backend::kIpopt : config.linkage.backend;
   if (!problems::polish_sum_of_distances(linkage.spec, backend, kAnchorPolishRounds, kAnchorPolishGain, &design, &status)) {
     return run;
   }

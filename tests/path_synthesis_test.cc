@@ -108,8 +108,8 @@ TEST(PathSynthesis, CeresAndIpoptAgreeOnASharedInstance) {
   start.linkage.p[geometry::kPointDistance] *= 0.98;
   start.linkage.p[geometry::kPivotX] += 0.01;
   LinkageState by_ceres = start, by_ipopt = start;
-  const solvers::SolveResult rc = solve_local(spec, Objective::kDistance, ConstraintSet::kAll, Backend::kCeres, &by_ceres);
-  const solvers::SolveResult ri = solve_local(spec, Objective::kDistance, ConstraintSet::kAll, Backend::kIpopt, &by_ipopt);
+  const solvers::SolveResult rc = solve_local(spec, Objective::kDistance, ConstraintSet::kAll, solvers::Backend::kCeres, &by_ceres);
+  const solvers::SolveResult ri = solve_local(spec, Objective::kDistance, ConstraintSet::kAll, solvers::Backend::kIpopt, &by_ipopt);
   EXPECT_TRUE(rc.feasible) << rc.status;
   EXPECT_TRUE(ri.feasible) << ri.status;
   const LinkageEvaluation ec = evaluate_linkage(spec, by_ceres), ei = evaluate_linkage(spec, by_ipopt);

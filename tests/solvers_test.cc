@@ -74,6 +74,66 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Combine(::testing::Values(Case{2, 1, false, 1.5, 0.5}, Case{1, 1, true, 2.1213203435596424, 2.1213203435596424}),
                        ::testing::Bool()));
 
+// `feasible` is one test in both backends, converged or not: the exact
+// largest violation within the options' feasibility tolerance.
+struct Identity {
+  template <typename T>
+  bool operator()(const T* x, T* g) const {
+    g[0] = x[0];
+    return true;
+  }
+};
+
+TEST(Backends, FeasibleIsTheSameTestConvergedOrNot) {
+  for (const solvers::Backend backend : {solvers::Backend::kCeres, solvers::Backend::kIpopt}) {
+    for (const bool contradictory : {false, true}) {
+      for (const int iterations : {1, 200}) {
+        double x = 0.3, y = 0.2;
+        ConstrainedLeastSquares p;
+        const int bx = p.add_block(&x, 1), by = p.add_block(&y, 1);
+        p.add_residual(new ceres::AutoDiffCostFunction<Offset, 1, 1>(new Offset{3.0}), {bx});
+        p.add_residual(new ceres::AutoDiffCostFunction<Offset, 1, 1>(new Offset{3.0}), {by});
+        p.add_constraint(new ceres::AutoDiffCostFunction<Circle, 1, 1, 1>(new Circle), {bx, by}, {-kUnbounded}, {4.0});
+        // x <= 0.5 and x >= 1 together: no point meets both.
+        if (contradictory) {
+          p.add_constraint(new ceres::AutoDiffCostFunction<Identity, 1, 1>(new Identity), {bx}, {-kUnbounded}, {0.5});
+          p.add_constraint(new ceres::AutoDiffCostFunction<Identity, 1, 1>(new Identity), {bx}, {1.0}, {kUnbounded});
+        }
+        const SolveResult r = solve_with(backend, p, iterations);
+        const std::string what = std::string(to_string(backend)) + (contradictory ? " contradictory" : " feasible") +
+                                 ", " + std::to_string(iterations) + " iterations: " + r.status;
+        const double tolerance = backend == solvers::Backend::kIpopt ? IpoptOptions{}.feasibility_tolerance
+                                                                     : CeresOptions{}.feasibility_tolerance;
+        double violation = 0;
+        ASSERT_TRUE(p.max_violation(&violation)) << what;
+        EXPECT_EQ(violation, r.max_violation) << what;
+        EXPECT_EQ(r.feasible, violation <= tolerance) << what;
+        if (contradictory) EXPECT_FALSE(r.feasible) << what;
+        if (!contradictory && iterations == 200) {
+          EXPECT_TRUE(r.converged && r.feasible) << what;
+          EXPECT_NEAR(x, std::sqrt(2.0), 1e-3) << what;  // (3, 3) pulled onto the circle of radius 2
+        }
+      }
+    }
+  }
+}
+
+// Ipopt solves with its constraints' bounds relaxed: it may converge a
+// little outside them. Beyond the tolerance that is not feasible.
+TEST(IpoptBackend, AConvergedPointOutsideTheToleranceIsNotFeasible) {
+  double x = 0.0;
+  ConstrainedLeastSquares p;
+  const int bx = p.add_block(&x, 1);
+  p.add_residual(new ceres::AutoDiffCostFunction<Offset, 1, 1>(new Offset{3.0}), {bx});
+  p.add_constraint(new ceres::AutoDiffCostFunction<Identity, 1, 1>(new Identity), {bx}, {-kUnbounded}, {1.0});
+  IpoptOptions o;
+  o.bound_relax_factor = 5e-7;  // lets x end up to 5e-7 past its bound x <= 1
+  const SolveResult r = solve_with_ipopt(p, o);
+  EXPECT_TRUE(r.converged) << r.status;
+  EXPECT_GT(r.max_violation, o.feasibility_tolerance);
+  EXPECT_FALSE(r.feasible) << r.max_violation;
+}
+
 // |x| as sqrt(x^2) has a 0/0 slope at 0: the start hands Ipopt a NaN
 // Jacobian, which must end as a failed solve, not reach the linear solver.
 struct SqrtResidual {

@@ -75,7 +75,7 @@ json json_of(const T& v) {
 json json_of(const std::optional<double>& v) { return opt(v); }
 json json_of(const std::optional<int>& v) { return opt(v); }
 json json_of(const problems::Objective& v) { return problems::to_string(v); }
-json json_of(const problems::Backend& v) { return problems::to_string(v); }
+json json_of(const solvers::Backend& v) { return solvers::to_string(v); }
 
 void read(const json& j, const std::string& key, const std::string& where, problems::Objective* out) {
   if (j == "distance") {
@@ -88,11 +88,11 @@ void read(const json& j, const std::string& key, const std::string& where, probl
     throw InputError(where + "." + key, j.dump(), "must be \"distance\", \"sum\" or \"joints\"");
   }
 }
-void read(const json& j, const std::string& key, const std::string& where, problems::Backend* out) {
+void read(const json& j, const std::string& key, const std::string& where, solvers::Backend* out) {
   if (j == "ceres") {
-    *out = problems::Backend::kCeres;
+    *out = solvers::Backend::kCeres;
   } else if (j == "ipopt") {
-    *out = problems::Backend::kIpopt;
+    *out = solvers::Backend::kIpopt;
   } else {
     throw InputError(where + "." + key, j.dump(), "must be \"ceres\" or \"ipopt\"");
   }

@@ -227,7 +227,7 @@ void write_stage_doc(const LinkageStageOptions& o, LinkageStage* stage) {
                   {"starts", o.starts},
                   {"refine", o.refine},
                   {"objective", problems::to_string(o.objective)},
-                  {"backend", problems::to_string(o.backend)},
+                  {"backend", solvers::to_string(o.backend)},
                   {"min_transmission_deg", o.min_transmission_deg},
                   {"band_sd", o.band_sd},
                   {"knee_margin_deg", o.knee_margin_deg},

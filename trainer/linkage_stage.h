@@ -43,7 +43,7 @@ struct LinkageStageOptions {
   // targets' bounding-box diagonal for --points).
   std::optional<double> max_size_m;
   problems::Objective objective = problems::Objective::kDistance;
-  problems::Backend backend = problems::Backend::kCeres;
+  solvers::Backend backend = solvers::Backend::kCeres;
   // Design the linkage for its cam (synth design, from the cam section):
   // the proxy's conditions become constraints of the linkage problem.
   bool cam_aware = false;
