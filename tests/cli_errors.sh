@@ -113,7 +113,7 @@ else pass=$((pass+1)); fi
 # that alpha_max then gives a cam within the bound, and 0.1 deg less does not.
 "$synth" cam -q --timing "$timing" --alpha-max 50 -o "$dir/out.json" >"$dir/stdout" 2>"$dir/stderr"
 rc=$?
-named=$(sed -n 's/.*exceeds the bound 0.5 m (--max-pivot-distance); the smallest alpha_max within it is \([0-9.]*\) deg.*/\1/p' "$dir/stderr")
+named=$(sed -n 's/.*exceeds the bound 0.5 m on the pivot distance; the smallest alpha_max within it is \([0-9.]*\) deg.*/\1/p' "$dir/stderr")
 below=$(awk -v a="${named:-0}" 'BEGIN { printf "%.1f", a - 0.1 }')
 if [ $rc -ne 3 ] || [ -z "$named" ] || [ -e "$dir/out.json" ]; then
   echo "FAIL (cam over the size bound): exit $rc"; cat "$dir/stderr"; fail=$((fail+1))

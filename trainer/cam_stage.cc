@@ -106,10 +106,10 @@ CamStage cam_stage(const CamStageOptions& o, const problems::TimingDocument& t, 
   if (d.pivot_distance > o.max_pivot_distance_m) {
     std::ostringstream m;
     m << "the cam's pivot distance " << d.pivot_distance << " m at alpha_max " << rad_to_deg(spec.alpha_max)
-      << " deg exceeds the bound " << o.max_pivot_distance_m << " m (--max-pivot-distance)";
+      << " deg exceeds the bound " << o.max_pivot_distance_m << " m on the pivot distance";
     const problems::AlphaChoice fix = smallest();
     if (fix.found) {
-      m << "; the smallest alpha_max within it is " << rad_to_deg(fix.alpha) << " deg (--alpha-max auto)";
+      m << "; the smallest alpha_max within it is " << rad_to_deg(fix.alpha) << " deg (what alpha_max auto chooses)";
     } else {
       m << "; " << fix.reason;
     }
