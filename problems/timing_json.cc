@@ -114,13 +114,13 @@ double recorded_deg(double rad) { return rad_to_deg(rad); }
 
 }  // namespace
 
-TimingContext timing_context(const SynthesisSpec& spec, const LinkageState& design) {
+TimingContext timing_context(const SynthesisSpec& spec, const LinkageState& design, const std::string& origin) {
   if (!spec.leg || !spec.closed) {
-    throw InputError("targets", "", "the linkage was synthesized for a point path, not a gait: timing needs gait samples");
+    throw InputError(origin + ": targets", "", "the linkage was synthesized for a point path, not a gait: timing needs gait samples");
   }
   TimingContext ctx;
   ctx.linkage = recorded_linkage(design.linkage);
-  require_crank_rocker(ctx.linkage, "linkage");
+  require_crank_rocker(ctx.linkage, origin + ": linkage");
   const LegConditions& leg = *spec.leg;
   ctx.leg = leg.leg;
   ctx.targets = spec.targets;

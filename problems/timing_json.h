@@ -29,8 +29,9 @@ TimingContext timing_context_from_json(const nlohmann::json& doc, const std::str
 // The same context of a design handed over directly (the pipeline): what
 // timing_context_from_json reads from its document, bit for bit (the
 // linkage and crank angles as recorded). Throws InputError if the design
-// is not a crank-rocker or was made for points rather than a gait.
-TimingContext timing_context(const SynthesisSpec& spec, const LinkageState& design);
+// is not a crank-rocker or was made for points rather than a gait, naming
+// `origin` as timing_context_from_json names the document.
+TimingContext timing_context(const SynthesisSpec& spec, const LinkageState& design, const std::string& origin);
 
 // What later stages read back from a `synth timing` document.
 struct TimingDocument {

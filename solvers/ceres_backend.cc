@@ -124,7 +124,7 @@ SolveResult solve_with_ceres(ConstrainedLeastSquares& problem, const CeresOption
     double violation = 0.0;
     if (!problem.max_violation(&violation)) break;
     result.max_violation = violation;
-    if (violation <= options.feasibility_tolerance) break;
+    if (feasible_within(violation, options.feasibility_tolerance)) break;
     weight *= options.penalty_growth;
   }
   result.status = ceres::TerminationTypeToString(summary.termination_type);

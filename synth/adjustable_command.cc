@@ -24,7 +24,6 @@ namespace {
 
 using nlohmann::json;
 
-constexpr double kMinHeight = 0.5, kMaxHeight = 2.5;  // m, as synth linkage takes them
 constexpr int kMaxHeights = 400;
 // deg: the solve keeps the hip and knee this far inside their bands, and
 // the knee this much further from full extension, than the checks ask: the
@@ -50,8 +49,8 @@ constexpr int kFamilySolveIterations = 200;
 double round_height(double h) { return std::round(h * 1e6) / 1e6; }
 
 std::vector<double> range_heights(double from, double to, double step) {
-  require_in_range("--from", from, kMinHeight, kMaxHeight, "m");
-  require_in_range("--to", to, kMinHeight, kMaxHeight, "m");
+  require_in_range("--from", from, kMinHeightM, kMaxHeightM, "m");
+  require_in_range("--to", to, kMinHeightM, kMaxHeightM, "m");
   if (!std::isfinite(step) || !(step > 0) || step > 1.0) throw InputError("--step", number_text(step), "must be in (0, 1] m");
   if (from > to) throw InputError("--from", number_text(from), "must not be above --to (" + number_text(to) + ")");
   const double count = std::floor((to - from) / step + 1e-9) + 1;
@@ -81,8 +80,19 @@ DesignConfig height_config(const DesignConfig& c, double h, bool quiet) {
   return out;
 }
 
+// The linkage stage's bad input at one height, named as synth design names it.
+template <typename Body>
+auto named_as_design(const DesignConfig& c, Body&& body) {
+  try {
+    return body();
+  } catch (const InputError& e) {
+    throw named_by_origin(e, "linkage", c);
+  }
+}
+
 problems::SynthesisSpec height_spec(const DesignConfig& c, double h) {
-  return linkage_spec(design_linkage_options(height_config(c, h, true)), nullptr);
+  const DesignConfig hc = height_config(c, h, true);
+  return named_as_design(hc, [&] { return linkage_spec(design_linkage_options(hc), nullptr); });
 }
 
 double band_margin(const std::vector<double>& v, const std::function<double(size_t)>& lo,
@@ -102,7 +112,7 @@ HeightJudgement judge_height(const DesignConfig& config, double h, const problem
   j.state = state;
   const DesignConfig hc = height_config(config, h, true);
   DesignRun run;
-  run.linkage = given_linkage_stage(design_linkage_options(hc), state);
+  run.linkage = named_as_design(hc, [&] { return given_linkage_stage(design_linkage_options(hc), state); });
   j.evaluation = run.linkage.result.evaluation;
   const problems::LegConditions& leg = *run.linkage.spec.leg;
   j.hip_margin_deg = band_margin(j.evaluation.hip, [&](size_t i) { return leg.hip_lower(i); },

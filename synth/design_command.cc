@@ -3,20 +3,14 @@
 #include <signal.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <filesystem>
-#include <functional>
 #include <iomanip>
 #include <iostream>
-#include <limits>
 #include <memory>
-#include <type_traits>
-#include <sstream>
 
 #include "common/input_error.h"
-#include "common/read_file.h"
 #include "common/read_json.h"
 #include "common/number_text.h"
 #include "common/units.h"

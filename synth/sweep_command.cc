@@ -282,7 +282,7 @@ int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostr
   const std::vector<double> heights = range_values(number_text_exact(o.from) + ":" + number_text_exact(o.to) + ":" +
                                                        number_text_exact(o.step), "--from/--to/--step");
   for (double h : heights) {
-    if (h < 0.5 || h > 2.5) throw InputError("--from/--to", std::to_string(h), "heights must be within 0.5-2.5 m");
+    if (h < kMinHeightM || h > kMaxHeightM) throw InputError("--from/--to", std::to_string(h), "heights must be within 0.5-2.5 m");
   }
   const std::vector<double> thigh = o.thigh_ratio.empty() ? std::vector<double>{problems::kThighOverHeight} : range_values(o.thigh_ratio, "--thigh-ratio");
   const std::vector<double> shank = o.shank_ratio.empty() ? std::vector<double>{problems::kShankOverHeight} : range_values(o.shank_ratio, "--shank-ratio");

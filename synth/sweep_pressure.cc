@@ -17,7 +17,6 @@
 #include "synth/json_csv.h"
 #include "synth/pressure_report.h"
 #include "synth/stage_flags.h"
-#include "trainer/cam_stage.h"
 
 namespace synth {
 

@@ -12,11 +12,8 @@
 #include "synth/stage_flags.h"
 
 namespace synth {
-namespace {
 
 using nlohmann::json;
-
-}  // namespace
 
 int run_timing(const TimingCommandOptions& o, std::ostream& out, std::ostream& err) {
   if (o.linkage_file.empty()) throw InputError("--linkage", "", "required: a JSON file written by synth linkage");

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -48,6 +49,27 @@ TEST(DesignConfig, SettingsAndErrorsNameTheField) {
   EXPECT_EQ(field_of("pump.rate=1"), "--set: pump");
   EXPECT_EQ(field_of("linkage.starts=\"many\""), "--set: linkage.starts");
   EXPECT_EQ(field_of("nodot=1"), "--set");
+}
+
+// Every option of the configuration that a stage command has a flag for is
+// renamed to it: a key renamed in one table and not the other fails here.
+TEST(DesignConfig, EveryStageOptionHasItsCommandsFlag) {
+  const std::set<std::string> design_only = {"linkage.cam_aware", "linkage.cam_harmonics", "cam.max_base_radius_m",
+                                             "cam.min_shaft_clearance_m"};
+  int flagged = 0;
+  const nlohmann::json config = config_to_json(DesignConfig{});
+  for (const auto& [section, fields] : config.items()) {
+    for (const auto& [key, value] : fields.items()) {
+      const std::string named = named_as_flag(InputError(key, "", "test"), section).field();
+      if (design_only.count(section + "." + key)) {
+        EXPECT_EQ(named, key) << section << "." << key;
+      } else {
+        EXPECT_EQ(named.rfind("--", 0), 0u) << section << "." << key << " has no flag";
+        ++flagged;
+      }
+    }
+  }
+  EXPECT_EQ(flagged, 15 + 9 + 11);  // linkage, timing, cam: every option but the four design-only ones
 }
 
 // A stage names its option by key; the stage command renames it to its

@@ -64,7 +64,7 @@ DesignConfig* StageHandoff::config_ = nullptr;
 DesignRun* StageHandoff::run_ = nullptr;
 
 TEST_F(StageHandoff, TheTimingStageGetsFromTheLinkageWhatItsDocumentHolds) {
-  const TimingSource direct = timing_source(run_->linkage);
+  const TimingSource direct = timing_source(run_->linkage, "linkage stage");
   const TimingSource read = timing_source_from_json(through_file(run_->linkage.doc), "linkage.json", "");
   expect_same_context(direct.context, read.context);
   EXPECT_EQ(direct.gait_source, read.gait_source);

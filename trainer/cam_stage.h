@@ -36,12 +36,12 @@ struct CamStageOptions {
   bool quiet = false;       // no progress on the error stream
 };
 
-// "cw" -1, "ccw" +1; throws InputError naming --direction.
+// "cw" -1, "ccw" +1; throws InputError naming `direction`.
 int cam_direction_sign(const std::string& direction);
-// "timing" or "refit"; throws InputError naming --profile.
+// "timing" or "refit"; throws InputError naming `profile`.
 problems::CamProfile::Source cam_profile_source(const std::string& profile);
 // What every cam problem shares (the pressure sweep's too), each value
-// checked (throws InputError naming the option): objective, L, roller, undercut, samples.
+// checked (throws InputError naming the option's key): objective, L, roller, undercut, samples.
 problems::CamSpec cam_geometry_spec(const std::string& objective, double follower_length, double roller_ratio,
                                     bool allow_undercut, int samples);
 

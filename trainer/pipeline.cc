@@ -125,7 +125,7 @@ void run_timing_and_cam(const DesignConfig& config, TimingStageOptions timing_op
     timing_options.degree = linkage.spec.cam->interpolation->harmonics;
     cam_options.direction = linkage.result.design.cam.cam_direction > 0 ? "ccw" : "cw";
   }
-  run->timing = in_stage("timing", config, [&] { return timing_stage(timing_options, timing_source(linkage), "linkage stage", err); });
+  run->timing = in_stage("timing", config, [&] { return timing_stage(timing_options, timing_source(linkage, "linkage stage"), "linkage stage", err); });
   run->timing.doc["source_linkage"] = linkage_record(linkage.doc);
   const TimingStage& timing = run->timing;
   c->require("timing", "seam_residual", timing.timing.fit.seam_residual, 1e-9, timing.timing.fit.seam_residual <= 1e-9);

@@ -2,29 +2,21 @@
 
 #include <cmath>
 #include <ostream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "common/input_error.h"
 #include "common/number_list.h"
 #include "common/option_range.h"
-#include "common/read_file.h"
 #include "common/read_json.h"
 #include "common/units.h"
-#include "problems/ankle_trajectory.h"
-#include "problems/gait_data.h"
 #include "problems/gear_train.h"
-#include "problems/linkage_json.h"
 #include "problems/timing_json.h"
 #include "trainer/linkage_stage.h"
 
 namespace synth {
-namespace {
 
 using nlohmann::json;
-
-}  // namespace
 
 problems::DegreeRange parse_degree_range(const std::string& text, const std::string& option) {
   const std::vector<double> v = parse_number_list(text, ':', 2, option, "A:B with whole numbers");
@@ -36,7 +28,6 @@ problems::DegreeRange parse_degree_range(const std::string& text, const std::str
   r.hi = static_cast<int>(v[1]);
   if (r.lo > r.hi) throw InputError(option, text, "needs A <= B");
   r.given = true;
-  if (r.lo > r.hi) throw InputError(option, text, "needs A <= B");
   return r;
 }
 
@@ -96,9 +87,9 @@ TimingSource timing_source_from_json(const json& given, const std::string& origi
   return s;
 }
 
-TimingSource timing_source(const LinkageStage& linkage) {
+TimingSource timing_source(const LinkageStage& linkage, const std::string& origin) {
   TimingSource s;
-  s.context = problems::timing_context(linkage.spec, linkage.result.design);
+  s.context = problems::timing_context(linkage.spec, linkage.result.design, origin);
   s.gait_source = linkage.spec.leg ? linkage.spec.leg->gait_source : "";
   s.feasible = linkage.result.found;
   return s;

@@ -58,9 +58,10 @@ struct TimingSource {
 // From a `synth linkage` document or a design.json (`origin` names it in
 // errors); `gait_override` replaces the gait file it records.
 TimingSource timing_source_from_json(const nlohmann::json& doc, const std::string& origin, const std::string& gait_override);
-// From the linkage stage itself: the same as from its document.
+// From the linkage stage itself: the same as from its document (`origin`
+// names it in errors).
 struct LinkageStage;
-TimingSource timing_source(const LinkageStage& linkage);
+TimingSource timing_source(const LinkageStage& linkage, const std::string& origin);
 
 // What a timing document records of its linkage's document (source_linkage;
 // of a design.json, its linkage stage's).
@@ -74,7 +75,9 @@ struct TimingStage {
   problems::TimingResult timing;
   problems::FollowerResult follower;
   std::vector<problems::GearOption> gears;
-  problems::TimingDocument handoff;  // what the cam stage takes: the same as from the document
+  // What the cam stage takes: what it reads from the stage's document (its
+  // own context where a gait_file override replaced the linkage's).
+  problems::TimingDocument handoff;
 };
 TimingStage timing_stage(const TimingStageOptions& o, const TimingSource& source, const std::string& origin,
                          std::ostream& err);
