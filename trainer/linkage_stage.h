@@ -39,8 +39,8 @@ struct LinkageStageOptions {
   // timing cam must produce; <= 0: no limit.
   double max_lag_range_deg = 0.0;
   // Bound on every link and on both fixed pivots' distance from the hip
-  // (from the path's centre for --points), m; unset: 1.2 H (10x the
-  // targets' bounding-box diagonal for --points).
+  // (from the path's centre for points_file), m; unset: kMaxSizeOverHeight
+  // H (10x the targets' bounding-box diagonal for points_file).
   std::optional<double> max_size_m;
   problems::Objective objective = problems::Objective::kDistance;
   solvers::Backend backend = solvers::Backend::kCeres;
