@@ -4,8 +4,6 @@
 // "config") and where each value came from, for errors that name it.
 #include <map>
 #include <string>
-#include <utility>
-#include <vector>
 
 #include <nlohmann/json.hpp>
 
