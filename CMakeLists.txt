@@ -129,13 +129,14 @@ add_library(synth_trainer STATIC
   trainer/timing_stage.cc
   trainer/cam_stage.cc
   trainer/design_config.cc
-  trainer/pipeline.cc)
-target_link_libraries(synth_trainer PUBLIC synth_problems)
+  trainer/pipeline.cc
+  trainer/adjustable_design.cc
+  trainer/sweep_similar.cc)
+target_link_libraries(synth_trainer PUBLIC synth_problems PRIVATE OpenMP::OpenMP_CXX)
 
 # --- synth: the command line --------------------------------------------------
-add_library(synth_app STATIC synth/linkage_command.cc synth/timing_command.cc synth/cam_command.cc synth/stage_flags.cc synth/sweep_pressure.cc synth/cam_drawing.cc synth/accel_command.cc synth/kinematics_command.cc synth/design_command.cc synth/sweep_command.cc synth/design_cases.cc synth/patients_file.cc synth/family_lookup.cc synth/shard.cc synth/tradeoff_command.cc synth/tradeoff_report.cc synth/adjustable_command.cc synth/adjustable_report.cc synth/report_figures.cc synth/machine_figure.cc synth/report_html.cc
+add_library(synth_app STATIC synth/linkage_command.cc synth/timing_command.cc synth/cam_command.cc synth/stage_flags.cc synth/sweep_pressure.cc synth/cam_drawing.cc synth/accel_command.cc synth/kinematics_command.cc synth/design_command.cc synth/sweep_command.cc synth/design_cases.cc synth/patients_file.cc synth/family_lookup.cc synth/shard.cc synth/tradeoff_command.cc synth/tradeoff_report.cc synth/adjustable_command.cc synth/adjustable_report.cc synth/report_figures.cc synth/machine_figure.cc synth/report_html.cc synth/unsolved_exit.cc
   ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cc synth/report_page.cc synth/sweep_report.cc synth/pressure_report.cc synth/json_csv.cc synth/csv_table.cc  synth/atomic_file.cc synth/interrupt_cleanup.cc)
-target_sources(synth_app PRIVATE synth/sweep_similar.cc)
 target_link_libraries(synth_app PUBLIC synth_trainer PRIVATE PkgConfig::DXFLIB OpenMP::OpenMP_CXX)
 add_executable(synth synth/main.cc)
 target_link_libraries(synth PRIVATE synth_app CLI11::CLI11)

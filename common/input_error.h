@@ -23,7 +23,26 @@ class InputError : public std::runtime_error {
   std::string why_;
 };
 
-// A request that is well formed but has no solution (a bound that was missed).
+// `why` with each option it refers to in backquotes (`height_m`) named by
+// `name` (as a flag, as section.key); one it names "" stays as it is.
+template <typename Name>
+std::string with_keys_named(const std::string& why, Name&& name) {
+  std::string out;
+  size_t at = 0;
+  for (size_t open; (open = why.find('`', at)) != std::string::npos;) {
+    const size_t close = why.find('`', open + 1);
+    if (close == std::string::npos) break;
+    const std::string renamed = name(why.substr(open + 1, close - open - 1));
+    out += why.substr(at, open - at) + (renamed.empty() ? why.substr(open, close - open + 1) : renamed);
+    at = close + 1;
+  }
+  return out + why.substr(at);
+}
+
+// A dead end deep inside a computation (a linkage that does not close, a
+// roller that loses its cam): thrown there, and turned into an infeasible
+// Outcome by the stage that called it (outcome_of, common/outcome.h). The
+// command line reports one that reaches it as infeasible (exit 3).
 class InfeasibleError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;

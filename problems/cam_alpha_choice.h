@@ -2,16 +2,17 @@
 // The pressure-angle limit as a result rather than an input: the smallest
 // alpha_max whose cam fits a size bound (the trade of cam size against
 // maximum pressure angle, dissertation Table 3.6, turned round).
-#include <string>
-
+#include "common/outcome.h"
 #include "problems/cam_design.h"
 
 namespace synth::problems {
 
 struct AlphaChoice {
-  bool found = false;
-  double alpha = 0;           // rad, on the grid
-  std::string reason;         // when not found: the bound missed
+  // Infeasible: no alpha_max up to the upper limit fits the size bound
+  // (check pivot_distance_m: the smallest cam at the upper limit, when one
+  // exists, and the bound).
+  Outcome outcome = Outcome::solver_failure("not searched");
+  double alpha = 0;           // rad, on the grid, when solved
   int designs = 0;            // cams designed by the search
 };
 

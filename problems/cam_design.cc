@@ -82,14 +82,13 @@ std::optional<double> smallest_feasible_alpha(const UnitCamProblem& p, const Cam
 void explain_empty_region(const UnitCamProblem& p, const CamSamples& samples, CamDesign* d) {
   const std::optional<double> alpha = smallest_feasible_alpha(p, samples);
   if (!alpha) {
-    d->smallest_feasible_alpha = NAN;
-    d->infeasible_reason = "no cam exists for any alpha_max below 89.9 deg";
+    d->outcome = Outcome::infeasible("no cam exists for any alpha_max below 89.9 deg");
     return;
   }
-  d->smallest_feasible_alpha = *alpha;
-  d->infeasible_reason = "the permissible region is empty for alpha_max " + number_text(rad_to_deg(p.alpha_max)) +
-                         " deg; the smallest feasible is " + number_text(rad_to_deg(*alpha)) +
-                         " deg (half the follower amplitude: " + number_text(rad_to_deg(d->half_amplitude)) + " deg)";
+  d->outcome = Outcome::missed("alpha_max_deg", rad_to_deg(p.alpha_max), rad_to_deg(*alpha),
+                               "the permissible region is empty for alpha_max " + number_text(rad_to_deg(p.alpha_max)) +
+                                   " deg; the smallest feasible is " + number_text(rad_to_deg(*alpha)) +
+                                   " deg (half the follower amplitude: " + number_text(rad_to_deg(d->half_amplitude)) + " deg)");
 }
 
 bool undercuts(const UnitCamProblem& p, Point2 c, const CamSamples& samples) {
@@ -148,7 +147,7 @@ bool solve_undercut_free(const UnitCamProblem& p, const CamSamples& pressure, co
   d->ipopt_status = r.status;
   d->ipopt_center = ci;
   if (!r.converged) {
-    d->infeasible_reason = "the undercut-free cam could not be found (Ipopt: " + r.status + ")";
+    d->outcome = Outcome::solver_failure("the undercut-free cam could not be found (Ipopt: " + r.status + ")");
     return false;
   }
   *c = ci;
@@ -255,7 +254,7 @@ CamDesign design_cam(const CamSpec& spec) {
   measure_cam(p, fine, *c, L, spec.crank_direction, &d);
   d.active = binding_constraints(p, d.region, d.same_problem, pressure, curvature, *c);
   draw_cam(p, base, *c, L, spec.crank_direction, &d);
-  d.feasible = true;
+  d.outcome = Outcome::success();
   return d;
 }
 

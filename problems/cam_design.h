@@ -14,11 +14,11 @@
 // roller at the base circle on +x. For d = +1 the physical frame is the
 // mirror image (y -> -y) of the design frame, and the cam's relative
 // direction flips: sigma_design = -d sigma_physical.
-#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "common/outcome.h"
 #include "geometry/cam.h"
 #include "geometry/cam_region.h"
 #include "geometry/function_basis.h"
@@ -53,11 +53,13 @@ struct CamActive {
 };
 
 struct CamDesign {
-  bool feasible = false;
-  std::string infeasible_reason;
+  // Solved: a cam. Infeasible: the permissible region is empty; at check
+  // alpha_max_deg, the limit asked for (value) and the smallest with a
+  // region (bound, by bisection on the exact region), or with no check when
+  // none exists below 89.9 deg. Solver failure: no undercut-free centre found.
+  Outcome outcome = Outcome::solver_failure("not designed");
+  bool feasible() const { return outcome.solved(); }
   double half_amplitude = 0;           // rad: half the stroke of P
-  // rad, when the region is empty (bisection on the exact region); NaN otherwise
-  double smallest_feasible_alpha = std::numeric_limits<double>::quiet_NaN();
   int sigma_design = 1;
   double roller_radius = 0;
   geometry::Point2 center_design, center;  // design and physical frames

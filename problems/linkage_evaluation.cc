@@ -40,6 +40,12 @@ std::string describe(const Violation& v) {
   return s.str();
 }
 
+Outcome linkage_outcome(const LinkageEvaluation& ev) {
+  if (ev.feasible()) return Outcome::success();
+  const Violation& v = ev.violations.front();
+  return Outcome::missed(v.check, v.value, v.bound, "no design meets every condition; closest misses " + describe(v));
+}
+
 std::vector<Violation> check_linkage(const SynthesisSpec& spec, const geometry::FourBar& fb) {
   std::vector<Violation> out = check_shape(spec, fb);
   for (Violation& v : check_placement(spec, fb)) out.push_back(std::move(v));

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "common/outcome.h"
 #include "geometry/fourbar.h"
 #include "problems/path_synthesis_problem.h"
 
@@ -56,5 +57,8 @@ std::vector<Violation> check_shape(const SynthesisSpec& spec, const geometry::Fo
 std::vector<Violation> check_placement(const SynthesisSpec& spec, const geometry::FourBar& fb);
 
 std::string describe(const Violation& v);
+// Solved when the evaluation meets every condition; else infeasible at its
+// first violation (check, value and bound in SI, as Violation has them).
+Outcome linkage_outcome(const LinkageEvaluation& ev);
 
 }  // namespace synth::problems

@@ -138,7 +138,7 @@ json design_to_json(const SynthesisSpec& spec, const SearchResult& result) {
   const LinkageEvaluation& ev = result.evaluation;
   const geometry::FourBar& fb = d.linkage;
   json j;
-  j["feasible"] = result.found;
+  j["feasible"] = result.found();
   j["violations"] = violations_json(ev.violations);
   j["linkage"] = linkage_to_json(fb);
   j["grashof"] = geometry::to_string(ev.grashof);

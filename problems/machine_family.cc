@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <string>
 
-#include "common/input_error.h"
-
 namespace synth::problems {
 
 LinkageState scaled_linkage(const LinkageState& s, double factor) {
@@ -16,8 +14,9 @@ LinkageState scaled_linkage(const LinkageState& s, double factor) {
   return out;
 }
 
-std::vector<SizeInterval> greedy_cover(int count, const std::function<int(int, int)>& served_through) {
-  std::vector<SizeInterval> sizes;
+SizeCover greedy_cover(int count, const std::function<int(int, int)>& served_through) {
+  SizeCover cover;
+  std::vector<SizeInterval>& sizes = cover.sizes;
   for (int first = 0; first < count;) {
     // good: the last index known served; bad: the first known not served.
     int good = first - 1, bad = count;
@@ -26,7 +25,10 @@ std::vector<SizeInterval> greedy_cover(int count, const std::function<int(int, i
       if (good < last) bad = std::min(bad, last);
       return good >= last;
     };
-    if (!ask(first)) throw InfeasibleError("no size serves height " + std::to_string(first + 1) + " of the range");
+    if (!ask(first)) {
+      cover.outcome = Outcome::infeasible("no size serves height " + std::to_string(first + 1) + " of the range");
+      return cover;
+    }
     for (int len = 2; first + len - 1 < count && bad == count; len *= 2) {
       if (first + len - 1 > good) ask(first + len - 1);
     }
@@ -35,7 +37,7 @@ std::vector<SizeInterval> greedy_cover(int count, const std::function<int(int, i
     sizes.push_back({first, good});
     first = good + 1;
   }
-  return sizes;
+  return cover;
 }
 
 }  // namespace synth::problems

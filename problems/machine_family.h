@@ -3,6 +3,7 @@
 #include <functional>
 #include <vector>
 
+#include "common/outcome.h"
 #include "problems/path_synthesis_problem.h"
 
 namespace synth::problems {
@@ -25,9 +26,12 @@ struct SizeInterval {
 // `first`: it returns `last` when first..last is served, else the highest k
 // below it for which first..k is known served by what it tried (first - 1
 // if none), which the search takes as served without asking again. It must
-// serve first..first (a height no size serves is an error of the caller's:
-// InfeasibleError naming the index). The next interval starts one above
-// the last.
-std::vector<SizeInterval> greedy_cover(int count, const std::function<int(int first, int last)>& served_through);
+// serve first..first, or the cover is infeasible there (the intervals
+// found below it kept). The next interval starts one above the last.
+struct SizeCover {
+  Outcome outcome;
+  std::vector<SizeInterval> sizes;
+};
+SizeCover greedy_cover(int count, const std::function<int(int first, int last)>& served_through);
 
 }  // namespace synth::problems

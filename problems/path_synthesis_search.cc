@@ -312,16 +312,16 @@ class Best {
                          : objective_ == Objective::kSum  ? weighted_sum_distance(spec_, ev)
                                                           : weighted_mean_square_distance(spec_, r.state);
     if (ev.feasible()) ++result_->feasible_designs;
-    const bool better = ev.feasible() ? (!result_->found || value < value_)
-                                      : (!result_->found && (ev.violations.size() < violations_ ||
+    const bool better = ev.feasible() ? (!result_->found() || value < value_)
+                                      : (!result_->found() && (ev.violations.size() < violations_ ||
                                                              (ev.violations.size() == violations_ && value < value_)));
     if (have_ && !better) return;
     have_ = true;
-    result_->found = result_->found || ev.feasible();
     value_ = value;
     violations_ = ev.violations.size();
     result_->design = r.state;
     result_->evaluation = std::move(ev);
+    result_->outcome = linkage_outcome(result_->evaluation);
     result_->solver_status = r.status;
     result_->from_cognate = r.cognate;
   }
@@ -599,7 +599,7 @@ void synthesize_with_cam(const SynthesisSpec& spec, const SearchOptions& options
     std::ostringstream m;
     m << "cam-aware: " << arrived.size() << " of " << walked << " walks reached alpha_max "
       << rad_to_deg(spec.cam->alpha_max) << " deg within the cam bounds; best J = "
-      << (result->found ? result->evaluation.sum_distance : std::nan("")) << " m";
+      << (result->found() ? result->evaluation.sum_distance : std::nan("")) << " m";
     options.progress(m.str());
   }
 }
@@ -639,7 +639,7 @@ SearchResult synthesize_path(const SynthesisSpec& spec, const SearchOptions& opt
     if (options.progress) {
       std::ostringstream m;
       m << "walked " << walked << " designs of the relaxed problem to the requested limits: best J = "
-        << (result.found ? result.evaluation.sum_distance : std::nan(""));
+        << (result.found() ? result.evaluation.sum_distance : std::nan(""));
       options.progress(m.str());
     }
   }

@@ -24,7 +24,10 @@ struct SearchOptions {
 };
 
 struct SearchResult {
-  bool found = false;          // a design passing every check
+  // Solved: `design` passes every check. Infeasible: none did; `design` is
+  // the least infeasible, at its first violation (linkage_outcome).
+  Outcome outcome = Outcome::infeasible("no design found");
+  bool found() const { return outcome.solved(); }
   LinkageState design;         // the best feasible design, else the least infeasible
   LinkageEvaluation evaluation;
   std::string solver_status;   // of the local solve that produced `design`

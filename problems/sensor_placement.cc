@@ -129,7 +129,8 @@ Placement optimize_placement(const PedallingSetup& setup, const PlacementOptions
       best.status = res.status;
     }
   }
-  if (!std::isfinite(best.max_deg)) throw InfeasibleError("placement optimization: no start converged");
+  best.outcome = std::isfinite(best.max_deg) ? Outcome::success()
+                                             : Outcome::solver_failure("placement optimization: no start converged");
   return best;
 }
 

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <string>
 
+#include "common/outcome.h"
 #include "problems/sensor_error.h"
 
 namespace synth::problems {
@@ -26,6 +27,8 @@ struct PlacementOptions {
 };
 
 struct Placement {
+  // A solver failure when no start of the search converged (the rest unset).
+  Outcome outcome = Outcome::solver_failure("not placed");
   std::string segment;
   geometry::Vec2<double> r1, r2;  // m, segment frame
   double max_deg = 0;             // worst case over 360 crank angles, re-evaluated

@@ -43,6 +43,10 @@ SensorStudy sensor_study(const std::vector<SeparatedSetup>& setups, const Sensor
     po.segment = segment;
     tell("optimizing the " + segment + " placement");
     const Placement pl = optimize_placement(reference.setup, po);
+    if (!pl.outcome.solved()) {
+      study.outcome = pl.outcome;
+      return study;
+    }
     study.placements.push_back(
         {o.precision_percent.back(), reference.separation, std::hypot(pl.r2.x - pl.r1.x, pl.r2.y - pl.r1.y), pl});
   }

@@ -40,6 +40,7 @@ struct PlacementRow {
 };
 
 struct SensorStudy {
+  Outcome outcome;  // the first placement's that was not solved, if any
   std::vector<SensorErrorRow> errors;  // by separation, then precision, then segment
   std::vector<PlacementRow> placements;
 };

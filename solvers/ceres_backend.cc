@@ -136,7 +136,7 @@ SolveResult solve_with_ceres(ConstrainedLeastSquares& problem, const CeresOption
     result.status += " (final point does not evaluate)";
   }
   result.objective = f;
-  result.feasible = evaluated && feasible_within(result.max_violation, options.feasibility_tolerance);
+  result.outcome = solve_outcome(evaluated, result.converged, result.max_violation, options.feasibility_tolerance, result.status);
   return result;
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace synth::solvers {
@@ -91,6 +92,15 @@ bool ConstrainedLeastSquares::max_violation(double* value) const {
 }
 
 bool feasible_within(double max_violation, double tolerance) { return max_violation <= tolerance; }
+
+Outcome solve_outcome(bool evaluated, bool answered, double max_violation, double tolerance, const std::string& status) {
+  if (!evaluated) return Outcome::solver_failure("the final point does not evaluate (" + status + ")");
+  if (feasible_within(max_violation, tolerance)) return Outcome::success();
+  std::ostringstream m;
+  m << "a constraint is violated by " << max_violation << " (tolerance " << tolerance << ") at the final point (" << status << ")";
+  if (!answered) return Outcome::solver_failure(m.str());
+  return Outcome::missed("max_violation", max_violation, tolerance, m.str());
+}
 
 const char* to_string(Backend b) { return b == Backend::kIpopt ? "ipopt" : "ceres"; }
 

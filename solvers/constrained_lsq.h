@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "common/outcome.h"
+
 namespace ceres {
 class CostFunction;
 }
@@ -68,9 +70,12 @@ class ConstrainedLeastSquares {
 
 struct SolveResult {
   bool converged = false;       // the backend reports a (local) solution
-  // max_violation <= the options' feasibility_tolerance, converged or not:
-  // the same test in both backends (feasible_within).
-  bool feasible = false;
+  // Solved: max_violation <= the options' feasibility_tolerance, converged
+  // or not (the same test in both backends: solve_outcome). Infeasible: the
+  // backend's answer misses it (check "max_violation"). Solver failure: it
+  // stopped with no usable point.
+  Outcome outcome = Outcome::solver_failure("not solved");
+  bool feasible() const { return outcome.solved(); }
   std::string status;           // backend's own words
   int iterations = 0;
   double objective = 0.0;
@@ -104,6 +109,11 @@ struct IpoptOptions {
 // The feasibility test of both backends: every constraint and bound, exact
 // (unscaled, unrelaxed), violated by at most `tolerance`.
 bool feasible_within(double max_violation, double tolerance);
+// The outcome of a solve by that test: `evaluated` (objective and
+// constraints computable at the final point), `answered` (the backend
+// stopped at a point it stands by: converged, or reported the problem
+// locally infeasible) and the final point's max_violation.
+Outcome solve_outcome(bool evaluated, bool answered, double max_violation, double tolerance, const std::string& status);
 
 SolveResult solve_with_ceres(ConstrainedLeastSquares& problem, const CeresOptions& options);
 // Initializes Ceres' logging (glog) once, to stderr only and errors only:

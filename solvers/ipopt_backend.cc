@@ -347,6 +347,7 @@ SolveResult solve_with_ipopt(ConstrainedLeastSquares& problem, const IpoptOption
   SolveResult result;
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
     result.status = "IPOPT_INITIALIZE_FAILED";
+    result.outcome = Outcome::solver_failure("Ipopt did not initialize");
     return result;
   }
   const Ipopt::ApplicationReturnStatus rs = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
@@ -360,7 +361,8 @@ SolveResult solve_with_ipopt(ConstrainedLeastSquares& problem, const IpoptOption
     result.converged = false;
   }
   result.objective = f;
-  result.feasible = evaluated && feasible_within(result.max_violation, options.feasibility_tolerance);
+  const bool answered = result.converged || nlp->status() == Ipopt::LOCAL_INFEASIBILITY;
+  result.outcome = solve_outcome(evaluated, answered, result.max_violation, options.feasibility_tolerance, result.status);
   return result;
 }
 

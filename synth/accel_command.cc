@@ -17,6 +17,7 @@
 #include "problems/sensor_study.h"
 #include "synth/atomic_file.h"
 #include "synth/csv_table.h"
+#include "synth/unsolved_exit.h"
 
 namespace synth {
 namespace {
@@ -281,6 +282,7 @@ int run_sensors(const SensorsCommandOptions& o, std::ostream& out, std::ostream&
   }
   const problems::SensorStudy study =
       problems::sensor_study(setups, so, [&](const std::string& step) { if (!o.quiet) err << "  " << step << "\n"; });
+  if (!study.outcome.solved()) return unsolved_exit(study.outcome, err);
   const bool monte_carlo = o.monte_carlo > 0;
   json rows = json::array();
   for (const problems::SensorErrorRow& r : study.errors) {

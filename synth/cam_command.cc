@@ -14,6 +14,7 @@
 #include "synth/atomic_file.h"
 #include "synth/cam_drawing.h"
 #include "synth/stage_flags.h"
+#include "synth/unsolved_exit.h"
 
 namespace synth {
 
@@ -41,6 +42,7 @@ int run_cam(const CamCommandOptions& o, std::ostream& out, std::ostream& err) {
       throw named_as_flag(e, "cam");
     }
   }();
+  if (!stage.outcome.solved()) return unsolved_exit(stage.outcome, err);
   const problems::CamSpec& spec = stage.spec;
   const problems::CamDesign& d = stage.design;
   const problems::CamSimulation& sim = stage.simulation;

@@ -2,7 +2,7 @@
 
 #include <optional>
 
-#include "synth/sweep_similar.h"
+#include "trainer/sweep_similar.h"
 
 #include <omp.h>
 
@@ -51,8 +51,9 @@ std::vector<json> design_cases(const std::vector<DesignCase>& grid, const std::v
     std::ostringstream quiet_log;
     try {
       const DesignRun run = anchors ? anchors->design(c, config, quiet_log) : run_pipeline(config, quiet_log);
-      rows[static_cast<size_t>(i)] = sweep_row(c.height, c.thigh, c.shank, &run, "");
-    } catch (const InfeasibleError& e) {
+      const bool passed = run.outcome.solved();
+      rows[static_cast<size_t>(i)] = sweep_row(c.height, c.thigh, c.shank, passed ? &run : nullptr, run.outcome.reason);
+    } catch (const InfeasibleError& e) {  // a dead end no stage turned into its outcome: this row's, not the run's end
       rows[static_cast<size_t>(i)] = sweep_row(c.height, c.thigh, c.shank, nullptr, e.what());
     } catch (const InputError& e) {
       // A patient the linkage stage refuses is this row's failure; any other bad value is the sweep's.

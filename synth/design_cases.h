@@ -11,25 +11,15 @@
 
 #include "common/input_error.h"
 #include "synth/design_command.h"
+#include "trainer/design_case.h"
 
 namespace synth {
-
-// One patient: a height (Winter's leg of it) or, when measured,
-// the thigh and shank (height then only labels the row).
-struct DesignCase {
-  double height, thigh, shank;
-  bool measured;
-  std::string id;  // empty in a height sweep
-  // Where the patient's values came from (DesignConfig::origin): an
-  // InputError naming one of them is this case's failure, not the run's.
-  std::string height_origin = "--from/--to/--step", thigh_origin = "--thigh-ratio", shank_origin = "--shank-ratio";
-};
 
 // The sweep_row of each of `cases` (a slice of `grid`), in order, with
 // `jobs` threads; progress on `err` unless quiet. Unless `independent`,
 // each leg proportion's middle patient of the whole grid is searched and
 // scaled to the others, every copy judged by the exact stages
-// (synth/sweep_similar.h). A design that fails a check is its row's
+// (trainer/sweep_similar.h). A design that fails a check is its row's
 // failure; an InputError of the configuration (not of the patient) is
 // thrown after the loop, the first case's first.
 std::vector<nlohmann::json> design_cases(const std::vector<DesignCase>& grid, const std::vector<DesignCase>& cases,

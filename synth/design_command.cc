@@ -21,6 +21,7 @@
 #include "synth/interrupt_cleanup.h"
 #include "synth/report_figures.h"
 #include "synth/report_html.h"
+#include "synth/unsolved_exit.h"
 
 namespace synth {
 namespace {
@@ -84,6 +85,7 @@ int run_design(const DesignCommandOptions& o, std::ostream& out, std::ostream& e
   if (std::filesystem::is_directory(o.output_dir)) remove_stale_staging(o.output_dir);
   config.linkage.quiet = config.timing.quiet = config.cam.quiet = o.quiet;
   const DesignRun run = run_pipeline(config, err);
+  if (!run.outcome.solved()) return unsolved_exit(run.outcome, err);
   const LinkageStage& linkage = run.linkage;
   const TimingStage& timing = run.timing;
   const CamStage& cam = run.cam;
@@ -93,7 +95,9 @@ int run_design(const DesignCommandOptions& o, std::ostream& out, std::ostream& e
   const problems::CamSimulation& sim = cam.simulation;
   const int outside = sim.right.outside_band + sim.left.outside_band;
 
-  const problems::MachineExtent extent = design_extent(cam);
+  problems::MachineExtent extent;
+  const Outcome machine = design_extent(cam, &extent);
+  if (!machine.solved()) return unsolved_exit(machine, err);
   const json doc = design_document(config, run, extent, o.config_file, o.settings);
   // All or nothing: every file is written into a private staging folder
   // inside DIR and moved into place only when all of them are complete, so

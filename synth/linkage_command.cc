@@ -7,6 +7,7 @@
 #include "common/units.h"
 #include "synth/atomic_file.h"
 #include "synth/stage_flags.h"
+#include "synth/unsolved_exit.h"
 
 namespace synth {
 
@@ -20,6 +21,7 @@ int run_linkage(const LinkageCommandOptions& o, std::ostream& out, std::ostream&
       throw named_as_flag(e, "linkage");
     }
   }();
+  if (!stage.searched()) return unsolved_exit(stage.outcome, err);
   const problems::SearchResult& result = stage.result;
   const std::string text = stage.doc.dump(1) + "\n";
   write_outputs({{"-o", o.output_file, text}}, inputs);
@@ -29,7 +31,7 @@ int run_linkage(const LinkageCommandOptions& o, std::ostream& out, std::ostream&
     const problems::LinkageEvaluation& ev = result.evaluation;
     const geometry::FourBar& fb = result.design.linkage;
     out << std::fixed << std::setprecision(4);
-    out << (result.found ? "design found" : "NO DESIGN MEETS EVERY CONDITION (closest shown)") << "\n";
+    out << (result.found() ? "design found" : "NO DESIGN MEETS EVERY CONDITION (closest shown)") << "\n";
     out << "  J = sum of distances  " << ev.sum_distance << " m   (rms " << ev.rms_distance << ", max "
         << ev.max_distance << ")\n";
     out << "  crank " << fb.crank() << "  coupler " << fb.coupler() << "  rocker " << fb.rocker() << "  frame "
@@ -46,11 +48,11 @@ int run_linkage(const LinkageCommandOptions& o, std::ostream& out, std::ostream&
     for (const problems::Violation& v : ev.violations) out << "  violated: " << problems::describe(v) << "\n";
     if (!o.output_file.empty()) out << "  written to " << o.output_file << "\n";
   }
-  if (!result.found) {
+  if (!result.found()) {
     err << "synth linkage: no design satisfies every condition";
     if (!result.evaluation.violations.empty()) err << "; closest misses " << problems::describe(result.evaluation.violations.front());
     err << "\n";
-    return 3;
+    return kUnsolvedExit;
   }
   return 0;
 }

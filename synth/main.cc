@@ -494,6 +494,8 @@ int main(int argc, char** argv) {
     std::cerr << "synth: " << e.what() << "\n";
     return 2;
   } catch (const synth::InfeasibleError& e) {
+    // The commands return their outcomes (unsolved_exit); a dead end deep in
+    // a model that no stage turned into one still ends as "no solution".
     std::cerr << "synth: infeasible: " << e.what() << "\n";
     return 3;
   } catch (const std::exception& e) {

@@ -57,8 +57,12 @@ const FlagTable& flags() {
 }  // namespace
 
 InputError named_as_flag(const InputError& e, const std::string& section) {
-  const auto f = flags().find({section, e.field()});
-  return f == flags().end() ? e : InputError(f->second, e.value(), e.why());
+  const auto flag = [&](const std::string& key) {
+    const auto f = flags().find({section, key});
+    return f == flags().end() ? std::string() : f->second;
+  };
+  const std::string field = flag(e.field());
+  return InputError(field.empty() ? e.field() : field, e.value(), with_keys_named(e.why(), flag));
 }
 
 }  // namespace synth

@@ -22,7 +22,7 @@
 #include "synth/patients_file.h"
 #include "synth/shard.h"
 #include "synth/sweep_report.h"
-#include "synth/sweep_similar.h"
+#include "trainer/sweep_similar.h"
 
 namespace synth {
 namespace {
@@ -292,7 +292,7 @@ int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostr
   std::vector<DesignCase> cases;
   for (double h : heights) {
     for (double t : thigh) {
-      for (double s : shank) cases.push_back({h, t * h, s * h, measured, ""});
+      for (double s : shank) cases.push_back({h, t * h, s * h, measured, "", "--from/--to/--step", "--thigh-ratio", "--shank-ratio"});
     }
   }
   const std::vector<json> rows = design_cases(cases, shard.slice(cases), base, o.jobs, o.independent, o.quiet, err);

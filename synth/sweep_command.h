@@ -25,7 +25,7 @@ struct SweepRunOptions {
   bool json_stdout = false;
   bool quiet = false;
   // Every design searched on its own (false: each leg proportion's anchor
-  // is searched and scaled to the other heights, synth/sweep_similar.h).
+  // is searched and scaled to the other heights, trainer/sweep_similar.h).
   bool independent = false;
 };
 

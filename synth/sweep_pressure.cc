@@ -62,15 +62,15 @@ int sweep_pressure(const SweepPressureOptions& o, std::ostream& out, std::ostrea
       if (!o.quiet) err << "  " << (dir > 0 ? "ccw" : "cw") << " alpha_max " << a << " deg\n";
       const problems::CamDesign d = problems::design_cam(spec);
       json row;
-      if (d.feasible) {
+      if (d.feasible()) {
         row = problems::cam_to_json(spec, d, scale);
         row["feasible"] = true;
       } else {
         row = {{"direction", dir > 0 ? "ccw" : "cw"},
                {"alpha_max_deg", a},
                {"feasible", false},
-               {"reason", d.infeasible_reason},
-               {"smallest_feasible_alpha_deg", std::isfinite(d.smallest_feasible_alpha) ? json(rad_to_deg(d.smallest_feasible_alpha)) : json(nullptr)}};
+               {"reason", d.outcome.reason},
+               {"smallest_feasible_alpha_deg", d.outcome.check == "alpha_max_deg" ? json(d.outcome.bound) : json(nullptr)}};
       }
       rows.push_back(row);
     }

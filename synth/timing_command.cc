@@ -10,6 +10,7 @@
 #include "common/units.h"
 #include "synth/atomic_file.h"
 #include "synth/stage_flags.h"
+#include "synth/unsolved_exit.h"
 
 namespace synth {
 
@@ -24,12 +25,13 @@ int run_timing(const TimingCommandOptions& o, std::ostream& out, std::ostream& e
     try {
       timing_fit_options(o);  // the options are checked before the file's contents
       TimingStage stage = timing_stage(o, timing_source_from_json(doc, o.linkage_file, o.gait_file), o.linkage_file, err);
-      stage.doc["source_linkage"] = linkage_record(doc);
+      if (stage.outcome.solved()) stage.doc["source_linkage"] = linkage_record(doc);
       return stage;
     } catch (const InputError& e) {
       throw named_as_flag(e, "timing");
     }
   }();
+  if (!stage.outcome.solved()) return unsolved_exit(stage.outcome, err);
   const problems::TimingMap& map = stage.map;
   const problems::TimingResult& timing = stage.timing;
   const problems::FollowerResult& follower = stage.follower;

@@ -12,7 +12,7 @@ struct TimingCommandOptions : TimingStageOptions {
   bool json_stdout = false;
 };
 
-// Returns the exit status (0). Throws InputError / InfeasibleError.
+// Returns the exit status (0, or 3 when no timing exists: unsolved_exit). Throws InputError.
 int run_timing(const TimingCommandOptions& o, std::ostream& out, std::ostream& err);
 
 }  // namespace synth

@@ -345,8 +345,12 @@ int run_tradeoff(const TradeoffOptions& o, std::ostream& out, std::ostream& err)
     std::string failure;
     try {
       const DesignRun run = run_pipeline(configs[k], quiet);
-      rows[k] = cell_row(mine[k], &run, "");
-    } catch (const InfeasibleError& e) {
+      if (run.outcome.solved()) {
+        rows[k] = cell_row(mine[k], &run, "");
+      } else {
+        failure = run.outcome.reason;
+      }
+    } catch (const InfeasibleError& e) {  // a dead end no stage turned into its outcome: this cell's
       failure = e.what();
     } catch (const InputError& e) {
       bad_input.set(k, e);

@@ -33,6 +33,7 @@ synth_test(patients_file_test)
 synth_test(adjustable_test)
 synth_test(sweep_similar_test)
 synth_test(stage_handoff_test)
+synth_test(outcome_test)
 target_compile_definitions(cam_test PRIVATE SYNTH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 add_test(NAME layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers.sh)

@@ -27,7 +27,7 @@ const LinkageState& design_175() {
     o.starts = 20;
     o.objective = Objective::kSum;
     const SearchResult r = synthesize_path(spec_at(1.75), o);
-    EXPECT_TRUE(r.found);
+    EXPECT_TRUE(r.found());
     return r.design;
   }();
   return d;
@@ -192,7 +192,9 @@ TEST(MachineFamily, GreedyCoverIsTheFewestWithNoGapOrOverlap) {
     int asked_yes_no = 0;
     for (const auto& served_through : {std::function<int(int, int)>(yes_no), std::function<int(int, int)>(with_prefix)}) {
       asked = 0;
-      const std::vector<SizeInterval> sizes = greedy_cover(n, served_through);
+      const SizeCover cover = greedy_cover(n, served_through);
+      ASSERT_TRUE(cover.outcome.solved());
+      const std::vector<SizeInterval>& sizes = cover.sizes;
       int next = 0;
       for (const SizeInterval& s : sizes) {
         EXPECT_EQ(s.first, next);
@@ -209,7 +211,13 @@ TEST(MachineFamily, GreedyCoverIsTheFewestWithNoGapOrOverlap) {
       }
     }
   }
-  EXPECT_THROW(greedy_cover(4, [](int i, int j) { return i == 2 ? i - 1 : std::min(j, i + 1); }), InfeasibleError);
+  // Height 3 served by no size: infeasible there, the sizes below it kept.
+  const SizeCover gap = greedy_cover(4, [](int i, int j) { return i == 2 ? i - 1 : std::min(j, i + 1); });
+  EXPECT_EQ(gap.outcome.status, Status::kInfeasible);
+  EXPECT_NE(gap.outcome.reason.find("height 3"), std::string::npos) << gap.outcome.reason;
+  ASSERT_EQ(gap.sizes.size(), 1u);
+  EXPECT_EQ(gap.sizes[0].first, 0);
+  EXPECT_EQ(gap.sizes[0].last, 1);
 }
 
 }  // namespace

@@ -161,7 +161,7 @@ TEST(CamProxy, SmallestCamAgreesWithTheExactStageWithinFivePercent) {
     const ProxyCam proxy = proxy_smallest_cam(p, theta, d, cam_direction, p.alpha_max);
     const CamDesign exact = exact_cam(theta, d, cam_direction, 50, true);
     ASSERT_TRUE(proxy.feasible) << "lag " << k;
-    ASSERT_TRUE(exact.feasible) << "lag " << k << ": " << exact.infeasible_reason;
+    ASSERT_TRUE(exact.feasible()) << "lag " << k << ": " << exact.outcome.reason;
     EXPECT_NEAR(proxy.prime_radius, exact.prime_radius, 0.05 * exact.prime_radius) << "lag " << k;
     EXPECT_NEAR(proxy.pivot_distance, exact.pivot_distance, 0.05 * exact.pivot_distance) << "lag " << k;
     ++compared;
@@ -189,7 +189,7 @@ TEST(CamProxy, WhatItAcceptsTheExactStageBuildsWithinTheBounds) {
       ASSERT_LE(f.prime_radius, p.max_prime_radius);
       if (f.max_curvature > max_pitch_curvature(p)) continue;  // the proxy would not accept it
       const CamDesign exact = exact_cam(theta, d, cam_direction, 50, false);
-      ASSERT_TRUE(exact.feasible) << "lag " << k << ": " << exact.infeasible_reason;
+      ASSERT_TRUE(exact.feasible()) << "lag " << k << ": " << exact.outcome.reason;
       EXPECT_FALSE(exact.undercut);
       EXPECT_LE(exact.prime_radius, p.max_prime_radius) << "lag " << k << " cam " << cam_direction;
       EXPECT_LE(exact.max_pressure_angle, p.alpha_max + deg_to_rad(0.01));
@@ -221,7 +221,7 @@ TEST(CamProxy, TheSeamIsASampleLikeEveryOther) {
         if (k != 13) continue;  // the exact stage once per direction (it samples every 0.1 deg: aligned)
         const CamDesign ea = exact_cam(theta, d, cam_direction, 50, false);
         const CamDesign eb = exact_cam(rotated, d, cam_direction, 50, false);
-        ASSERT_TRUE(ea.feasible && eb.feasible);
+        ASSERT_TRUE(ea.feasible() && eb.feasible());
         EXPECT_NEAR(ea.prime_radius, eb.prime_radius, 1e-6 * ea.prime_radius) << k;
         EXPECT_NEAR(ea.pivot_distance, eb.pivot_distance, 1e-6 * ea.pivot_distance) << k;
       }

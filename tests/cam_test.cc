@@ -235,7 +235,7 @@ TEST(CamDesign, CgalAndIpoptAgreeAndTheFineCheckHolds) {
     spec.cam_direction = dir;
     spec.allow_undercut = true;
     const problems::CamDesign d = problems::design_cam(spec);
-    ASSERT_TRUE(d.feasible) << d.infeasible_reason;
+    ASSERT_TRUE(d.feasible()) << d.outcome.reason;
     ASSERT_TRUE(d.same_problem);
     EXPECT_LT(d.cgal_ipopt_difference, 1e-6);
     EXPECT_LE(d.max_pressure_angle, spec.alpha_max + deg_to_rad(0.01));
@@ -251,7 +251,7 @@ TEST(CamDesign, NoUndercutByDefault) {
   const problems::CamDesign loose = problems::design_cam(spec);
   spec.allow_undercut = false;
   const problems::CamDesign d = problems::design_cam(spec);
-  ASSERT_TRUE(loose.feasible && d.feasible);
+  ASSERT_TRUE(loose.feasible() && d.feasible());
   EXPECT_TRUE(loose.undercut);
   EXPECT_FALSE(d.undercut);
   EXPECT_GE(d.min_convex_pitch_rho, d.roller_radius * (1 + spec.undercut_margin_ratio) * (1 - 1e-6));
@@ -262,10 +262,13 @@ TEST(CamDesign, NoUndercutByDefault) {
 TEST(CamDesign, InfeasibleLimitReportsTheSmallestFeasible) {
   const problems::CamSpec spec = cosine_spec(60.0, 29.0);
   const problems::CamDesign d = problems::design_cam(spec);
-  EXPECT_FALSE(d.feasible);
-  EXPECT_GT(rad_to_deg(d.smallest_feasible_alpha), 30.0);
-  EXPECT_LT(rad_to_deg(d.smallest_feasible_alpha), 30.2);
-  EXPECT_NE(d.infeasible_reason.find("smallest feasible"), std::string::npos);
+  EXPECT_FALSE(d.feasible());
+  EXPECT_EQ(d.outcome.status, Status::kInfeasible);
+  EXPECT_EQ(d.outcome.check, "alpha_max_deg");
+  EXPECT_EQ(d.outcome.value, 29.0);
+  EXPECT_GT(d.outcome.bound, 30.0);
+  EXPECT_LT(d.outcome.bound, 30.2);
+  EXPECT_NE(d.outcome.reason.find("smallest feasible"), std::string::npos);
 }
 
 TEST(CamAlphaChoice, SmallestLimitWhoseCamFitsTheBound) {
@@ -273,20 +276,23 @@ TEST(CamAlphaChoice, SmallestLimitWhoseCamFitsTheBound) {
   spec.cross_check = false;
   const double step = deg_to_rad(0.1), bound = 0.5;
   const problems::AlphaChoice c = problems::smallest_alpha_within(spec, bound, deg_to_rad(80), step);
-  ASSERT_TRUE(c.found) << c.reason;
+  ASSERT_TRUE(c.outcome.solved()) << c.outcome.reason;
   EXPECT_GT(c.alpha, deg_to_rad(30));  // no cam at or below half the stroke
   EXPECT_NEAR(std::remainder(c.alpha, step), 0.0, 1e-12);
   spec.alpha_max = c.alpha;
   const problems::CamDesign at = problems::design_cam(spec);
-  ASSERT_TRUE(at.feasible);
+  ASSERT_TRUE(at.feasible());
   EXPECT_LE(at.pivot_distance, bound);
   spec.alpha_max = c.alpha - step;  // one grid step below: no cam, or one too large
   const problems::CamDesign below = problems::design_cam(spec);
-  EXPECT_TRUE(!below.feasible || below.pivot_distance > bound) << below.pivot_distance;
+  EXPECT_TRUE(!below.feasible() || below.pivot_distance > bound) << below.pivot_distance;
   // A bound no cam meets is reported with the bound.
   const problems::AlphaChoice none = problems::smallest_alpha_within(spec, 0.01, deg_to_rad(80), step);
-  EXPECT_FALSE(none.found);
-  EXPECT_NE(none.reason.find("pivot distance bound 0.01 m"), std::string::npos) << none.reason;
+  EXPECT_EQ(none.outcome.status, Status::kInfeasible);
+  EXPECT_NE(none.outcome.reason.find("pivot distance bound 0.01 m"), std::string::npos) << none.outcome.reason;
+  EXPECT_EQ(none.outcome.check, "pivot_distance_m");
+  EXPECT_EQ(none.outcome.bound, 0.01);
+  EXPECT_GT(none.outcome.value, 0.01);  // the smallest cam at the top of the range
 }
 
 // --- the stage on the shipped linkage ---------------------------------------
@@ -301,7 +307,7 @@ TEST(CamSimulation, TheCamMakesTheTimingItWasDesignedFor) {
   for (int dir : {-1, 1}) {
     spec.cam_direction = dir;
     const problems::CamDesign d = problems::design_cam(spec);
-    ASSERT_TRUE(d.feasible) << d.infeasible_reason;
+    ASSERT_TRUE(d.feasible()) << d.outcome.reason;
     const problems::CamSimulation s = problems::simulate_cam(t, spec, d, 0.015);
     EXPECT_LT(s.max_crank_error_deg, 0.05);
     EXPECT_LT(s.max_timing_error_deg, 0.05);
@@ -327,7 +333,7 @@ TEST(CamDesign, UndercutFreeCamIsFoundWhereTheRegionOptimumUndercuts) {
   for (double alpha : {58.0, 62.0, 66.0, 70.0}) {
     spec.alpha_max = deg_to_rad(alpha);
     const problems::CamDesign d = problems::design_cam(spec);
-    ASSERT_TRUE(d.feasible) << alpha << " deg: " << d.infeasible_reason;
+    ASSERT_TRUE(d.feasible()) << alpha << " deg: " << d.outcome.reason;
     EXPECT_FALSE(d.undercut) << alpha;
     EXPECT_GE(d.min_convex_pitch_rho, d.roller_radius * (1 + spec.undercut_margin_ratio) * (1 - 1e-6)) << alpha;
     EXPECT_LE(d.max_pressure_angle, spec.alpha_max + deg_to_rad(0.01)) << alpha;
@@ -348,7 +354,7 @@ struct DxfReader : DL_CreationAdapter {
 
 TEST(CamDrawing, DxfReadsBackToTheProfile) {
   const problems::CamDesign d = problems::design_cam(cosine_spec(60.0, 40.0));
-  ASSERT_TRUE(d.feasible);
+  ASSERT_TRUE(d.feasible());
   const std::string path = ::testing::TempDir() + "/cam_test.dxf";
   write_cam_dxf(path, d);
   DxfReader reader;
@@ -386,7 +392,7 @@ std::vector<std::pair<int, std::string>> dxf_pairs(const std::string& text) {
 // writer held before, so the same cam gives the same bytes on every run.
 TEST(CamDrawing, TheDimensionStyleNamesTheWrittenTextStyle) {
   const problems::CamDesign d = problems::design_cam(cosine_spec(60.0, 40.0));
-  ASSERT_TRUE(d.feasible);
+  ASSERT_TRUE(d.feasible());
   const std::string text = cam_dxf_text(d);
   const auto pairs = dxf_pairs(text);
   std::string style_handle, dimstyle_text_style, record;

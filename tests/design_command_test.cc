@@ -100,6 +100,17 @@ TEST(DesignConfig, StageErrorsNameTheKeyTheCommandsTheFlagOrOrigin) {
   const InputError l = error_of([&] { linkage_spec(linkage, nullptr); });
   EXPECT_EQ(l.field(), "starts");
   EXPECT_EQ(named_as_flag(l, "linkage").field(), "--starts");
+  // The options a reason refers to are renamed with it.
+  linkage.starts = 10;
+  linkage.height_m = 1.7;
+  linkage.thigh_m = 0.4;
+  const InputError both = error_of([&] { linkage_spec(linkage, nullptr); });
+  EXPECT_EQ(std::string(both.what()), "height_m = 1.7: give either `height_m` or `thigh_m` and `shank_m`");
+  EXPECT_EQ(std::string(named_as_flag(both, "linkage").what()), "--height = 1.7: give either --height or --thigh and --shank");
+  DesignConfig shortcut;
+  apply_config_setting("linkage.height_m=1.7", &shortcut, "--height");
+  EXPECT_EQ(std::string(named_by_origin(both, "linkage", shortcut).what()),
+            "--height = 1.7: give either --height or linkage.thigh_m and linkage.shank_m");
   // Validation of the whole configuration names the origin before any stage runs.
   DesignConfig bad;
   apply_config_setting("timing.basis=\"spline\"", &bad, "--set");

@@ -18,7 +18,7 @@ problems::SearchResult design(const LinkageCommandOptions& o) {
 }
 
 void expect_acceptable(const problems::SearchResult& r, double j_bound) {
-  ASSERT_TRUE(r.found);
+  ASSERT_TRUE(r.found());
   const problems::LinkageEvaluation& ev = r.evaluation;
   EXPECT_LE(ev.sum_distance, j_bound);
   EXPECT_EQ(ev.ik_failures, 0);
@@ -44,8 +44,8 @@ TEST(LinkageCommand, JointsObjectiveIsNoWorseInZScore) {
   const problems::SearchResult d = design(o);
   o.objective = problems::Objective::kJoints;
   const problems::SearchResult j = design(o);
-  ASSERT_TRUE(d.found);
-  ASSERT_TRUE(j.found);
+  ASSERT_TRUE(d.found());
+  ASSERT_TRUE(j.found());
   EXPECT_LE(j.evaluation.joint_z_mean_square, d.evaluation.joint_z_mean_square + 1e-9);
 }
 

@@ -68,7 +68,7 @@ class MachineDrawing : public ::testing::TestWithParam<int> {
     spec.alpha_max = deg_to_rad(58);
     spec.cross_check = false;
     d = problems::design_cam(spec);
-    ASSERT_TRUE(d.feasible) << d.infeasible_reason;
+    ASSERT_TRUE(d.feasible()) << d.outcome.reason;
     sim = problems::simulate_cam(t, spec, d, 0.015);
     m = problems::machine_layout(t, spec, d, 0.015);
   }

@@ -89,7 +89,7 @@ TEST(PathSynthesis, GlobalSearchRecoversAKnownLinkageFromItsCouplerPoints) {
   o.starts = 120;
   o.refine = 6;
   const SearchResult r = synthesize_path(spec, o);
-  ASSERT_TRUE(r.found);
+  ASSERT_TRUE(r.found());
   EXPECT_LT(r.evaluation.sum_distance, 1e-6);
   EXPECT_TRUE(r.evaluation.in_order);
 }
@@ -101,7 +101,7 @@ TEST(PathSynthesis, CeresAndIpoptAgreeOnASharedInstance) {
   SearchOptions o;  // the default search's start count: its design is the instance
   o.refine = 1;
   const SearchResult seed = synthesize_path(spec, o);
-  ASSERT_TRUE(seed.found);
+  ASSERT_TRUE(seed.found());
   // Perturb the design so that both backends have real work to do.
   LinkageState start = seed.design;
   start.linkage.p[geometry::kCrank] *= 1.03;
@@ -110,8 +110,8 @@ TEST(PathSynthesis, CeresAndIpoptAgreeOnASharedInstance) {
   LinkageState by_ceres = start, by_ipopt = start;
   const solvers::SolveResult rc = solve_local(spec, Objective::kDistance, ConstraintSet::kAll, solvers::Backend::kCeres, &by_ceres);
   const solvers::SolveResult ri = solve_local(spec, Objective::kDistance, ConstraintSet::kAll, solvers::Backend::kIpopt, &by_ipopt);
-  EXPECT_TRUE(rc.feasible) << rc.status;
-  EXPECT_TRUE(ri.feasible) << ri.status;
+  EXPECT_TRUE(rc.feasible()) << rc.status;
+  EXPECT_TRUE(ri.feasible()) << ri.status;
   const LinkageEvaluation ec = evaluate_linkage(spec, by_ceres), ei = evaluate_linkage(spec, by_ipopt);
   EXPECT_TRUE(ec.feasible());
   EXPECT_TRUE(ei.feasible());
@@ -138,14 +138,14 @@ TEST(PathSynthesis, ConstraintsBindWhereTheyShould) {
   o.starts = 40;
   o.refine = 3;
   const SearchResult r = synthesize_path(spec, o);
-  ASSERT_TRUE(r.found);
+  ASSERT_TRUE(r.found());
   EXPECT_EQ(r.evaluation.outside_band, 0);
   EXPECT_EQ(r.evaluation.ik_failures, 0);
   // Tighter band, worse (or equal) fit than the default band's: the constraint is active.
   LinkageStageOptions wide;
   SearchOptions ow = o;
   const SearchResult rw = synthesize_path(linkage_spec(wide, nullptr), ow);
-  ASSERT_TRUE(rw.found);
+  ASSERT_TRUE(rw.found());
   EXPECT_GE(r.evaluation.mean_square_distance, rw.evaluation.mean_square_distance * 0.999);
 }
 

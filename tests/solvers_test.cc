@@ -62,7 +62,7 @@ TEST_P(BothBackends, ReachKnownOptimum) {
   }
   const SolveResult r = use_ipopt ? solve_with_ipopt(p, IpoptOptions{}) : solve_with_ceres(p, CeresOptions{});
   EXPECT_TRUE(r.converged) << r.status;
-  EXPECT_TRUE(r.feasible) << r.max_violation;
+  EXPECT_TRUE(r.feasible()) << r.max_violation;
   // The penalty method stops within its feasibility tolerance of the boundary.
   const double tol = use_ipopt ? 1e-6 : 1e-4;
   EXPECT_NEAR(x, c.ex, tol);
@@ -107,10 +107,24 @@ TEST(Backends, FeasibleIsTheSameTestConvergedOrNot) {
         double violation = 0;
         ASSERT_TRUE(p.max_violation(&violation)) << what;
         EXPECT_EQ(violation, r.max_violation) << what;
-        EXPECT_EQ(r.feasible, violation <= tolerance) << what;
-        if (contradictory) EXPECT_FALSE(r.feasible) << what;
+        EXPECT_EQ(r.feasible(), violation <= tolerance) << what;
+        // Not solved: infeasible at the check max_violation when the
+        // backend stood by its point, a solver failure when it did not.
+        if (!r.feasible()) {
+          EXPECT_EQ(r.outcome.status, r.converged || r.status == "LOCAL_INFEASIBILITY" ? Status::kInfeasible : Status::kSolverFailure)
+              << what;
+          EXPECT_NE(r.outcome.reason.find("tolerance"), std::string::npos) << what;
+        }
+        if (r.outcome.status == Status::kInfeasible) {
+          EXPECT_EQ(r.outcome.check, "max_violation") << what;
+          EXPECT_EQ(r.outcome.value, violation) << what;
+          EXPECT_EQ(r.outcome.bound, tolerance) << what;
+        }
+        if (contradictory) {
+          EXPECT_FALSE(r.feasible()) << what;
+        }
         if (!contradictory && iterations == 200) {
-          EXPECT_TRUE(r.converged && r.feasible) << what;
+          EXPECT_TRUE(r.converged && r.feasible()) << what;
           EXPECT_NEAR(x, std::sqrt(2.0), 1e-3) << what;  // (3, 3) pulled onto the circle of radius 2
         }
       }
@@ -131,7 +145,8 @@ TEST(IpoptBackend, AConvergedPointOutsideTheToleranceIsNotFeasible) {
   const SolveResult r = solve_with_ipopt(p, o);
   EXPECT_TRUE(r.converged) << r.status;
   EXPECT_GT(r.max_violation, o.feasibility_tolerance);
-  EXPECT_FALSE(r.feasible) << r.max_violation;
+  EXPECT_FALSE(r.feasible()) << r.max_violation;
+  EXPECT_EQ(r.outcome.status, Status::kInfeasible) << r.outcome.reason;
 }
 
 // |x| as sqrt(x^2) has a 0/0 slope at 0: the start hands Ipopt a NaN

@@ -1,4 +1,4 @@
-#include "synth/sweep_similar.h"
+#include "trainer/sweep_similar.h"
 
 #include <sstream>
 #include <utility>
@@ -8,6 +8,7 @@
 
 #include "geometry/fourbar.h"
 #include "problems/similar_design.h"
+#include "synth/design_command.h"
 
 namespace synth {
 namespace {

@@ -96,24 +96,31 @@ CamStage cam_stage(const CamStageOptions& o, const problems::TimingDocument& t, 
   } else {
     if (!o.quiet) err << "synth cam: " << origin << ": choosing alpha_max for a cam within " << o.max_pivot_distance_m << " m\n";
     choice = smallest();
-    if (!choice.found) throw InfeasibleError(choice.reason);
+    if (!choice.outcome.solved()) {
+      stage.outcome = choice.outcome;
+      return stage;
+    }
     spec.alpha_max = choice.alpha;
   }
   if (!o.quiet) err << "synth cam: " << origin << ", alpha_max " << rad_to_deg(spec.alpha_max) << " deg, " << o.direction << "\n";
   stage.design = problems::design_cam(spec);
   const problems::CamDesign& d = stage.design;
-  if (!d.feasible) throw InfeasibleError(d.infeasible_reason);
+  if (!d.feasible()) {
+    stage.outcome = d.outcome;
+    return stage;
+  }
   if (d.pivot_distance > o.max_pivot_distance_m) {
     std::ostringstream m;
     m << "the cam's pivot distance " << d.pivot_distance << " m at alpha_max " << rad_to_deg(spec.alpha_max)
       << " deg exceeds the bound " << o.max_pivot_distance_m << " m on the pivot distance";
     const problems::AlphaChoice fix = smallest();
-    if (fix.found) {
+    if (fix.outcome.solved()) {
       m << "; the smallest alpha_max within it is " << rad_to_deg(fix.alpha) << " deg (what alpha_max auto chooses)";
     } else {
-      m << "; " << fix.reason;
+      m << "; " << fix.outcome.reason;
     }
-    throw InfeasibleError(m.str());
+    stage.outcome = Outcome::missed("pivot_distance_m", d.pivot_distance, o.max_pivot_distance_m, m.str());
+    return stage;
   }
   json& doc = stage.doc;
   doc["synth_version"] = SYNTH_VERSION;
@@ -131,9 +138,11 @@ CamStage cam_stage(const CamStageOptions& o, const problems::TimingDocument& t, 
                          {"ceiling_deg", rad_to_deg(kAlphaCeiling)},
                          {"cams_designed", choice.designs}};
   doc["region"] = problems::region_to_json(spec, d);
-  stage.simulation = problems::simulate_cam(t, spec, d, o.shaft_radius_m);
-  stage.machine = problems::machine_layout(t, spec, d, o.shaft_radius_m);
-  doc["simulation"] = problems::simulation_to_json(stage.simulation);
+  stage.outcome = outcome_of([&] {
+    stage.simulation = problems::simulate_cam(t, spec, d, o.shaft_radius_m);
+    stage.machine = problems::machine_layout(t, spec, d, o.shaft_radius_m);
+  });
+  if (stage.outcome.solved()) doc["simulation"] = problems::simulation_to_json(stage.simulation);
   return stage;
 }
 
@@ -148,9 +157,11 @@ CamStage cam_stage_with(const CamStageOptions& o, const problems::TimingDocument
   double diff = t.direction == cam.spec.crank_direction ? 0.0 : kInfinity;
   for (int k = 0; k < 3600; ++k) diff = std::max(diff, std::abs(follower(0.1 * k) - cam.spec.follower(0.1 * k)));
   *profile_difference_deg = diff;
-  stage.simulation = problems::simulate_cam(t, stage.spec, stage.design, o.shaft_radius_m);
-  stage.machine = problems::machine_layout(t, stage.spec, stage.design, o.shaft_radius_m);
-  stage.doc["simulation"] = problems::simulation_to_json(stage.simulation);
+  stage.outcome = outcome_of([&] {
+    stage.simulation = problems::simulate_cam(t, stage.spec, stage.design, o.shaft_radius_m);
+    stage.machine = problems::machine_layout(t, stage.spec, stage.design, o.shaft_radius_m);
+  });
+  if (stage.outcome.solved()) stage.doc["simulation"] = problems::simulation_to_json(stage.simulation);
   return stage;
 }
 

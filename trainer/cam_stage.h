@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/outcome.h"
 #include "problems/cam_design.h"
 #include "problems/cam_simulation.h"
 #include "problems/machine_layout.h"
@@ -51,8 +52,11 @@ problems::CamSpec cam_options_spec(const CamStageOptions& o);
 
 // The cam stage on a timing (read from a `synth timing` document, or the
 // timing stage's handoff; `origin` names it in messages): design, drawing and
-// simulation. Throws InfeasibleError if no cam exists within the limits.
+// simulation. Not solved if no cam exists within the limits (spec and
+// design say how near it came; no document), or if the simulation finds no
+// contact (the design and its document are set).
 struct CamStage {
+  Outcome outcome;
   nlohmann::json doc;
   problems::CamSpec spec;
   problems::CamDesign design;

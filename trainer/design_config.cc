@@ -190,7 +190,28 @@ void apply_config_setting(const std::string& setting, DesignConfig* c, const std
   apply_config_json(json{{section, {{key, value}}}}, origin, c);
 }
 
+namespace {
+
+// A value given by a flag of its own (a shortcut: --height), not by --set or a file.
+bool is_flag(const std::string& origin) { return origin != "--set" && origin.rfind("--", 0) == 0; }
+
+}  // namespace
+
 InputError named_by_origin(const InputError& e, const std::string& section, const DesignConfig& c) {
+  // The options the reason refers to: by the flag that gave them, else by
+  // their place in the configuration.
+  const auto in_config = [&](const std::string& k) {
+    for (const auto& [name, fields] : sections()) {
+      for (const Field& f : fields) {
+        if (name != section || f.name != k) continue;
+        const std::string key = name + "." + k;
+        const auto o = c.origin.find(key);
+        return o != c.origin.end() && is_flag(o->second) ? o->second : key;
+      }
+    }
+    return std::string();
+  };
+  const std::string why = with_keys_named(e.why(), in_config);
   for (const auto& [name, fields] : sections()) {
     for (const Field& f : fields) {
       const std::string key = name + "." + f.name;
@@ -199,11 +220,11 @@ InputError named_by_origin(const InputError& e, const std::string& section, cons
       if (!own && e.field() != key) continue;
       const auto o = c.origin.find(key);
       std::string label = key;
-      if (o != c.origin.end()) label = o->second != "--set" && o->second.rfind("--", 0) == 0 ? o->second : o->second + ": " + key;
-      return InputError(label, e.value(), e.why());
+      if (o != c.origin.end()) label = is_flag(o->second) ? o->second : o->second + ": " + key;
+      return InputError(label, e.value(), why);
     }
   }
-  return e;
+  return InputError(e.field(), e.value(), why);
 }
 
 }  // namespace synth

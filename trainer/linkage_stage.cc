@@ -86,10 +86,10 @@ problems::SynthesisSpec linkage_spec(const LinkageStageOptions& o, std::string* 
 
   if (!o.points_file.empty()) {
     if (o.height_m || o.thigh_m || o.shank_m || !o.gait_file.empty()) {
-      throw InputError("points_file", o.points_file, "cannot be combined with --height, --thigh, --shank or --gait");
+      throw InputError("points_file", o.points_file, "cannot be combined with `height_m`, `thigh_m`, `shank_m` or `gait_file`");
     }
     if (o.objective == problems::Objective::kJoints) {
-      throw InputError("objective", "joints", "needs a gait path (not --points)");
+      throw InputError("objective", "joints", "needs a gait path (not `points_file`)");
     }
     std::vector<geometry::Point2> pts = load_points_file(o.points_file);
     if (!o.open_path && pts.size() > 1 && pts.front().x == pts.back().x && pts.front().y == pts.back().y) pts.pop_back();
@@ -105,11 +105,11 @@ problems::SynthesisSpec linkage_spec(const LinkageStageOptions& o, std::string* 
     spec.closed = !o.open_path;
     what << pts.size() << " target points from " << o.points_file << (o.open_path ? " (open path)" : " (closed path)");
   } else {
-    if (o.open_path) throw InputError("open_path", "", "applies to --points only");
+    if (o.open_path) throw InputError("open_path", "", "applies to `points_file` only");
     geometry::LegLengths leg;
     if (o.thigh_m || o.shank_m) {
-      if (o.height_m) throw InputError("height_m", number_text(*o.height_m), "give either --height or --thigh and --shank");
-      if (!o.thigh_m || !o.shank_m) throw InputError(o.thigh_m ? "shank_m" : "thigh_m", "", "--thigh and --shank go together");
+      if (o.height_m) throw InputError("height_m", number_text(*o.height_m), "give either `height_m` or `thigh_m` and `shank_m`");
+      if (!o.thigh_m || !o.shank_m) throw InputError(o.thigh_m ? "shank_m" : "thigh_m", "", "`thigh_m` and `shank_m` go together");
       for (auto [name, v] : {std::pair{"thigh_m", *o.thigh_m}, std::pair{"shank_m", *o.shank_m}}) {
         require_finite(name, v);
         if (v < kMinSegmentM || v > kMaxSegmentM) throw InputError(name, number_text(v), segment_range());
@@ -138,14 +138,6 @@ problems::SynthesisSpec linkage_spec(const LinkageStageOptions& o, std::string* 
       cond.hip_sd.push_back(s.hip_sd);
       cond.knee_mean.push_back(s.knee_mean);
       cond.knee_sd.push_back(s.knee_sd);
-    }
-    for (size_t i = 0; i < path.samples.size(); ++i) {
-      if (cond.knee_lower(i) > cond.knee_upper(i)) {
-        throw InfeasibleError("gait sample " + std::to_string(i + 1) + ": knee band [" +
-                              number_text(rad_to_deg(cond.knee_mean[i] - o.band_sd * cond.knee_sd[i])) + ", " +
-                              number_text(rad_to_deg(cond.knee_upper(i))) + "] deg lies below the knee margin " +
-                              number_text(o.knee_margin_deg) + " deg: no reachable ankle position satisfies it");
-      }
     }
     spec.leg = cond;
     const double height_equiv = problems::height_from_leg(leg);
@@ -256,10 +248,27 @@ void write_stage_doc(const LinkageStageOptions& o, LinkageStage* stage) {
 
 }  // namespace
 
+Outcome leg_band_outcome(const problems::SynthesisSpec& spec) {
+  if (!spec.leg) return Outcome::success();
+  const problems::LegConditions& cond = *spec.leg;
+  for (size_t i = 0; i < cond.knee_mean.size(); ++i) {
+    if (cond.knee_lower(i) > cond.knee_upper(i)) {
+      return Outcome::missed("knee_band", cond.knee_upper(i), cond.knee_min,
+                             "gait sample " + std::to_string(i + 1) + ": knee band [" +
+                                 number_text(rad_to_deg(cond.knee_mean[i] - cond.band_sd * cond.knee_sd[i])) + ", " +
+                                 number_text(rad_to_deg(cond.knee_upper(i))) + "] deg lies below the knee margin " +
+                                 number_text(rad_to_deg(cond.knee_min)) + " deg: no reachable ankle position satisfies it");
+    }
+  }
+  return Outcome::success();
+}
+
 LinkageStage linkage_stage(const LinkageStageOptions& o, std::ostream& err) {
   LinkageStage stage;
   stage.spec = linkage_spec(o, &stage.description);
   const problems::SynthesisSpec& spec = stage.spec;
+  stage.outcome = leg_band_outcome(spec);
+  if (!stage.outcome.solved()) return stage;
   problems::SearchOptions so = search_options(o);
   if (!o.quiet) {
     err << "synth linkage: " << stage.description << "\n";
@@ -267,12 +276,24 @@ LinkageStage linkage_stage(const LinkageStageOptions& o, std::ostream& err) {
   }
   stage.result = problems::synthesize_path(spec, so);
   if (stage.result.design.theta.size() != spec.targets.size()) {
-    throw InfeasibleError("no start of the search could be placed on the " + std::to_string(spec.targets.size()) +
-                          " targets (" + std::to_string(o.starts) + " starts)");
+    stage.outcome = Outcome::infeasible("no start of the search could be placed on the " + std::to_string(spec.targets.size()) +
+                                        " targets (" + std::to_string(o.starts) + " starts)");
+    return stage;
   }
+  stage.outcome = stage.result.outcome;
   write_stage_doc(o, &stage);
   return stage;
 }
+
+namespace {
+
+// A stage given its design: the knee bands' outcome, then the design's.
+Outcome given_outcome(const LinkageStage& stage) {
+  const Outcome band = leg_band_outcome(stage.spec);
+  return band.solved() ? stage.result.outcome : band;
+}
+
+}  // namespace
 
 LinkageStage given_linkage_stage(const LinkageStageOptions& o, const problems::LinkageState& design) {
   LinkageStage stage;
@@ -280,8 +301,9 @@ LinkageStage given_linkage_stage(const LinkageStageOptions& o, const problems::L
   problems::SearchResult& r = stage.result;
   r.design = design;
   r.evaluation = problems::evaluate_linkage(stage.spec, design);
-  r.found = r.evaluation.feasible();
+  r.outcome = problems::linkage_outcome(r.evaluation);
   r.ranked = {design};
+  stage.outcome = given_outcome(stage);
   write_stage_doc(o, &stage);
   return stage;
 }
@@ -292,6 +314,7 @@ LinkageStage linkage_stage_of(const LinkageStageOptions& o, problems::SynthesisS
   stage.spec = std::move(spec);
   stage.result = std::move(result);
   stage.description = std::move(description);
+  stage.outcome = given_outcome(stage);
   write_stage_doc(o, &stage);
   return stage;
 }

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/outcome.h"
 #include "problems/ankle_trajectory.h"
 #include "problems/path_synthesis_search.h"
 
@@ -60,13 +61,23 @@ problems::SynthesisSpec linkage_spec(const LinkageStageOptions& o, std::string* 
 // The search settings of the options (no progress reporting).
 problems::SearchOptions search_options(const LinkageStageOptions& o);
 
-// The linkage stage: the search and its JSON document (result.found says
-// whether every condition is met).
+// Solved when every knee band clears the knee margin; else infeasible at
+// check knee_band (the band's top at that gait sample and the margin, rad,
+// as a linkage Violation has them): no linkage can meet the request.
+Outcome leg_band_outcome(const problems::SynthesisSpec& spec);
+
+// The linkage stage: the search and its JSON document. Its outcome is the
+// search's (result.outcome); or infeasible with no search when the knee
+// bands rule every design out, or when no start of the search could be
+// placed on the targets (doc unset in both).
 struct LinkageStage {
+  Outcome outcome;
   nlohmann::json doc;
   problems::SynthesisSpec spec;
   problems::SearchResult result;
   std::string description;
+  // The search ran (result and doc are set), whatever it found.
+  bool searched() const { return !doc.is_null(); }
 };
 LinkageStage linkage_stage(const LinkageStageOptions& o, std::ostream& err);
 // The stage of a given design (no search): its spec, exact evaluation and

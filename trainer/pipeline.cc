@@ -62,28 +62,35 @@ problems::CamProxy cam_proxy_of(const DesignConfig& c) {
   return p;
 }
 
-
-// A failed check: recorded, then the stage's InfeasibleError.
+// The run's checks in order, up to the first missed (recorded): that one,
+// or a stage that had no result, is the run's outcome; nothing after it is
+// checked.
 struct CheckList {
-  std::vector<DesignCheck>* checks;
+  DesignRun* run;
+  bool ok() const { return run->outcome.solved(); }
   void require(const std::string& stage, const std::string& check, double value, double bound, bool pass) {
-    checks->push_back({stage, check, value, bound, pass});
+    if (!ok()) return;
+    run->checks.push_back({stage, check, value, bound, pass});
     if (!pass) {
       std::ostringstream s;
       s << "stage " << stage << ": check " << check << " failed: " << value << " (bound " << bound << ")";
-      throw InfeasibleError(s.str());
+      run->outcome = Outcome::missed(check, value, bound, s.str());
     }
+  }
+  // Whether the run goes on: a stage with no result makes its outcome,
+  // named by the stage, the run's.
+  bool stage(const char* name, const Outcome& o) {
+    if (ok() && !o.solved()) run->outcome = o.within(std::string("stage ") + name);
+    return ok();
   }
 };
 
-// Each stage's own infeasibility is reported with the stage's name, and
-// its bad input by where the value came from.
+// A stage's bad input is reported by where the value came from (its
+// infeasibility is its result's outcome).
 template <typename Body>
 auto in_stage(const char* name, const DesignConfig& config, Body&& body) {
   try {
     return body();
-  } catch (const InfeasibleError& e) {
-    throw InfeasibleError(std::string("stage ") + name + ": " + e.what());
   } catch (const InputError& e) {
     throw named_by_origin(e, name, config);
   }
@@ -101,18 +108,22 @@ CamStage smaller_cam(const CamStageOptions& o, const problems::TimingDocument& t
   if (o.direction != "either") return cam_stage(o, timing, "timing stage", err);
   std::optional<CamStage> best;
   std::string why;
+  Status status = Status::kSolverFailure;  // infeasible unless no direction had an answer either way
   for (const char* d : {"cw", "ccw"}) {
     CamStageOptions one = o;
     one.direction = d;
-    try {
-      CamStage c = cam_stage(one, timing, "timing stage", err);
-      if (!best || c.design.pivot_distance < best->design.pivot_distance) best = std::move(c);
-    } catch (const InfeasibleError& e) {
-      why += std::string(why.empty() ? "" : "; ") + d + ": " + e.what();
+    CamStage c = cam_stage(one, timing, "timing stage", err);
+    if (!c.outcome.solved()) {
+      why += std::string(why.empty() ? "" : "; ") + d + ": " + c.outcome.reason;
+      if (c.outcome.status == Status::kInfeasible) status = Status::kInfeasible;
+    } else if (!best || c.design.pivot_distance < best->design.pivot_distance) {
+      best = std::move(c);
     }
   }
-  if (!best) throw InfeasibleError(why);
-  return *best;
+  if (best) return *best;
+  CamStage none;
+  none.outcome = status == Status::kInfeasible ? Outcome::infeasible(why) : Outcome::solver_failure(why);
+  return none;
 }
 
 // Timing, follower profile and gears; then the cam and the simulation, each checked.
@@ -125,17 +136,22 @@ void run_timing_and_cam(const DesignConfig& config, TimingStageOptions timing_op
     timing_options.degree = linkage.spec.cam->interpolation->harmonics;
     cam_options.direction = linkage.result.design.cam.cam_direction > 0 ? "ccw" : "cw";
   }
+  if (!c->ok()) return;
   run->timing = in_stage("timing", config, [&] { return timing_stage(timing_options, timing_source(linkage, "linkage stage"), "linkage stage", err); });
+  if (!c->stage("timing", run->timing.outcome)) return;
   run->timing.doc["source_linkage"] = linkage_record(linkage.doc);
   const TimingStage& timing = run->timing;
   c->require("timing", "seam_residual", timing.timing.fit.seam_residual, 1e-9, timing.timing.fit.seam_residual <= 1e-9);
   c->require("timing", "ik_failures", timing.timing.joints.ik_failures, 0, timing.timing.joints.ik_failures == 0);
+  if (!c->ok()) return;
   if (machine_cam) {
     double diff = 0;
     run->cam = in_stage("cam", config, [&] { return cam_stage_with(cam_options, timing.handoff, *machine_cam, &diff); });
+    if (!c->stage("cam", run->cam.outcome)) return;
     c->require("cam", "profile_difference_deg", diff, kSameProfileDeg, diff <= kSameProfileDeg);
   } else {
     run->cam = in_stage("cam", config, [&] { return smaller_cam(cam_options, timing.handoff, err); });
+    if (!c->stage("cam", run->cam.outcome)) return;
   }
   const problems::CamDesign& d = run->cam.design;
   const problems::CamSimulation& sim = run->cam.simulation;
@@ -183,10 +199,9 @@ std::string judged_reach(const DesignConfig& config, const LinkageStage& linkage
   std::ostringstream m, quiet;
   m << "judged by the exact stages, that linkage (J " << number_text(run.linkage.result.evaluation.sum_distance)
     << " m) ";
-  try {
-    judge_design(c, &run, quiet);
-  } catch (const InfeasibleError& e) {
-    m << "gets no machine at alpha_max " << number_text(alpha_deg) << " deg: " << e.what();
+  judge_design(c, &run, quiet);
+  if (!run.outcome.solved()) {
+    m << "gets no machine at alpha_max " << number_text(alpha_deg) << " deg: " << run.outcome.reason;
     return m.str();
   }
   const problems::CamDesign& d = run.cam.design;
@@ -269,7 +284,7 @@ void validate_design_config(const DesignConfig& config) {
 LinkageStageOptions design_linkage_options(const DesignConfig& config) {
   LinkageStageOptions linkage_options = config.linkage;
   if (config.linkage.cam_aware) {
-    linkage_options.cam = in_stage("linkage", config, [&] { return cam_proxy_of(config); });
+    in_stage("linkage", config, [&] { linkage_options.cam = cam_proxy_of(config); });
     if (!linkage_options.cam_harmonics) linkage_options.cam_harmonics = config.timing.degree;
   }
   return linkage_options;
@@ -284,8 +299,9 @@ json checks_json(const std::vector<DesignCheck>& checks) {
 }
 
 void judge_design(const DesignConfig& config, DesignRun* run, std::ostream& err, const CamStage* machine_cam) {
-  CheckList checks{&run->checks};
+  run->outcome = Outcome::success();
   run->checks.clear();
+  CheckList checks{run};
   check_linkage_stage(run->linkage, &checks);
   run_timing_and_cam(config, config.timing, config.cam, err, run, &checks, machine_cam);
 }
@@ -304,31 +320,25 @@ DesignRun run_pipeline(const DesignConfig& config, std::ostream& err) {
   const LinkageStageOptions linkage_options = design_linkage_options(config);
   run.linkage = in_stage("linkage", config, [&] { return linkage_stage(linkage_options, err); });
   const problems::SearchResult& result = run.linkage.result;
-  if (!result.found) {
-    if (run.linkage.spec.cam) throw InfeasibleError(cam_unreached(config, run.linkage));
-    const problems::LinkageEvaluation& ev = result.evaluation;
-    const std::string first = ev.violations.empty() ? "no design found" : problems::describe(ev.violations.front());
-    throw InfeasibleError("stage linkage: no design meets every condition; closest misses " + first);
+  if (!run.linkage.outcome.solved()) {
+    const bool cam_missed = run.linkage.spec.cam && run.linkage.searched();
+    run.outcome = cam_missed ? Outcome::infeasible(cam_unreached(config, run.linkage)) : run.linkage.outcome.within("stage linkage");
+    return run;
   }
   const size_t judged = std::max<size_t>(1, std::min(kMaxJudgedDesigns, result.ranked.size()));
   for (size_t k = 0;; ++k) {
-    try {
-      judge_design(config, &run, err);
-      return run;
-    } catch (const InfeasibleError& e) {
-      if (k + 1 >= judged) throw;
-      if (!config.linkage.quiet) err << "  design " << k + 1 << " of the linkage search: " << e.what() << "; judging the next\n";
-      select_ranked_design(&run.linkage, k + 1);
-    }
+    judge_design(config, &run, err);
+    if (run.outcome.solved() || k + 1 >= judged) return run;
+    if (!config.linkage.quiet) err << "  design " << k + 1 << " of the linkage search: " << run.outcome.reason << "; judging the next\n";
+    select_ranked_design(&run.linkage, k + 1);
   }
 }
 
-problems::MachineExtent design_extent(const CamStage& cam) {
-  problems::MachineExtent extent;
-  if (!problems::machine_extent(cam.machine, kMachineSamples, &extent)) {
-    throw InfeasibleError("machine: the linkage does not close over the turn");
+Outcome design_extent(const CamStage& cam, problems::MachineExtent* extent) {
+  if (!problems::machine_extent(cam.machine, kMachineSamples, extent)) {
+    return Outcome::infeasible("machine: the linkage does not close over the turn");
   }
-  return extent;
+  return Outcome::success();
 }
 
 json design_document(const DesignConfig& config, const DesignRun& run, const problems::MachineExtent& extent,

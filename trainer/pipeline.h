@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/outcome.h"
 #include "problems/machine_extent.h"
 #include "trainer/cam_stage.h"
 #include "trainer/design_config.h"
@@ -27,9 +28,13 @@ struct DesignCheck {
 // The checks as design.json lists them ({stage, check, value, bound, pass}).
 nlohmann::json checks_json(const std::vector<DesignCheck>& checks);
 
-// One run of the pipeline: every stage, checked in order. Throws
-// InfeasibleError naming the stage (and the check and bound) that failed.
+// One run of the pipeline: every stage, checked in order. Its outcome is
+// solved when every check passed; else infeasible, naming the stage (and
+// the check, its value and bound) that failed, the stages and checks so far
+// recorded. Bad input is thrown (InputError; the configuration's is found
+// by validate_design_config before any stage runs).
 struct DesignRun {
+  Outcome outcome;
   LinkageStage linkage;
   TimingStage timing;
   CamStage cam;
@@ -39,8 +44,8 @@ DesignRun run_pipeline(const DesignConfig& config, std::ostream& err);
 // The linkage stage's options of a configuration (with its cam when cam-aware).
 LinkageStageOptions design_linkage_options(const DesignConfig& config);
 // The stages after the linkage (timing, cam, simulation) on run->linkage and
-// every check of the pipeline (run->checks, from the linkage's own); throws
-// InfeasibleError at the first check missed, the checks so far recorded.
+// every check of the pipeline (run->checks, from the linkage's own), up to
+// the first missed: run->outcome.
 // With `machine_cam`, that cam is the design's (not designed again): the
 // timing's follower profile must be the one it was made for (check
 // profile_difference_deg), and it is simulated with this linkage.
@@ -49,9 +54,9 @@ void judge_design(const DesignConfig& config, DesignRun* run, std::ostream& err,
 // design (run_pipeline does this for the search's ranked designs in turn).
 DesignRun run_pipeline_from_linkage(const DesignConfig& config, LinkageStage linkage, std::ostream& err);
 
-// The room the design's mechanism takes (one leg); throws InfeasibleError
+// The room the design's mechanism takes (one leg), into *extent; infeasible
 // if its linkage does not close over the turn.
-problems::MachineExtent design_extent(const CamStage& cam);
+Outcome design_extent(const CamStage& cam, problems::MachineExtent* extent);
 // design.json: the configuration, every stage's document, the checks and
 // the machine; `config_file` and `settings` as the run was given them.
 nlohmann::json design_document(const DesignConfig& config, const DesignRun& run, const problems::MachineExtent& extent,

@@ -8,6 +8,7 @@
 #include "common/input_error.h"
 #include "common/number_list.h"
 #include "common/option_range.h"
+#include "common/outcome.h"
 #include "common/read_json.h"
 #include "common/units.h"
 #include "problems/gear_train.h"
@@ -91,7 +92,7 @@ TimingSource timing_source(const LinkageStage& linkage, const std::string& origi
   TimingSource s;
   s.context = problems::timing_context(linkage.spec, linkage.result.design, origin);
   s.gait_source = linkage.spec.leg ? linkage.spec.leg->gait_source : "";
-  s.feasible = linkage.result.found;
+  s.feasible = linkage.result.found();
   return s;
 }
 
@@ -108,16 +109,20 @@ TimingStage timing_stage(const TimingStageOptions& o, const TimingSource& source
   }
   TimingStage stage;
   problems::TimingMap& map = stage.map;
-  if (o.crank_angles == "design") {
-    if (ctx.design_theta.empty() || ctx.design_direction == 0) {
-      throw InputError("crank_angles", "design", "the linkage file has no crank_deg per target or no crank_direction");
-    }
-    map = problems::timing_map_from_angles(ctx.linkage, ctx.targets, ctx.design_theta, ctx.design_direction);
-  } else {
-    map = problems::timing_map(ctx.linkage, ctx.targets);
+  if (o.crank_angles == "design" && (ctx.design_theta.empty() || ctx.design_direction == 0)) {
+    throw InputError("crank_angles", "design", "the linkage file has no crank_deg per target or no crank_direction");
   }
-  stage.timing = problems::fit_timing(ctx, map, to);
-  stage.follower = problems::fit_follower(ctx, stage.timing, fo);
+  stage.outcome = outcome_of([&] {
+    map = o.crank_angles == "design"
+              ? problems::timing_map_from_angles(ctx.linkage, ctx.targets, ctx.design_theta, ctx.design_direction)
+              : problems::timing_map(ctx.linkage, ctx.targets);
+  });
+  if (!stage.outcome.solved()) return stage;
+  stage.outcome = outcome_of([&] {
+    stage.timing = problems::fit_timing(ctx, map, to);
+    stage.follower = problems::fit_follower(ctx, stage.timing, fo);
+  });
+  if (!stage.outcome.solved()) return stage;
   stage.gears = problems::gear_options(map.direction);
   json& doc = stage.doc;
   doc["synth_version"] = SYNTH_VERSION;

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/outcome.h"
 #include "problems/follower_profile.h"
 #include "problems/gear_train.h"
 #include "problems/timing_function.h"
@@ -69,7 +70,10 @@ nlohmann::json linkage_record(const nlohmann::json& linkage_doc);
 
 // The timing stage on its linkage (`origin` names it in messages); its
 // document's source_linkage is the caller's to record (linkage_record).
+// Infeasible (the rest unset) when the linkage does not close at a target's
+// crank angle, no ordered match exists, or no fit succeeds.
 struct TimingStage {
+  Outcome outcome;
   nlohmann::json doc;
   problems::TimingMap map;
   problems::TimingResult timing;

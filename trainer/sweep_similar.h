@@ -13,8 +13,8 @@
 #include <optional>
 #include <vector>
 
-#include "synth/design_command.h"
-#include "synth/design_cases.h"
+#include "trainer/design_case.h"
+#include "trainer/pipeline.h"
 
 namespace synth {
 
@@ -26,8 +26,8 @@ enum class SimilarOutcome {
 };
 
 // The design for `config` from `anchor` (a design of run_pipeline): the
-// scaled copy judged by the exact stages, else run_pipeline's own search.
-// Throws what run_pipeline throws for `config`.
+// scaled copy judged by the exact stages, else run_pipeline's own search
+// (its outcome, or the InputError it throws for `config`).
 DesignRun design_from_anchor(const DesignRun& anchor, const DesignConfig& config, std::ostream& err,
                              SimilarOutcome* outcome = nullptr);
 
@@ -43,8 +43,8 @@ class SweepAnchors {
   // configuration. Anchors run in parallel with `jobs` threads.
   SweepAnchors(const std::vector<DesignCase>& grid, const std::vector<DesignCase>& mine,
                const std::function<DesignConfig(const DesignCase&)>& config_of, int jobs);
-  // The patient's design (`config` is config_of(p)); throws what
-  // run_pipeline would.
+  // The patient's design (`config` is config_of(p)), as run_pipeline
+  // would return it (or throw).
   DesignRun design(const DesignCase& p, const DesignConfig& config, std::ostream& err) const;
   // Designs scaled from an anchor (its own included) and searched.
   int scaled() const { return scaled_; }

@@ -1,11 +1,10 @@
-#include "synth/sweep_similar.h"
+#include "trainer/sweep_similar.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <utility>
 
-#include "common/input_error.h"
 #include "common/number_text.h"
 #include "problems/linkage_evaluation.h"
 #include "problems/similar_design.h"
@@ -28,8 +27,8 @@ LinkageStage stage_of(const LinkageStageOptions& options, problems::SynthesisSpe
   problems::SearchResult result;
   result.design = design;
   result.evaluation = problems::evaluate_linkage(spec, design);
-  result.found = result.evaluation.feasible();
-  result.feasible_designs = result.found ? 1 : 0;
+  result.outcome = problems::linkage_outcome(result.evaluation);
+  result.feasible_designs = result.found() ? 1 : 0;
   result.ranked = {design};
   result.solver_status = status;
   return linkage_stage_of(options, std::move(spec), std::move(description), std::move(result));
@@ -43,7 +42,7 @@ constexpr int kAnchorPolishRounds = 40;
 constexpr double kAnchorPolishGain = 1e-9;
 
 DesignRun polished_anchor(const DesignConfig& config, DesignRun run) {
-  if (config.linkage.objective != problems::Objective::kSum) return run;
+  if (config.linkage.objective != problems::Objective::kSum || !run.outcome.solved()) return run;
   const LinkageStage& linkage = run.linkage;
   problems::LinkageState design = linkage.result.design;
   std::string status;
@@ -51,14 +50,11 @@ DesignRun polished_anchor(const DesignConfig& config, DesignRun run) {
   if (!problems::polish_sum_of_distances(linkage.spec, backend, kAnchorPolishRounds, kAnchorPolishGain, &design, &status)) {
     return run;
   }
-  try {
-    std::ostringstream quiet;
-    return run_pipeline_from_linkage(
-        config, stage_of(design_linkage_options(config), linkage.spec, linkage.description, design, "polished: " + status),
-        quiet);
-  } catch (const InfeasibleError&) {
-    return run;  // the polished design fails an exact stage: the search's stands
-  }
+  std::ostringstream quiet;
+  DesignRun polished = run_pipeline_from_linkage(
+      config, stage_of(design_linkage_options(config), linkage.spec, linkage.description, design, "polished: " + status), quiet);
+  if (polished.outcome.solved()) return polished;
+  return run;  // the polished design fails an exact stage: the search's stands
 }
 
 }  // namespace
@@ -85,14 +81,11 @@ DesignRun design_from_anchor(const DesignRun& anchor, const DesignConfig& config
                              number_text(from.leg->leg.thigh) + " m, shank " + number_text(from.leg->leg.shank) + " m";
   LinkageStage stage = stage_of(options, std::move(spec), std::move(description),
                                 problems::scaled_design(anchor.linkage.result.design, factor), status);
-  if (!stage.result.found) return searched(SimilarOutcome::kFailedCheck);
-  try {
-    DesignRun run = run_pipeline_from_linkage(config, std::move(stage), err);
-    if (outcome) *outcome = SimilarOutcome::kScaled;
-    return run;
-  } catch (const InfeasibleError&) {
-    return searched(SimilarOutcome::kFailedCheck);
-  }
+  if (!stage.result.found()) return searched(SimilarOutcome::kFailedCheck);
+  DesignRun run = run_pipeline_from_linkage(config, std::move(stage), err);
+  if (!run.outcome.solved()) return searched(SimilarOutcome::kFailedCheck);
+  if (outcome) *outcome = SimilarOutcome::kScaled;
+  return run;
 }
 
 SweepAnchors::SweepAnchors(const std::vector<DesignCase>& grid, const std::vector<DesignCase>& mine,
@@ -134,10 +127,10 @@ DesignRun SweepAnchors::design(const DesignCase& p, const DesignConfig& config, 
   const Anchor* a = anchor_of(p);
   if (a && same_patient(a->patient, p)) {
     if (a->error) std::rethrow_exception(a->error);
-    ++scaled_;
+    ++(a->run->outcome.solved() ? scaled_ : searched_);
     return *a->run;
   }
-  if (!a || !a->run) {
+  if (!a || !a->run || !a->run->outcome.solved()) {
     ++searched_;
     return run_pipeline(config, err);
   }
@@ -147,7 +140,7 @@ DesignRun SweepAnchors::design(const DesignCase& p, const DesignConfig& config, 
     ++(outcome == SimilarOutcome::kScaled ? scaled_ : searched_);
     return run;
   } catch (...) {
-    ++searched_;  // the search's own failure
+    ++searched_;  // the search's own bad input
     throw;
   }
 }
