@@ -16,6 +16,7 @@
 #include "synth/design_command.h"
 #include "synth/sweep_command.h"
 #include "synth/tradeoff_command.h"
+#include "synth/unsolved_exit.h"
 #include "synth/adjustable_command.h"
 
 namespace {
@@ -496,8 +497,7 @@ int main(int argc, char** argv) {
   } catch (const synth::InfeasibleError& e) {
     // The commands return their outcomes (unsolved_exit); a dead end deep in
     // a model that no stage turned into one still ends as "no solution".
-    std::cerr << "synth: infeasible: " << e.what() << "\n";
-    return 3;
+    return synth::unsolved_exit(synth::Outcome::infeasible(e.what()), std::cerr);
   } catch (const std::exception& e) {
     std::cerr << "synth: internal error: " << e.what() << "\n";
     return 1;

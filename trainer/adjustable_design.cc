@@ -34,19 +34,9 @@ constexpr size_t kMaxDrawnSizes = 10;
 // 31-height problem: 4 minutes). A solve stopped here is judged as it stands.
 constexpr int kFamilySolveIterations = 200;
 
-// The linkage stage's bad input at one height, named as the design names it.
-template <typename Body>
-auto named_as_design(const DesignConfig& c, Body&& body) {
-  try {
-    return body();
-  } catch (const InputError& e) {
-    throw named_by_origin(e, "linkage", c);
-  }
-}
-
 problems::SynthesisSpec height_spec(const DesignConfig& c, double h) {
   const DesignConfig hc = height_config(c, h, true);
-  return named_as_design(hc, [&] { return linkage_spec(design_linkage_options(hc), nullptr); });
+  return named_by_origin_in("linkage", hc, [&] { return linkage_spec(design_linkage_options(hc), nullptr); });
 }
 
 double band_margin(const std::vector<double>& v, const std::function<double(size_t)>& lo,
@@ -101,7 +91,7 @@ HeightJudgement judge_height(const DesignConfig& config, double h, const problem
   j.state = state;
   const DesignConfig hc = height_config(config, h, true);
   DesignRun run;
-  run.linkage = named_as_design(hc, [&] { return given_linkage_stage(design_linkage_options(hc), state); });
+  run.linkage = named_by_origin_in("linkage", hc, [&] { return given_linkage_stage(design_linkage_options(hc), state); });
   j.evaluation = run.linkage.result.evaluation;
   const problems::LegConditions& leg = *run.linkage.spec.leg;
   j.hip_margin_deg = band_margin(j.evaluation.hip, [&](size_t i) { return leg.hip_lower(i); },

@@ -36,6 +36,16 @@ problems::CamObjective objective_of(const std::string& s) {
 // region's size and time grow with them.
 constexpr int kMinCamSamples = 36, kMaxCamSamples = 36000;
 
+// The stage's cam simulated with the timing's linkage and the mechanism
+// laid out; infeasible (no simulation in the document) at a dead end.
+void simulate(const CamStageOptions& o, const problems::TimingDocument& t, CamStage* stage) {
+  stage->outcome = outcome_of([&] {
+    stage->simulation = problems::simulate_cam(t, stage->spec, stage->design, o.shaft_radius_m);
+    stage->machine = problems::machine_layout(t, stage->spec, stage->design, o.shaft_radius_m);
+  });
+  if (stage->outcome.solved()) stage->doc["simulation"] = problems::simulation_to_json(stage->simulation);
+}
+
 }  // namespace
 
 int cam_direction_sign(const std::string& d) {
@@ -138,11 +148,7 @@ CamStage cam_stage(const CamStageOptions& o, const problems::TimingDocument& t, 
                          {"ceiling_deg", rad_to_deg(kAlphaCeiling)},
                          {"cams_designed", choice.designs}};
   doc["region"] = problems::region_to_json(spec, d);
-  stage.outcome = outcome_of([&] {
-    stage.simulation = problems::simulate_cam(t, spec, d, o.shaft_radius_m);
-    stage.machine = problems::machine_layout(t, spec, d, o.shaft_radius_m);
-  });
-  if (stage.outcome.solved()) doc["simulation"] = problems::simulation_to_json(stage.simulation);
+  simulate(o, t, &stage);
   return stage;
 }
 
@@ -157,11 +163,7 @@ CamStage cam_stage_with(const CamStageOptions& o, const problems::TimingDocument
   double diff = t.direction == cam.spec.crank_direction ? 0.0 : kInfinity;
   for (int k = 0; k < 3600; ++k) diff = std::max(diff, std::abs(follower(0.1 * k) - cam.spec.follower(0.1 * k)));
   *profile_difference_deg = diff;
-  stage.outcome = outcome_of([&] {
-    stage.simulation = problems::simulate_cam(t, stage.spec, stage.design, o.shaft_radius_m);
-    stage.machine = problems::machine_layout(t, stage.spec, stage.design, o.shaft_radius_m);
-  });
-  if (stage.outcome.solved()) stage.doc["simulation"] = problems::simulation_to_json(stage.simulation);
+  simulate(o, t, &stage);
   return stage;
 }
 

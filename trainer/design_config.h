@@ -37,5 +37,14 @@ void apply_config_setting(const std::string& setting, DesignConfig* c, const std
 // came from: "FILE: section.key", "--set: section.key", the shortcut's flag,
 // or "section.key" for a default. Any other error as it is.
 InputError named_by_origin(const InputError& e, const std::string& section, const DesignConfig& c);
+// body(), its bad input about `section`'s options renamed by named_by_origin.
+template <typename Body>
+auto named_by_origin_in(const char* section, const DesignConfig& c, Body&& body) {
+  try {
+    return body();
+  } catch (const InputError& e) {
+    throw named_by_origin(e, section, c);
+  }
+}
 
 }  // namespace synth

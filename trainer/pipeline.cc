@@ -85,17 +85,6 @@ struct CheckList {
   }
 };
 
-// A stage's bad input is reported by where the value came from (its
-// infeasibility is its result's outcome).
-template <typename Body>
-auto in_stage(const char* name, const DesignConfig& config, Body&& body) {
-  try {
-    return body();
-  } catch (const InputError& e) {
-    throw named_by_origin(e, name, config);
-  }
-}
-
 void check_linkage_stage(const LinkageStage& linkage, CheckList* c) {
   const problems::LinkageEvaluation& ev = linkage.result.evaluation;
   c->require("linkage", "ik_failures", ev.ik_failures, 0, ev.ik_failures == 0);
@@ -137,7 +126,7 @@ void run_timing_and_cam(const DesignConfig& config, TimingStageOptions timing_op
     cam_options.direction = linkage.result.design.cam.cam_direction > 0 ? "ccw" : "cw";
   }
   if (!c->ok()) return;
-  run->timing = in_stage("timing", config, [&] { return timing_stage(timing_options, timing_source(linkage, "linkage stage"), "linkage stage", err); });
+  run->timing = named_by_origin_in("timing", config, [&] { return timing_stage(timing_options, timing_source(linkage, "linkage stage"), "linkage stage", err); });
   if (!c->stage("timing", run->timing.outcome)) return;
   run->timing.doc["source_linkage"] = linkage_record(linkage.doc);
   const TimingStage& timing = run->timing;
@@ -146,11 +135,11 @@ void run_timing_and_cam(const DesignConfig& config, TimingStageOptions timing_op
   if (!c->ok()) return;
   if (machine_cam) {
     double diff = 0;
-    run->cam = in_stage("cam", config, [&] { return cam_stage_with(cam_options, timing.handoff, *machine_cam, &diff); });
+    run->cam = named_by_origin_in("cam", config, [&] { return cam_stage_with(cam_options, timing.handoff, *machine_cam, &diff); });
     if (!c->stage("cam", run->cam.outcome)) return;
     c->require("cam", "profile_difference_deg", diff, kSameProfileDeg, diff <= kSameProfileDeg);
   } else {
-    run->cam = in_stage("cam", config, [&] { return smaller_cam(cam_options, timing.handoff, err); });
+    run->cam = named_by_origin_in("cam", config, [&] { return smaller_cam(cam_options, timing.handoff, err); });
     if (!c->stage("cam", run->cam.outcome)) return;
   }
   const problems::CamDesign& d = run->cam.design;
@@ -260,13 +249,13 @@ constexpr double kMaxCamBound = 10.0;  // m: no trainer's cam is larger
 }  // namespace
 
 void validate_design_config(const DesignConfig& config) {
-  in_stage("linkage", config, [&] {
+  named_by_origin_in("linkage", config, [&] {
     std::string description;
     linkage_spec(config.linkage, &description);
     if (config.linkage.cam_aware) cam_proxy_of(config);
   });
-  in_stage("timing", config, [&] { timing_fit_options(config.timing); });
-  in_stage("cam", config, [&] {
+  named_by_origin_in("timing", config, [&] { timing_fit_options(config.timing); });
+  named_by_origin_in("cam", config, [&] {
     CamStageOptions cam = config.cam;
     if (cam.direction == "either") cam.direction = "ccw";  // both are tried; each is a valid direction
     cam_options_spec(cam);
@@ -284,7 +273,7 @@ void validate_design_config(const DesignConfig& config) {
 LinkageStageOptions design_linkage_options(const DesignConfig& config) {
   LinkageStageOptions linkage_options = config.linkage;
   if (config.linkage.cam_aware) {
-    in_stage("linkage", config, [&] { linkage_options.cam = cam_proxy_of(config); });
+    named_by_origin_in("linkage", config, [&] { linkage_options.cam = cam_proxy_of(config); });
     if (!linkage_options.cam_harmonics) linkage_options.cam_harmonics = config.timing.degree;
   }
   return linkage_options;
@@ -318,7 +307,7 @@ DesignRun run_pipeline(const DesignConfig& config, std::ostream& err) {
   DesignRun run;
   // 1. Linkage (designed for its cam when linkage.cam_aware).
   const LinkageStageOptions linkage_options = design_linkage_options(config);
-  run.linkage = in_stage("linkage", config, [&] { return linkage_stage(linkage_options, err); });
+  run.linkage = named_by_origin_in("linkage", config, [&] { return linkage_stage(linkage_options, err); });
   const problems::SearchResult& result = run.linkage.result;
   if (!run.linkage.outcome.solved()) {
     const bool cam_missed = run.linkage.spec.cam && run.linkage.searched();
