@@ -94,6 +94,7 @@ add_library(synth_problems STATIC
   problems/ankle_trajectory.cc
   problems/path_synthesis_problem.cc
   problems/path_synthesis_search.cc
+  problems/design_continuation.cc
   problems/linkage_evaluation.cc
   problems/linkage_json.cc
   problems/cycle_fit.cc
@@ -131,7 +132,8 @@ add_library(synth_trainer STATIC
   trainer/design_config.cc
   trainer/pipeline.cc
   trainer/adjustable_design.cc
-  trainer/sweep_similar.cc)
+  trainer/sweep_similar.cc
+  trainer/sweep_continuation.cc)
 target_link_libraries(synth_trainer PUBLIC synth_problems PRIVATE OpenMP::OpenMP_CXX)
 
 # --- synth: the command line --------------------------------------------------

@@ -9,6 +9,7 @@
 #include "geometry/cognates.h"
 #include "geometry/crank_match.h"
 #include "geometry/ordered_match.h"
+#include "problems/design_continuation.h"
 
 namespace synth::problems {
 namespace {
@@ -214,9 +215,13 @@ solvers::SolveResult solve_local(const SynthesisSpec& spec, Objective objective,
   return solvers::solve_with(backend, problem, max_iterations);
 }
 
-// Eq. 2.16 with weights w_i / d_i (d_i from the last round, floored at a
-// twentieth of the mean so no weight runs away) is the sum at its fixed
-// point.
+SynthesisSpec reweighted_for_sum(const SynthesisSpec& spec, const LinkageEvaluation& ev) {
+  SynthesisSpec s = spec;
+  const double floor = 0.05 * ev.sum_distance / static_cast<double>(ev.distance.size());
+  for (size_t i = 0; i < s.weights.size(); ++i) s.weights[i] = spec.weights[i] / std::max(ev.distance[i], floor);
+  return s;
+}
+
 bool polish_sum_of_distances(const SynthesisSpec& spec, solvers::Backend backend, int rounds, double min_gain, LinkageState* state,
                              std::string* status) {
   LinkageEvaluation ev = evaluate_linkage(spec, *state);
@@ -224,9 +229,7 @@ bool polish_sum_of_distances(const SynthesisSpec& spec, solvers::Backend backend
   double sum = weighted_sum_distance(spec, ev);
   bool lowered = false;
   for (int k = 0; k < rounds; ++k) {
-    SynthesisSpec s = spec;
-    const double floor = 0.05 * ev.sum_distance / static_cast<double>(ev.distance.size());
-    for (size_t i = 0; i < s.weights.size(); ++i) s.weights[i] = spec.weights[i] / std::max(ev.distance[i], floor);
+    const SynthesisSpec s = reweighted_for_sum(spec, ev);
     LinkageState next = *state;
     const solvers::SolveResult sr = solve_local(s, Objective::kDistance, ConstraintSet::kAll, backend, &next);
     LinkageEvaluation e = evaluate_linkage(spec, next);
@@ -293,11 +296,11 @@ struct Refined {
   LinkageState state;
   std::string status;
   bool cognate = false;
+  int start = 0;  // with a cam proxy: which design of the search without it was walked
 };
 
-constexpr int kSumRounds = 8;
 void polish_sum(const SynthesisSpec& spec, solvers::Backend backend, Refined* r) {
-  polish_sum_of_distances(spec, backend, kSumRounds, 1e-5, &r->state, &r->status);
+  polish_sum_of_distances(spec, backend, kSearchPolishRounds, kSearchPolishGain, &r->state, &r->status);
 }
 
 // Keeps the best design seen: feasible before infeasible, then fewer
@@ -413,24 +416,20 @@ bool restricted(const PivotRegion& r) {
 bool walk_to_spec(const SynthesisSpec& spec, const PivotRegion& from, Refined* r) {
   const double lag0 = evaluate_linkage(spec, r->state).lag_range;
   const bool lag_walk = spec.max_lag_range && lag0 > *spec.max_lag_range;
-  int steps = restricted(spec.region) ? kRegionSteps : 1;
-  if (lag_walk) steps = std::max(steps, static_cast<int>(std::ceil((lag0 - *spec.max_lag_range) / kLagStep)));
+  ContinuationOptions o;
+  o.steps = restricted(spec.region) ? kRegionSteps : 1;
+  if (lag_walk) o.steps = std::max(o.steps, static_cast<int>(std::ceil((lag0 - *spec.max_lag_range) / kLagStep)));
   auto lerp = [](double a, double b, double t) { return std::isfinite(a) ? a + (b - a) * t : b; };
-  SynthesisSpec s = spec;
-  for (int k = 1; k <= steps; ++k) {
-    const double t = static_cast<double>(k) / steps;
+  const auto spec_at = [&](double t) {
+    SynthesisSpec s = spec;
     s.region.x_min = lerp(from.x_min, spec.region.x_min, t);
     s.region.x_max = lerp(from.x_max, spec.region.x_max, t);
     s.region.y_min = lerp(from.y_min, spec.region.y_min, t);
     s.region.y_max = lerp(from.y_max, spec.region.y_max, t);
     if (lag_walk) s.max_lag_range = lag0 + (*spec.max_lag_range - lag0) * t;
-    LinkageState next = r->state;
-    const solvers::SolveResult sr = solve_local(s, Objective::kDistance, ConstraintSet::kAll, solvers::Backend::kIpopt, &next);
-    if (!evaluate_linkage(s, next).feasible()) return false;
-    r->state = next;
-    r->status = sr.status;
-  }
-  return true;
+    return s;
+  };
+  return continue_design(spec_at, o, &r->state, &r->status);
 }
 
 // The continuation from a linkage designed without its cam to one that
@@ -475,47 +474,30 @@ bool walk_cam(const SynthesisSpec& spec, int cam_direction, Refined* r, SearchRe
   auto between = [](double a, double b, double t) {
     return std::isfinite(a) && a > 0 && b > 0 ? a * std::pow(b / a, t) : b;
   };
-  SynthesisSpec s = spec;
-  const int steps = std::max(kCamMinSteps, static_cast<int>(std::ceil((alpha0 - target.alpha_max) / kCamAlphaStep)));
-  double t = 0, step = 1.0 / steps;
-  int halvings = 0, rescreens = 0;
-  while (t < 1.0 - 1e-12) {
-    const double next_t = std::min(1.0, t + step);
+  const auto spec_at = [&](double t) {
+    SynthesisSpec s = spec;
     CamProxy& c = *s.cam;
-    c.alpha_max = alpha0 + (target.alpha_max - alpha0) * next_t;
-    c.max_pivot_distance = between(start.max_pivot_distance, target.max_pivot_distance, next_t);
-    c.max_prime_radius = between(start.max_prime_radius, target.max_prime_radius, next_t);
-    c.undercut_margin_ratio = between(1.0 + start.undercut_margin_ratio, 1.0 + target.undercut_margin_ratio, next_t) - 1.0;
+    c.alpha_max = alpha0 + (target.alpha_max - alpha0) * t;
+    c.max_pivot_distance = between(start.max_pivot_distance, target.max_pivot_distance, t);
+    c.max_prime_radius = between(start.max_prime_radius, target.max_prime_radius, t);
+    c.undercut_margin_ratio = between(1.0 + start.undercut_margin_ratio, 1.0 + target.undercut_margin_ratio, t) - 1.0;
     if (std::isfinite(target.min_shaft_clearance)) {
-      c.min_shaft_clearance = start.min_shaft_clearance + (target.min_shaft_clearance - start.min_shaft_clearance) * next_t;
+      c.min_shaft_clearance = start.min_shaft_clearance + (target.min_shaft_clearance - start.min_shaft_clearance) * t;
     }
-    LinkageState next = r->state;
-    const solvers::SolveResult sr =
-        solve_local(s, Objective::kDistance, ConstraintSet::kAll, solvers::Backend::kIpopt, &next, kCamStepIterations);
-    std::string status = sr.status;
-    bool ok = evaluate_linkage(s, next).feasible();
-    // The points that carry conditions were chosen at the step's start: a
-    // step that converges and fails the evaluation is solved again from its
-    // result, whose near-active points are chosen anew (one that did not
-    // converge, infeasible or out of iterations, is halved instead).
-    if (!ok && sr.converged && rescreens < kCamRescreens) {
-      ++rescreens;
-      status = solve_local(s, Objective::kDistance, ConstraintSet::kAll, solvers::Backend::kIpopt, &next, kCamStepIterations).status;
-      ok = evaluate_linkage(s, next).feasible();
-    }
-    if (ok) {
-      r->state = next;
-      r->status = status;
-      t = next_t;
-      const bool nearer = !reach->any || c.alpha_max < reach->alpha_max ||
-                          (c.alpha_max == reach->alpha_max && c.max_pivot_distance < reach->max_pivot_distance);
-      if (nearer) *reach = {true, c.alpha_max, c.max_pivot_distance, c.max_prime_radius, r->state};
-      continue;
-    }
-    if (++halvings > kCamHalvings) return false;
-    step *= 0.5;
-  }
-  return evaluate_linkage(spec, r->state).feasible();
+    return s;
+  };
+  ContinuationOptions o;
+  o.steps = std::max(kCamMinSteps, static_cast<int>(std::ceil((alpha0 - target.alpha_max) / kCamAlphaStep)));
+  o.max_halvings = kCamHalvings;
+  o.rescreens = kCamRescreens;
+  o.max_iterations = kCamStepIterations;
+  o.on_step = [reach](double, const SynthesisSpec& s, const LinkageState& state) {
+    const CamProxy& c = *s.cam;
+    const bool nearer = !reach->any || c.alpha_max < reach->alpha_max ||
+                        (c.alpha_max == reach->alpha_max && c.max_pivot_distance < reach->max_pivot_distance);
+    if (nearer) *reach = {true, c.alpha_max, c.max_pivot_distance, c.max_prime_radius, state};
+  };
+  return continue_design(spec_at, o, &r->state, &r->status) && evaluate_linkage(spec, r->state).feasible();
 }
 
 // Distinct feasible designs of a search, best J first.
@@ -564,12 +546,15 @@ void synthesize_with_cam(const SynthesisSpec& spec, const SearchOptions& options
   SynthesisSpec full = spec;
   full.cam->full_follower_state = true;
   int walked = 0;
-  for (const Refined& design : starts) {
+  for (size_t k = 0; k < starts.size(); ++k) {
+    const Refined& design = starts[k];
     for (int dir : directions) {
       Refined r = design;
+      r.start = static_cast<int>(k);
       ++walked;
       if (!walk_cam(spec, dir, &r, &result->cam_reach)) {
         r = design;
+        r.start = static_cast<int>(k);
         if (!walk_cam(full, dir, &r, &result->cam_reach)) continue;
       }
       arrived.emplace_back(evaluate_linkage(spec, r.state).sum_distance, std::move(r));
@@ -594,7 +579,10 @@ void synthesize_with_cam(const SynthesisSpec& spec, const SearchOptions& options
                                                             : weighted_mean_square_distance(spec, r.state);
   }
   std::stable_sort(arrived.begin(), arrived.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  for (const auto& a : arrived) result->ranked.push_back(a.second.state);
+  for (const auto& a : arrived) {
+    result->ranked.push_back(a.second.state);
+    result->ranked_start.push_back(a.second.start);
+  }
   if (options.progress) {
     std::ostringstream m;
     m << "cam-aware: " << arrived.size() << " of " << walked << " walks reached alpha_max "

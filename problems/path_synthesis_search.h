@@ -37,6 +37,10 @@ struct SearchResult {
   // included, best first (`design` is the first); the exact cam stage
   // judges them in this order.
   std::vector<LinkageState> ranked;
+  // Of each ranked design, which design of the search without the cam it
+  // was walked from (0: that search's best): designs of one start are of
+  // one basin, walked with the cam in either direction.
+  std::vector<int> ranked_start;
   // With a cam proxy and no design: the nearest any walk came (its last
   // step that met every condition), for the message that names it.
   struct CamReach {
@@ -55,6 +59,15 @@ bool match_targets(const SynthesisSpec& spec, int samples, LinkageState* state);
 // One local solve of the problem with the chosen backend.
 solvers::SolveResult solve_local(const SynthesisSpec& spec, Objective objective, ConstraintSet constraints,
                                  solvers::Backend backend, LinkageState* state, int max_iterations = 200);
+
+// Eq. 2.16 with weights w_i / d_i, d_i the distances of `ev` (floored at a
+// twentieth of their mean so no weight runs away): at its fixed point its
+// optimum is the sum of distances J's.
+SynthesisSpec reweighted_for_sum(const SynthesisSpec& spec, const LinkageEvaluation& ev);
+
+// The search polishes its designs for the sum objective this far.
+constexpr int kSearchPolishRounds = 8;
+constexpr double kSearchPolishGain = 1e-5;
 
 // Lowers the sum of distances J of a feasible design by local solves with
 // every constraint (iteratively reweighted Eq. 2.16), at most `rounds`,

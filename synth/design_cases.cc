@@ -70,8 +70,8 @@ std::vector<json> design_cases(const std::vector<DesignCase>& grid, const std::v
   }
   bad_input.rethrow_first();
   if (anchors && !quiet) {
-    err << "  " << anchors->scaled() << " designs scaled from their anchor and re-checked, " << anchors->searched()
-        << " searched on their own\n";
+    err << "  designs: " << anchors->scaled() << " scaled from their anchor and re-checked, " << anchors->continued()
+        << " carried across leg proportions from the root, " << anchors->searched() << " searched\n";
   }
   return rows;
 }

@@ -10,15 +10,10 @@
 #include "problems/machine_family.h"
 #include "problems/path_synthesis_search.h"
 #include "synth/linkage_command.h"
+#include "tests/gait_problem.h"
 
 namespace synth::problems {
 namespace {
-
-SynthesisSpec spec_at(double h) {
-  LinkageStageOptions o;
-  o.height_m = h;
-  return linkage_spec(o, nullptr);
-}
 
 // One design of the plain (not cam-aware) search at 1.75 m, minimizing J.
 const LinkageState& design_175() {
@@ -26,7 +21,7 @@ const LinkageState& design_175() {
     SearchOptions o;
     o.starts = 20;
     o.objective = Objective::kSum;
-    const SearchResult r = synthesize_path(spec_at(1.75), o);
+    const SearchResult r = synthesize_path(gait_spec(1.75), o);
     EXPECT_TRUE(r.found());
     return r.design;
   }();
@@ -37,7 +32,7 @@ AdjustableProblem problem_of(const std::vector<double>& heights, unsigned adjust
   AdjustableProblem p;
   p.heights = heights;
   p.adjust = adjust;
-  for (double h : heights) p.specs.push_back(spec_at(h));
+  for (double h : heights) p.specs.push_back(gait_spec(h));
   return p;
 }
 

@@ -1,5 +1,6 @@
 #include "trainer/sweep_similar.h"
 
+#include <algorithm>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -8,6 +9,7 @@
 
 #include "geometry/fourbar.h"
 #include "problems/similar_design.h"
+#include "trainer/sweep_continuation.h"
 #include "synth/design_command.h"
 
 namespace synth {
@@ -105,6 +107,61 @@ TEST(SimilarDesign, ScaledCopyPassesTheExactStagesAndABrokenOneFallsBackToTheSea
   const DesignRun bounded = design_from_anchor(anchor, cheap_config(1.45, {"linkage.max_size_m=1.5"}), err, &outcome);
   EXPECT_EQ(outcome, SimilarOutcome::kNotSimilar);
   EXPECT_EQ(bounded.linkage.spec.max_link, 1.5);
+}
+
+DesignConfig with_leg(DesignConfig c, double thigh, double shank) {
+  c.linkage.height_m.reset();
+  c.linkage.thigh_m = thigh;
+  c.linkage.shank_m = shank;
+  return c;
+}
+
+// A design carried to a leg of other proportions against the search at
+// that leg: the same problem (the target leg's), every check passed, J no
+// worse than the search's; one whose problem differs otherwise is not
+// carried. `base`: the configuration; `slack`: the search's J noise.
+void expect_carried_matches_search(const DesignConfig& base, double slack) {
+  std::ostringstream err;
+  const DesignConfig from = with_leg(base, 0.245 * 1.75, 0.246 * 1.75), to = with_leg(base, 0.262 * 1.70, 0.240 * 1.70);
+  const DesignRun source = run_pipeline(from, err);
+  ASSERT_TRUE(source.outcome.solved()) << source.outcome.reason;
+  const std::optional<DesignRun> carried =
+      design_across_proportions(source.linkage.spec, {source.linkage.result.design}, to, err);
+  ASSERT_TRUE(carried.has_value());
+  ASSERT_TRUE(carried->outcome.solved()) << carried->outcome.reason;
+  for (const DesignCheck& c : carried->checks) EXPECT_TRUE(c.pass) << c.stage << " " << c.check;
+  // The target leg's problem, not the source's nor the walk's last step's.
+  const problems::SynthesisSpec want = spec_of(to);
+  ASSERT_EQ(carried->linkage.spec.targets.size(), want.targets.size());
+  for (size_t i = 0; i < want.targets.size(); ++i) {
+    EXPECT_EQ(carried->linkage.spec.targets[i].x, want.targets[i].x) << i;
+    EXPECT_EQ(carried->linkage.spec.targets[i].y, want.targets[i].y) << i;
+  }
+  EXPECT_EQ(carried->linkage.spec.leg->leg.thigh, 0.262 * 1.70);
+  EXPECT_EQ(carried->linkage.spec.leg->leg.shank, 0.240 * 1.70);
+  EXPECT_EQ(carried->linkage.spec.max_link, want.max_link);
+  const DesignRun searched = run_pipeline(to, err);
+  ASSERT_TRUE(searched.outcome.solved()) << searched.outcome.reason;
+  EXPECT_LE(carried->linkage.result.evaluation.sum_distance, searched.linkage.result.evaluation.sum_distance * (1 + slack));
+  // An absolute size bound at the target only: not the source's problem for another leg.
+  DesignConfig bounded = to;
+  bounded.linkage.max_size_m = 1.9;
+  EXPECT_FALSE(design_across_proportions(source.linkage.spec, {source.linkage.result.design}, bounded, err).has_value());
+}
+
+TEST(CarriedDesign, SequentialStagesMatchTheSearchAtAnotherLeg) { expect_carried_matches_search(cheap_config(1.75), 1e-3); }
+
+TEST(CarriedDesign, CamAwareDesignMatchesTheSearchAtAnotherLeg) {
+  DesignConfig c;
+  c.cam.cross_check = false;
+  c.linkage.quiet = c.timing.quiet = c.cam.quiet = true;
+  expect_carried_matches_search(c, 1e-3);
+  // Each cam-aware design of the search names the cam-free design it was walked from.
+  std::ostringstream err;
+  const problems::SearchResult r = run_pipeline(with_leg(c, 0.245 * 1.75, 0.246 * 1.75), err).linkage.result;
+  ASSERT_EQ(r.ranked_start.size(), r.ranked.size());
+  ASSERT_FALSE(r.ranked.empty());
+  for (int s : r.ranked_start) EXPECT_TRUE(s >= 0 && s < std::max(1, c.linkage.refine / 2)) << s;
 }
 
 }  // namespace

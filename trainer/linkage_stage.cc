@@ -295,17 +295,22 @@ Outcome given_outcome(const LinkageStage& stage) {
 
 }  // namespace
 
-LinkageStage given_linkage_stage(const LinkageStageOptions& o, const problems::LinkageState& design) {
-  LinkageStage stage;
-  stage.spec = linkage_spec(o, &stage.description);
-  problems::SearchResult& r = stage.result;
+LinkageStage given_linkage_stage(const LinkageStageOptions& o, problems::SynthesisSpec spec, std::string description,
+                                 const problems::LinkageState& design, const std::string& status) {
+  problems::SearchResult r;
   r.design = design;
-  r.evaluation = problems::evaluate_linkage(stage.spec, design);
+  r.evaluation = problems::evaluate_linkage(spec, design);
   r.outcome = problems::linkage_outcome(r.evaluation);
+  r.feasible_designs = r.found() ? 1 : 0;
   r.ranked = {design};
-  stage.outcome = given_outcome(stage);
-  write_stage_doc(o, &stage);
-  return stage;
+  r.solver_status = status;
+  return linkage_stage_of(o, std::move(spec), std::move(description), std::move(r));
+}
+
+LinkageStage given_linkage_stage(const LinkageStageOptions& o, const problems::LinkageState& design) {
+  std::string description;
+  problems::SynthesisSpec spec = linkage_spec(o, &description);
+  return given_linkage_stage(o, std::move(spec), std::move(description), design, "");
 }
 
 LinkageStage linkage_stage_of(const LinkageStageOptions& o, problems::SynthesisSpec spec, std::string description,

@@ -80,8 +80,11 @@ struct LinkageStage {
   bool searched() const { return !doc.is_null(); }
 };
 LinkageStage linkage_stage(const LinkageStageOptions& o, std::ostream& err);
-// The stage of a given design (no search): its spec, exact evaluation and
-// document, as if the search had found it.
+// The stage of a given design (no search) for `spec`: its exact evaluation
+// and document, as if the search had found it, `status` saying how it was
+// made; or for the spec of the options.
+LinkageStage given_linkage_stage(const LinkageStageOptions& o, problems::SynthesisSpec spec, std::string description,
+                                 const problems::LinkageState& design, const std::string& status);
 LinkageStage given_linkage_stage(const LinkageStageOptions& o, const problems::LinkageState& design);
 // The stage of a given result for `spec` (the search's, or a design made
 // otherwise): its document as linkage_stage writes it.

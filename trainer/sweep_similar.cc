@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <utility>
 
 #include "common/number_text.h"
 #include "problems/linkage_evaluation.h"
 #include "problems/similar_design.h"
+#include "trainer/sweep_continuation.h"
 
 namespace synth {
 namespace {
@@ -21,40 +23,39 @@ bool same_patient(const DesignCase& a, const DesignCase& b) {
   return a.height == b.height && a.thigh == b.thigh && a.shank == b.shank;
 }
 
-// The linkage stage of a design made here (scaled or polished), not by the search.
-LinkageStage stage_of(const LinkageStageOptions& options, problems::SynthesisSpec spec, std::string description,
-                      const problems::LinkageState& design, const std::string& status) {
-  problems::SearchResult result;
-  result.design = design;
-  result.evaluation = problems::evaluate_linkage(spec, design);
-  result.outcome = problems::linkage_outcome(result.evaluation);
-  result.feasible_designs = result.found() ? 1 : 0;
-  result.ranked = {design};
-  result.solver_status = status;
-  return linkage_stage_of(options, std::move(spec), std::move(description), std::move(result));
-}
-
-// Every other design of an anchor's class is the anchor's scaled, so the
-// anchor's J is taken further down than the search takes it (which stops
-// where a round gains less than 1e-5: J / H then varies by about 1e-5
-// between heights): rounds that gain more than 1e-9 are kept.
-constexpr int kAnchorPolishRounds = 40;
-constexpr double kAnchorPolishGain = 1e-9;
-
 DesignRun polished_anchor(const DesignConfig& config, DesignRun run) {
-  if (config.linkage.objective != problems::Objective::kSum || !run.outcome.solved()) return run;
+  if (!run.outcome.solved()) return run;
   const LinkageStage& linkage = run.linkage;
   problems::LinkageState design = linkage.result.design;
   std::string status;
-  const solvers::Backend backend = linkage.spec.cam ? solvers::Backend::kIpopt : config.linkage.backend;
-  if (!problems::polish_sum_of_distances(linkage.spec, backend, kAnchorPolishRounds, kAnchorPolishGain, &design, &status)) {
-    return run;
-  }
+  if (!polish_source_design(config, linkage.spec, &design, &status)) return run;
   std::ostringstream quiet;
   DesignRun polished = run_pipeline_from_linkage(
-      config, stage_of(design_linkage_options(config), linkage.spec, linkage.description, design, "polished: " + status), quiet);
+      config, given_linkage_stage(design_linkage_options(config), linkage.spec, linkage.description, design, "polished: " + status),
+      quiet);
   if (polished.outcome.solved()) return polished;
   return run;  // the polished design fails an exact stage: the search's stands
+}
+
+bool same_state(const problems::LinkageState& a, const problems::LinkageState& b) {
+  return a.linkage.p == b.linkage.p && a.linkage.branch == b.linkage.branch && a.theta == b.theta && a.direction == b.direction;
+}
+
+// The root's design (`polished`, from the search's `search.design`), then
+// the best design of each other basin of its search (ranked_start).
+std::vector<problems::LinkageState> basin_designs(const problems::SearchResult& search, const problems::LinkageState& polished) {
+  std::vector<problems::LinkageState> out{polished};
+  if (search.ranked_start.size() != search.ranked.size()) return out;
+  std::vector<int> seen;
+  for (size_t k = 0; k < search.ranked.size(); ++k) {
+    if (same_state(search.ranked[k], search.design)) seen.push_back(search.ranked_start[k]);
+  }
+  for (size_t k = 0; k < search.ranked.size(); ++k) {
+    if (std::find(seen.begin(), seen.end(), search.ranked_start[k]) != seen.end()) continue;
+    seen.push_back(search.ranked_start[k]);
+    out.push_back(search.ranked[k]);
+  }
+  return out;
 }
 
 }  // namespace
@@ -64,23 +65,17 @@ DesignRun design_from_anchor(const DesignRun& anchor, const DesignConfig& config
     if (outcome) *outcome = why;
     return run_pipeline(config, err);
   };
-  LinkageStageOptions options;
-  problems::SynthesisSpec spec;
-  std::string description;
-  try {
-    options = design_linkage_options(config);
-    spec = linkage_spec(options, &description);
-  } catch (const std::exception&) {
-    return searched(SimilarOutcome::kNotSimilar);  // which reports it as it does for any design
-  }
+  std::optional<LinkageProblem> problem = linkage_problem(config);
+  if (!problem) return searched(SimilarOutcome::kNotSimilar);  // which reports it as it does for any design
+  problems::SynthesisSpec& spec = problem->spec;
   const problems::SynthesisSpec& from = anchor.linkage.spec;
   if (!spec.leg || !from.leg) return searched(SimilarOutcome::kNotSimilar);
   const double factor = (spec.leg->leg.thigh + spec.leg->leg.shank) / (from.leg->leg.thigh + from.leg->leg.shank);
   if (!problems::is_scaled_problem(from, spec, factor)) return searched(SimilarOutcome::kNotSimilar);
   const std::string status = "similar: scaled by " + number_text(factor) + " from the design for thigh " +
                              number_text(from.leg->leg.thigh) + " m, shank " + number_text(from.leg->leg.shank) + " m";
-  LinkageStage stage = stage_of(options, std::move(spec), std::move(description),
-                                problems::scaled_design(anchor.linkage.result.design, factor), status);
+  LinkageStage stage = given_linkage_stage(problem->options, std::move(spec), std::move(problem->description),
+                                           problems::scaled_design(anchor.linkage.result.design, factor), status);
   if (!stage.result.found()) return searched(SimilarOutcome::kFailedCheck);
   DesignRun run = run_pipeline_from_linkage(config, std::move(stage), err);
   if (!run.outcome.solved()) return searched(SimilarOutcome::kFailedCheck);
@@ -97,21 +92,57 @@ SweepAnchors::SweepAnchors(const std::vector<DesignCase>& grid, const std::vecto
     if (c == classes.end()) c = classes.insert(classes.end(), {key, {}});
     c->second.push_back(i);
   }
-  for (const auto& [key, members] : classes) {
-    const bool needed =
-        std::any_of(mine.begin(), mine.end(), [&, k = key](const DesignCase& p) { return proportions(p) == k; });
-    if (needed) anchors_.push_back({grid[members[(members.size() - 1) / 2]], std::nullopt, nullptr});
+  // The root: the class nearest the grid's mean proportions (the first of equals).
+  double mean_thigh = 0, mean_shank = 0;
+  for (const DesignCase& p : grid) {
+    mean_thigh += p.thigh / p.height / static_cast<double>(grid.size());
+    mean_shank += p.shank / p.height / static_cast<double>(grid.size());
   }
-#pragma omp parallel for schedule(dynamic) num_threads(jobs)
-  for (long i = 0; i < static_cast<long>(anchors_.size()); ++i) {
-    Anchor& a = anchors_[static_cast<size_t>(i)];
+  size_t root_class = 0;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < classes.size(); ++k) {
+    const DesignCase& p = grid[classes[k].second.front()];
+    const double d = std::hypot(p.thigh / p.height - mean_thigh, p.shank / p.height - mean_shank);
+    if (d < nearest) {
+      nearest = d;
+      root_class = k;
+    }
+  }
+  std::optional<size_t> root;
+  for (size_t k = 0; k < classes.size(); ++k) {
+    const auto& [key, members] = classes[k];
+    const bool needed =
+        std::any_of(mine.begin(), mine.end(), [&, key = key](const DesignCase& p) { return proportions(p) == key; });
+    if (!needed && k != root_class) continue;
+    if (k == root_class) root = anchors_.size();
+    anchors_.push_back({grid[members[(members.size() - 1) / 2]], std::nullopt, nullptr, false});
+  }
+  if (anchors_.empty()) return;
+  const auto design_anchor = [&](Anchor& a, const Anchor* from) {
     try {
       std::ostringstream quiet;
       const DesignConfig config = config_of(a.patient);
-      a.run = polished_anchor(config, run_pipeline(config, quiet));
+      if (from && from->run && from->run->outcome.solved()) {
+        if (std::optional<DesignRun> carried = design_across_proportions(from->run->linkage.spec, root_designs_, config, quiet)) {
+          a.run = std::move(carried);
+          a.continued = true;
+          return;
+        }
+      }
+      DesignRun searched = run_pipeline(config, quiet);
+      if (!from) root_search_ = searched.linkage.result;
+      a.run = polished_anchor(config, std::move(searched));
     } catch (...) {
       a.error = std::current_exception();
     }
+  };
+  design_anchor(anchors_[*root], nullptr);
+  if (anchors_[*root].run && anchors_[*root].run->outcome.solved()) {
+    root_designs_ = basin_designs(root_search_, anchors_[*root].run->linkage.result.design);
+  }
+#pragma omp parallel for schedule(dynamic) num_threads(jobs)
+  for (long i = 0; i < static_cast<long>(anchors_.size()); ++i) {
+    if (static_cast<size_t>(i) != *root) design_anchor(anchors_[static_cast<size_t>(i)], &anchors_[*root]);
   }
 }
 
@@ -127,7 +158,7 @@ DesignRun SweepAnchors::design(const DesignCase& p, const DesignConfig& config, 
   const Anchor* a = anchor_of(p);
   if (a && same_patient(a->patient, p)) {
     if (a->error) std::rethrow_exception(a->error);
-    ++(a->run->outcome.solved() ? scaled_ : searched_);
+    ++(a->continued ? continued_ : searched_);
     return *a->run;
   }
   if (!a || !a->run || !a->run->outcome.solved()) {

@@ -35,19 +35,25 @@ DesignRun design_from_anchor(const DesignRun& anchor, const DesignConfig& config
 // The anchors of a sweep: patients with the same leg proportions (thigh /
 // H, shank / H) form a class, and the class's middle patient of the WHOLE
 // grid is its anchor (so every shard of the grid has the same anchors and
-// the same rows). Each anchor is designed fully, once.
+// the same rows). The root, the anchor of the class nearest the grid's mean
+// proportions, is searched (its J polished further, polish_source_design);
+// every other anchor is carried from the root across leg proportions
+// (design_across_proportions), or searched where that misses.
 class SweepAnchors {
  public:
   // `grid`: every patient of the sweep; `mine`: the ones this run designs
-  // (only their classes' anchors are designed); `config_of`: a patient's
-  // configuration. Anchors run in parallel with `jobs` threads.
+  // (only their classes' anchors, and the root, are designed); `config_of`:
+  // a patient's configuration. The root is designed first, then the other
+  // anchors in parallel with `jobs` threads.
   SweepAnchors(const std::vector<DesignCase>& grid, const std::vector<DesignCase>& mine,
                const std::function<DesignConfig(const DesignCase&)>& config_of, int jobs);
   // The patient's design (`config` is config_of(p)), as run_pipeline
   // would return it (or throw).
   DesignRun design(const DesignCase& p, const DesignConfig& config, std::ostream& err) const;
-  // Designs scaled from an anchor (its own included) and searched.
+  // Designs scaled from an anchor, anchors carried from the root, and
+  // designs searched (the searched anchors included).
   int scaled() const { return scaled_; }
+  int continued() const { return continued_; }
   int searched() const { return searched_; }
 
  private:
@@ -55,10 +61,15 @@ class SweepAnchors {
     DesignCase patient;
     std::optional<DesignRun> run;
     std::exception_ptr error;
+    bool continued;  // carried from the root across leg proportions
   };
   const Anchor* anchor_of(const DesignCase& p) const;
   std::vector<Anchor> anchors_;
-  mutable std::atomic<int> scaled_{0}, searched_{0};
+  // The root's search, and the sources every other anchor is carried from:
+  // the root's design, then the best of each other basin of its search.
+  problems::SearchResult root_search_;
+  std::vector<problems::LinkageState> root_designs_;
+  mutable std::atomic<int> scaled_{0}, continued_{0}, searched_{0};
 };
 
 }  // namespace synth

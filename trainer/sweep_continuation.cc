@@ -1,0 +1,138 @@
+#include "trainer/sweep_continuation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+
+#include "common/number_text.h"
+#include "problems/design_continuation.h"
+#include "problems/linkage_evaluation.h"
+#include "problems/similar_design.h"
+
+namespace synth {
+namespace {
+
+// Rounds of the source polish that gain more than 1e-9 are kept.
+constexpr int kSourcePolishRounds = 40;
+constexpr double kSourcePolishGain = 1e-9;
+
+// The walk's first steps move the thigh's share of the leg by at most
+// this; a step that misses is halved up to three times, as the cam walk's.
+constexpr double kShareStep = 0.01;
+constexpr int kShareHalvings = 3;
+constexpr int kShareRescreens = 4;
+constexpr int kShareStepIterations = 80;
+// A walk's objective ranks the basins only roughly (at thigh / H 0.255,
+// shank / H 0.236 two basins' walks differ in J by 3.7 % and their
+// polished designs by 1 % the other way): every walk within this factor of
+// the best is polished before they are ranked.
+constexpr double kPolishedWalks = 1.10;
+
+solvers::Backend polish_backend(const DesignConfig& config, const problems::SynthesisSpec& spec) {
+  return spec.cam ? solvers::Backend::kIpopt : config.linkage.backend;
+}
+
+// The value the objective ranks designs by: J, or Eq. 2.16's mean square.
+double ranked_value(problems::Objective objective, const problems::LinkageEvaluation& ev) {
+  return objective == problems::Objective::kSum ? ev.sum_distance : ev.mean_square_distance;
+}
+
+}  // namespace
+
+bool polish_source_design(const DesignConfig& config, const problems::SynthesisSpec& spec, problems::LinkageState* design,
+                          std::string* status) {
+  if (config.linkage.objective != problems::Objective::kSum) return false;
+  return problems::polish_sum_of_distances(spec, polish_backend(config, spec), kSourcePolishRounds, kSourcePolishGain, design,
+                                           status);
+}
+
+std::optional<LinkageProblem> linkage_problem(const DesignConfig& config) {
+  try {
+    LinkageProblem p;
+    p.options = design_linkage_options(config);
+    p.spec = linkage_spec(p.options, &p.description);
+    return p;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+std::optional<DesignRun> design_across_proportions(const problems::SynthesisSpec& from_spec,
+                                                   const std::vector<problems::LinkageState>& from_designs,
+                                                   const DesignConfig& config, std::ostream& err) {
+  const problems::Objective objective = config.linkage.objective;
+  if (!from_spec.leg || from_designs.empty() || objective == problems::Objective::kJoints) return std::nullopt;
+  const std::optional<LinkageProblem> target = linkage_problem(config);
+  if (!target || !target->spec.leg) return std::nullopt;
+  const geometry::LegLengths a = from_spec.leg->leg, b = target->spec.leg->leg;
+  const double factor = (b.thigh + b.shank) / (a.thigh + a.shank);
+  LinkageStageOptions walk = target->options;
+  walk.height_m.reset();
+  const auto spec_at = [&](double t) {
+    walk.thigh_m = factor * a.thigh + (b.thigh - factor * a.thigh) * t;
+    walk.shank_m = factor * a.shank + (b.shank - factor * a.shank) * t;
+    std::string unused;
+    return linkage_spec(walk, &unused);
+  };
+  // Only the leg may differ: the walk's first problem is from's scaled.
+  try {
+    if (!problems::is_scaled_problem(from_spec, spec_at(0.0), factor)) return std::nullopt;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  problems::ContinuationOptions o;
+  const double share_change = std::abs(b.thigh / (b.thigh + b.shank) - a.thigh / (a.thigh + a.shank));
+  o.steps = std::max(1, static_cast<int>(std::ceil(share_change / kShareStep)));
+  o.max_halvings = kShareHalvings;
+  o.rescreens = kShareRescreens;
+  o.max_iterations = kShareStepIterations;
+  o.backend = solvers::Backend::kIpopt;
+  o.towards_sum = objective == problems::Objective::kSum;
+  struct Walked {
+    double value;
+    size_t source;
+    problems::LinkageState design;
+    std::string status;
+  };
+  std::vector<Walked> arrived;
+  for (size_t k = 0; k < from_designs.size(); ++k) {
+    Walked w{0, k, problems::scaled_design(from_designs[k], factor), ""};
+    try {
+      if (!problems::continue_design(spec_at, o, &w.design, &w.status)) continue;
+    } catch (const std::exception&) {
+      continue;  // a leg between the two that the stage refuses
+    }
+    const problems::LinkageEvaluation ev = problems::evaluate_linkage(target->spec, w.design);
+    if (!ev.feasible()) continue;
+    w.value = ranked_value(objective, ev);
+    arrived.push_back(std::move(w));
+  }
+  std::stable_sort(arrived.begin(), arrived.end(), [](const Walked& x, const Walked& y) { return x.value < y.value; });
+  if (!arrived.empty()) {
+    const double cut = kPolishedWalks * arrived.front().value;
+    arrived.erase(std::remove_if(arrived.begin(), arrived.end(), [&](const Walked& w) { return w.value > cut; }), arrived.end());
+  }
+  if (objective == problems::Objective::kSum) {
+    for (Walked& w : arrived) {
+      problems::polish_sum_of_distances(target->spec, polish_backend(config, target->spec), problems::kSearchPolishRounds,
+                                        problems::kSearchPolishGain, &w.design, &w.status);
+      w.value = problems::evaluate_linkage(target->spec, w.design).sum_distance;
+    }
+    std::stable_sort(arrived.begin(), arrived.end(), [](const Walked& x, const Walked& y) { return x.value < y.value; });
+  }
+  for (const Walked& w : arrived) {
+    const std::string how = "carried from design " + std::to_string(w.source + 1) + " for thigh " + number_text(a.thigh) +
+                            " m, shank " + number_text(a.shank) + " m (scaled by " + number_text(factor) + ", " +
+                            std::to_string(o.steps) + " steps): " + w.status;
+    try {
+      DesignRun run = run_pipeline_from_linkage(
+          config, given_linkage_stage(target->options, target->spec, target->description, w.design, how), err);
+      if (run.outcome.solved()) return run;
+    } catch (const std::exception&) {
+      // A dead end of an exact stage for this design: the next, or the search.
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace synth
