@@ -43,7 +43,7 @@ TEST(DesignContinuation, TracksTheOptimumOfAGrowingPatient) {
   EXPECT_FALSE(status.empty());
   ASSERT_EQ(ts.size(), 3u);
   EXPECT_LT(ts[0], ts[1]);
-  EXPECT_NEAR(ts.back(), 1.0, 1e-12);
+  EXPECT_EQ(ts.back(), 1.0);  // the last step is the end problem itself
   const LinkageState scaled = scaled_design(start, 1.2);
   for (int k = 0; k < geometry::kNumFourBarParams; ++k) {  // m and rad
     EXPECT_NEAR(walked.linkage.p[static_cast<size_t>(k)], scaled.linkage.p[static_cast<size_t>(k)], 1e-5) << "parameter " << k;
@@ -69,8 +69,8 @@ TEST(DesignContinuation, TowardsTheSumKeepsADesignNearJsOptimum) {
     ASSERT_TRUE(continue_design([](double t) { return gait_spec(1.75 + 0.35 * t); }, o, &walked)) << towards;
     j[towards] = evaluate_linkage(to, walked).sum_distance;
   }
-  EXPECT_LT(j[1], j[0]);
-  EXPECT_NEAR(j[1], 1.2 * j0, 1e-3 * j0);
+  EXPECT_NEAR(j[1], 1.2 * j0, 1e-4 * j0);  // 2e-5 measured
+  EXPECT_GT(j[0], 1.02 * 1.2 * j0);         // 2.5 % measured
 }
 
 TEST(DesignContinuation, StopsAtTheLastStepThatMetItsProblem) {
