@@ -4,6 +4,7 @@
 #include <cmath>
 #include <exception>
 
+#include "common/input_error.h"
 #include "common/number_text.h"
 #include "problems/design_continuation.h"
 #include "problems/linkage_evaluation.h"
@@ -92,11 +93,14 @@ std::optional<DesignRun> design_across_proportions(const problems::SynthesisSpec
     double value;
     size_t source;
     problems::LinkageState design;
-    std::string status;
+    int steps = 0;           // taken, halved ones included
+    std::string status;      // of the walk's last solve
+    std::string polished;    // of the polish's last kept solve
   };
   std::vector<Walked> arrived;
   for (size_t k = 0; k < from_designs.size(); ++k) {
-    Walked w{0, k, problems::scaled_design(from_designs[k], factor), ""};
+    Walked w{0, k, problems::scaled_design(from_designs[k], factor), 0, "", ""};
+    o.on_step = [&w](double, const problems::SynthesisSpec&, const problems::LinkageState&) { ++w.steps; };
     try {
       if (!problems::continue_design(spec_at, o, &w.design, &w.status)) continue;
     } catch (const std::exception&) {
@@ -115,7 +119,7 @@ std::optional<DesignRun> design_across_proportions(const problems::SynthesisSpec
   if (objective == problems::Objective::kSum) {
     for (Walked& w : arrived) {
       problems::polish_sum_of_distances(target->spec, polish_backend(config, target->spec), problems::kSearchPolishRounds,
-                                        problems::kSearchPolishGain, &w.design, &w.status);
+                                        problems::kSearchPolishGain, &w.design, &w.polished);
       w.value = problems::evaluate_linkage(target->spec, w.design).sum_distance;
     }
     std::stable_sort(arrived.begin(), arrived.end(), [](const Walked& x, const Walked& y) { return x.value < y.value; });
@@ -123,13 +127,13 @@ std::optional<DesignRun> design_across_proportions(const problems::SynthesisSpec
   for (const Walked& w : arrived) {
     const std::string how = "carried from design " + std::to_string(w.source + 1) + " for thigh " + number_text(a.thigh) +
                             " m, shank " + number_text(a.shank) + " m (scaled by " + number_text(factor) + ", " +
-                            std::to_string(o.steps) + " steps): " + w.status;
+                            std::to_string(w.steps) + " steps): " + w.status + (w.polished.empty() ? "" : "; polished: " + w.polished);
     try {
       DesignRun run = run_pipeline_from_linkage(
           config, given_linkage_stage(target->options, target->spec, target->description, w.design, how), err);
       if (run.outcome.solved()) return run;
-    } catch (const std::exception&) {
-      // A dead end of an exact stage for this design: the next, or the search.
+    } catch (const InfeasibleError&) {
+      // a dead end of an exact stage that no stage made its outcome: the next design, or the search
     }
   }
   return std::nullopt;

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <utility>
 
+#include "common/input_error.h"
 #include "common/number_text.h"
 #include "problems/linkage_evaluation.h"
 #include "problems/similar_design.h"
@@ -77,10 +78,15 @@ DesignRun design_from_anchor(const DesignRun& anchor, const DesignConfig& config
   LinkageStage stage = given_linkage_stage(problem->options, std::move(spec), std::move(problem->description),
                                            problems::scaled_design(anchor.linkage.result.design, factor), status);
   if (!stage.result.found()) return searched(SimilarOutcome::kFailedCheck);
-  DesignRun run = run_pipeline_from_linkage(config, std::move(stage), err);
-  if (!run.outcome.solved()) return searched(SimilarOutcome::kFailedCheck);
+  std::optional<DesignRun> run;
+  try {
+    run = run_pipeline_from_linkage(config, std::move(stage), err);
+  } catch (const InfeasibleError&) {
+    // a dead end of an exact stage that no stage made its outcome: searched
+  }
+  if (!run || !run->outcome.solved()) return searched(SimilarOutcome::kFailedCheck);
   if (outcome) *outcome = SimilarOutcome::kScaled;
-  return run;
+  return std::move(*run);
 }
 
 SweepAnchors::SweepAnchors(const std::vector<DesignCase>& grid, const std::vector<DesignCase>& mine,
