@@ -12,6 +12,7 @@
 #include "common/units.h"
 #include "problems/linkage_evaluation.h"
 #include "problems/machine_extent.h"
+#include "problems/path_synthesis_search.h"
 #include "trainer/design_config.h"
 
 namespace synth {
@@ -277,6 +278,24 @@ LinkageStageOptions design_linkage_options(const DesignConfig& config) {
     if (!linkage_options.cam_harmonics) linkage_options.cam_harmonics = config.timing.degree;
   }
   return linkage_options;
+}
+
+std::optional<LinkageProblem> linkage_problem(const DesignConfig& config) {
+  try {
+    LinkageProblem p;
+    p.options = design_linkage_options(config);
+    p.spec = linkage_spec(p.options, &p.description);
+    return p;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+bool polish_sum_for(const DesignConfig& config, const problems::SynthesisSpec& spec, int rounds, double min_gain,
+                    problems::LinkageState* design, std::string* status) {
+  if (config.linkage.objective != problems::Objective::kSum) return false;
+  const solvers::Backend backend = spec.cam ? solvers::Backend::kIpopt : config.linkage.backend;
+  return problems::polish_sum_of_distances(spec, backend, rounds, min_gain, design, status);
 }
 
 json checks_json(const std::vector<DesignCheck>& checks) {

@@ -2,6 +2,7 @@
 // The trainer design pipeline: the linkage, timing, cam and simulation
 // stages on one configuration, each checked before the next.
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,21 @@ struct DesignRun {
 DesignRun run_pipeline(const DesignConfig& config, std::ostream& err);
 // The linkage stage's options of a configuration (with its cam when cam-aware).
 LinkageStageOptions design_linkage_options(const DesignConfig& config);
+
+// The linkage problem of a configuration, as run_pipeline builds it;
+// nullopt if the configuration is refused (run_pipeline then says why).
+struct LinkageProblem {
+  LinkageStageOptions options;
+  problems::SynthesisSpec spec;
+  std::string description;
+};
+std::optional<LinkageProblem> linkage_problem(const DesignConfig& config);
+
+// polish_sum_of_distances with the backend the configuration's search
+// refines with (Ipopt with a cam); false, nothing done, unless the
+// objective is the sum.
+bool polish_sum_for(const DesignConfig& config, const problems::SynthesisSpec& spec, int rounds, double min_gain,
+                    problems::LinkageState* design, std::string* status);
 // The stages after the linkage (timing, cam, simulation) on run->linkage and
 // every check of the pipeline (run->checks, from the linkage's own), up to
 // the first missed: run->outcome.

@@ -8,14 +8,11 @@
 #include "common/number_text.h"
 #include "problems/design_continuation.h"
 #include "problems/linkage_evaluation.h"
+#include "problems/path_synthesis_search.h"
 #include "problems/similar_design.h"
 
 namespace synth {
 namespace {
-
-// Rounds of the source polish that gain more than 1e-9 are kept.
-constexpr int kSourcePolishRounds = 40;
-constexpr double kSourcePolishGain = 1e-9;
 
 // The walk's first steps move the thigh's share of the leg by at most
 // this; a step that misses is halved up to three times, as the cam walk's.
@@ -29,34 +26,12 @@ constexpr int kShareStepIterations = 80;
 // the best is polished before they are ranked.
 constexpr double kPolishedWalks = 1.10;
 
-solvers::Backend polish_backend(const DesignConfig& config, const problems::SynthesisSpec& spec) {
-  return spec.cam ? solvers::Backend::kIpopt : config.linkage.backend;
-}
-
 // The value the objective ranks designs by: J, or Eq. 2.16's mean square.
 double ranked_value(problems::Objective objective, const problems::LinkageEvaluation& ev) {
   return objective == problems::Objective::kSum ? ev.sum_distance : ev.mean_square_distance;
 }
 
 }  // namespace
-
-bool polish_source_design(const DesignConfig& config, const problems::SynthesisSpec& spec, problems::LinkageState* design,
-                          std::string* status) {
-  if (config.linkage.objective != problems::Objective::kSum) return false;
-  return problems::polish_sum_of_distances(spec, polish_backend(config, spec), kSourcePolishRounds, kSourcePolishGain, design,
-                                           status);
-}
-
-std::optional<LinkageProblem> linkage_problem(const DesignConfig& config) {
-  try {
-    LinkageProblem p;
-    p.options = design_linkage_options(config);
-    p.spec = linkage_spec(p.options, &p.description);
-    return p;
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-}
 
 std::optional<DesignRun> design_across_proportions(const problems::SynthesisSpec& from_spec,
                                                    const std::vector<problems::LinkageState>& from_designs,
@@ -118,8 +93,7 @@ std::optional<DesignRun> design_across_proportions(const problems::SynthesisSpec
   }
   if (objective == problems::Objective::kSum) {
     for (Walked& w : arrived) {
-      problems::polish_sum_of_distances(target->spec, polish_backend(config, target->spec), problems::kSearchPolishRounds,
-                                        problems::kSearchPolishGain, &w.design, &w.polished);
+      polish_sum_for(config, target->spec, problems::kSearchPolishRounds, problems::kSearchPolishGain, &w.design, &w.polished);
       w.value = problems::evaluate_linkage(target->spec, w.design).sum_distance;
     }
     std::stable_sort(arrived.begin(), arrived.end(), [](const Walked& x, const Walked& y) { return x.value < y.value; });

@@ -14,22 +14,6 @@
 
 namespace synth {
 
-// A sweep's source design (an anchor searched in full) has its J taken
-// further than the search takes it (which stops where a round gains less
-// than 1e-5): every design scaled from it has its J / H. Returns whether J
-// fell; `design` must meet `spec`, and still does.
-bool polish_source_design(const DesignConfig& config, const problems::SynthesisSpec& spec, problems::LinkageState* design,
-                          std::string* status);
-
-// The linkage problem of a configuration, as the pipeline builds it; nullopt
-// if the configuration is refused (the search then reports why).
-struct LinkageProblem {
-  LinkageStageOptions options;
-  problems::SynthesisSpec spec;
-  std::string description;
-};
-std::optional<LinkageProblem> linkage_problem(const DesignConfig& config);
-
 // The design for `config` carried from `from_designs` (designs of
 // `from_spec`, a leg of other proportions with the configuration otherwise
 // the same; best first): each scaled to this leg's length (thigh + shank)

@@ -24,12 +24,20 @@ bool same_patient(const DesignCase& a, const DesignCase& b) {
   return a.height == b.height && a.thigh == b.thigh && a.shank == b.shank;
 }
 
+// Every other design of an anchor's class is the anchor's scaled (and the
+// root's designs are carried), so a searched anchor's J is taken further
+// down than the search takes it (which stops where a round gains less than
+// 1e-5: J / H then varies by about 1e-5 between heights): rounds that gain
+// more than 1e-9 are kept.
+constexpr int kAnchorPolishRounds = 40;
+constexpr double kAnchorPolishGain = 1e-9;
+
 DesignRun polished_anchor(const DesignConfig& config, DesignRun run) {
   if (!run.outcome.solved()) return run;
   const LinkageStage& linkage = run.linkage;
   problems::LinkageState design = linkage.result.design;
   std::string status;
-  if (!polish_source_design(config, linkage.spec, &design, &status)) return run;
+  if (!polish_sum_for(config, linkage.spec, kAnchorPolishRounds, kAnchorPolishGain, &design, &status)) return run;
   std::ostringstream quiet;
   DesignRun polished = run_pipeline_from_linkage(
       config, given_linkage_stage(design_linkage_options(config), linkage.spec, linkage.description, design, "polished: " + status),
@@ -57,6 +65,28 @@ std::vector<problems::LinkageState> basin_designs(const problems::SearchResult& 
     out.push_back(search.ranked[k]);
   }
   return out;
+}
+
+// The class (an index into `classes`, each a list of indices into `grid`)
+// whose proportions are nearest the grid's mean thigh / H and shank / H;
+// the first of equals.
+size_t nearest_to_mean(const std::vector<DesignCase>& grid, const std::vector<std::vector<size_t>>& classes) {
+  double mean_thigh = 0, mean_shank = 0;
+  for (const DesignCase& p : grid) {
+    mean_thigh += p.thigh / p.height / static_cast<double>(grid.size());
+    mean_shank += p.shank / p.height / static_cast<double>(grid.size());
+  }
+  size_t best = 0;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < classes.size(); ++k) {
+    const DesignCase& p = grid[classes[k].front()];
+    const double d = std::hypot(p.thigh / p.height - mean_thigh, p.shank / p.height - mean_shank);
+    if (d < nearest) {
+      nearest = d;
+      best = k;
+    }
+  }
+  return best;
 }
 
 }  // namespace
@@ -91,64 +121,62 @@ DesignRun design_from_anchor(const DesignRun& anchor, const DesignConfig& config
 
 SweepAnchors::SweepAnchors(const std::vector<DesignCase>& grid, const std::vector<DesignCase>& mine,
                            const std::function<DesignConfig(const DesignCase&)>& config_of, int jobs) {
-  std::vector<std::pair<std::pair<long long, long long>, std::vector<size_t>>> classes;
+  std::vector<std::pair<long long, long long>> keys;
+  std::vector<std::vector<size_t>> classes;
   for (size_t i = 0; i < grid.size(); ++i) {
     const auto key = proportions(grid[i]);
-    auto c = std::find_if(classes.begin(), classes.end(), [&](const auto& x) { return x.first == key; });
-    if (c == classes.end()) c = classes.insert(classes.end(), {key, {}});
-    c->second.push_back(i);
-  }
-  // The root: the class nearest the grid's mean proportions (the first of equals).
-  double mean_thigh = 0, mean_shank = 0;
-  for (const DesignCase& p : grid) {
-    mean_thigh += p.thigh / p.height / static_cast<double>(grid.size());
-    mean_shank += p.shank / p.height / static_cast<double>(grid.size());
-  }
-  size_t root_class = 0;
-  double nearest = std::numeric_limits<double>::infinity();
-  for (size_t k = 0; k < classes.size(); ++k) {
-    const DesignCase& p = grid[classes[k].second.front()];
-    const double d = std::hypot(p.thigh / p.height - mean_thigh, p.shank / p.height - mean_shank);
-    if (d < nearest) {
-      nearest = d;
-      root_class = k;
+    const size_t c = static_cast<size_t>(std::find(keys.begin(), keys.end(), key) - keys.begin());
+    if (c == keys.size()) {
+      keys.push_back(key);
+      classes.emplace_back();
     }
+    classes[c].push_back(i);
   }
-  std::optional<size_t> root;
+  if (classes.empty()) return;
+  const size_t root_class = nearest_to_mean(grid, classes);
+  size_t root = 0;
   for (size_t k = 0; k < classes.size(); ++k) {
-    const auto& [key, members] = classes[k];
-    const bool needed =
-        std::any_of(mine.begin(), mine.end(), [&, key = key](const DesignCase& p) { return proportions(p) == key; });
+    const bool needed = std::any_of(mine.begin(), mine.end(), [&](const DesignCase& p) { return proportions(p) == keys[k]; });
     if (!needed && k != root_class) continue;
     if (k == root_class) root = anchors_.size();
-    anchors_.push_back({grid[members[(members.size() - 1) / 2]], std::nullopt, nullptr, false});
+    anchors_.push_back({grid[classes[k][(classes[k].size() - 1) / 2]], std::nullopt, nullptr, false});
   }
-  if (anchors_.empty()) return;
-  const auto design_anchor = [&](Anchor& a, const Anchor* from) {
+  // The root is searched; `search` gets its search's result.
+  const auto searched = [&](Anchor& a, problems::SearchResult* search) {
     try {
       std::ostringstream quiet;
       const DesignConfig config = config_of(a.patient);
-      if (from && from->run && from->run->outcome.solved()) {
-        if (std::optional<DesignRun> carried = design_across_proportions(from->run->linkage.spec, root_designs_, config, quiet)) {
-          a.run = std::move(carried);
-          a.continued = true;
-          return;
-        }
-      }
-      DesignRun searched = run_pipeline(config, quiet);
-      if (!from) root_search_ = searched.linkage.result;
-      a.run = polished_anchor(config, std::move(searched));
+      DesignRun run = run_pipeline(config, quiet);
+      if (search) *search = run.linkage.result;
+      a.run = polished_anchor(config, std::move(run));
     } catch (...) {
       a.error = std::current_exception();
     }
   };
-  design_anchor(anchors_[*root], nullptr);
-  if (anchors_[*root].run && anchors_[*root].run->outcome.solved()) {
-    root_designs_ = basin_designs(root_search_, anchors_[*root].run->linkage.result.design);
-  }
+  problems::SearchResult root_search;
+  searched(anchors_[root], &root_search);
+  const std::optional<DesignRun>& from = anchors_[root].run;
+  // The sources every other anchor is carried from: the root's design, then
+  // the best of each other basin of its search.
+  std::vector<problems::LinkageState> sources;
+  if (from && from->outcome.solved()) sources = basin_designs(root_search, from->linkage.result.design);
 #pragma omp parallel for schedule(dynamic) num_threads(jobs)
   for (long i = 0; i < static_cast<long>(anchors_.size()); ++i) {
-    if (static_cast<size_t>(i) != *root) design_anchor(anchors_[static_cast<size_t>(i)], &anchors_[*root]);
+    if (static_cast<size_t>(i) == root) continue;
+    Anchor& a = anchors_[static_cast<size_t>(i)];
+    if (!sources.empty()) {
+      try {
+        std::ostringstream quiet;
+        if (std::optional<DesignRun> carried = design_across_proportions(from->linkage.spec, sources, config_of(a.patient), quiet)) {
+          a.run = std::move(carried);
+          a.continued = true;
+          continue;
+        }
+      } catch (...) {
+        // the search below meets the same configuration and reports it
+      }
+    }
+    searched(a, nullptr);
   }
 }
 

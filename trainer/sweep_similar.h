@@ -36,7 +36,7 @@ DesignRun design_from_anchor(const DesignRun& anchor, const DesignConfig& config
 // H, shank / H) form a class, and the class's middle patient of the WHOLE
 // grid is its anchor (so every shard of the grid has the same anchors and
 // the same rows). The root, the anchor of the class nearest the grid's mean
-// proportions, is searched (its J polished further, polish_source_design);
+// proportions, is searched (its J polished further than the search does);
 // every other anchor is carried from the root across leg proportions
 // (design_across_proportions), or searched where that misses.
 class SweepAnchors {
@@ -65,10 +65,6 @@ class SweepAnchors {
   };
   const Anchor* anchor_of(const DesignCase& p) const;
   std::vector<Anchor> anchors_;
-  // The root's search, and the sources every other anchor is carried from:
-  // the root's design, then the best of each other basin of its search.
-  problems::SearchResult root_search_;
-  std::vector<problems::LinkageState> root_designs_;
   mutable std::atomic<int> scaled_{0}, continued_{0}, searched_{0};
 };
 
