@@ -7,8 +7,8 @@
 
 #include "common/units.h"
 #include "geometry/limb_accel.h"
-#include "problems/pedalling_motion.h"
-#include "problems/sensor_error.h"
+#include "problems/sensing/pedalling_motion.h"
+#include "problems/sensing/sensor_error.h"
 
 namespace {
 

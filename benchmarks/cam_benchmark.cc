@@ -6,11 +6,11 @@
 #include "common/read_file.h"
 #include "common/units.h"
 #include "geometry/cam_region.h"
-#include "problems/cam_design.h"
-#include "problems/follower_profile.h"
-#include "problems/timing_function.h"
-#include "problems/timing_map.h"
-#include "synth/timing_command.h"
+#include "problems/cam/cam_design.h"
+#include "problems/timing/follower_profile.h"
+#include "problems/timing/timing_function.h"
+#include "problems/timing/timing_map.h"
+#include "synth/commands/timing_command.h"
 
 namespace {
 

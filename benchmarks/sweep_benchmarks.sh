@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # A sweep of the default design searched design by design (--independent)
 # and as by default (heights scaled from each proportion's anchor, other
-# proportions carried from the root; README "Designs by similarity" and
+# proportions carried from the root; docs/sweeps.md "Designs by similarity" and
 # "Designs carried across leg proportions"), with the default `synth
 # linkage --height 1.75` measured in the same run as the baseline: wall
 # times, their ratios, and the two tables compared (every design passing,

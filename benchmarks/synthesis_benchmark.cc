@@ -4,8 +4,8 @@
 #include <benchmark/benchmark.h>
 
 #include "geometry/ordered_match.h"
-#include "problems/path_synthesis_search.h"
-#include "synth/linkage_command.h"
+#include "problems/linkage/path_synthesis_search.h"
+#include "synth/commands/linkage_command.h"
 
 namespace {
 

@@ -4,10 +4,10 @@
 #include <benchmark/benchmark.h>
 
 #include "common/read_file.h"
-#include "problems/follower_profile.h"
-#include "problems/timing_function.h"
-#include "problems/timing_map.h"
-#include "synth/timing_command.h"
+#include "problems/timing/follower_profile.h"
+#include "problems/timing/timing_function.h"
+#include "problems/timing/timing_map.h"
+#include "synth/commands/timing_command.h"
 
 namespace {
 

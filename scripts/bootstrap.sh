@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # One entry point for a fresh Debian 12 machine:
 #   bash scripts/bootstrap.sh design   install what is missing, build, design the trainer for H = 1.75 m (synth design)
-#   bash scripts/bootstrap.sh test     install what is missing, build, run the whole test suite
-#                                      (then again under ASan + UBSan, then the fuzzers)
+#   bash scripts/bootstrap.sh test     install what is missing, build, run every test in Release,
+#                                      then the unit tests and the CLI smoke under ASan + UBSan,
+#                                      then the fuzzers (docs/testing.md)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -33,19 +34,29 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 jobs=$(nproc 2>/dev/null || echo 2)
+part_start=$SECONDS
+part() {  # part NAME: how long the part just ended took, on stderr
+  echo "bootstrap: $1 took $((SECONDS - part_start)) s" >&2
+  part_start=$SECONDS
+}
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$jobs"
+part "install and Release build"
 
 case "$mode" in
   design)
     ./build/synth design --height 1.75 -o build/design-H1.75
     ;;
   test)
-    ctest --test-dir build --output-on-failure -j"$jobs"
-    # The same suite under AddressSanitizer + UndefinedBehaviorSanitizer,
-    # then every file parser's libFuzzer target for a bounded time.
+    # Every test once in Release; then the unit tests and the CLI smoke
+    # under AddressSanitizer + UndefinedBehaviorSanitizer; then every file
+    # parser's libFuzzer target for a bounded time.
+    ctest --test-dir build --output-on-failure --no-tests=error -j"$jobs"
+    part "Release tests"
     bash scripts/sanitize.sh
+    part "sanitized build and tests"
     FUZZ_SECONDS=${FUZZ_SECONDS:-10} bash scripts/fuzz.sh
+    part "fuzzers"
     ;;
   *)
     echo "usage: bash scripts/bootstrap.sh design|test" >&2

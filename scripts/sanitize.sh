@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # The test suite built once with AddressSanitizer + UndefinedBehaviorSanitizer
-# (g++, -O1) and run; any report fails it. Called by `bootstrap.sh test`.
+# (g++, -O1); the unit tests and the short run of every command (the labels
+# unit and smoke) run under it, and any report fails them. The long CLI
+# tests run once, in the Release build (docs/testing.md). Called by
+# `bootstrap.sh test`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
@@ -8,9 +11,8 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-
   -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DSYNTH_BUILD_BENCHMARKS=OFF > /dev/null
 cmake --build build-asan -j"$jobs"
-# Leak checking is left to the sanitizers' defaults except for the third-party
-# solvers' one-time allocations (glog, MUMPS), which are not ours to fix.
+# Leak checking is off: the third-party solvers' one-time allocations (glog,
+# MUMPS) would be reported, and they are not ours to fix.
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-# The browser test only opens the page; it is covered by the main build.
-ctest --test-dir build-asan --output-on-failure -j"$jobs" -E report_browser
+ctest --test-dir build-asan --output-on-failure -j"$jobs" --no-tests=error -L 'unit|smoke'

@@ -11,7 +11,7 @@
 #include "common/input_error.h"
 #include "common/number_text.h"
 #include "common/units.h"
-#include "problems/linkage_evaluation.h"
+#include "problems/linkage/linkage_evaluation.h"
 
 namespace synth {
 namespace {

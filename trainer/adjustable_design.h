@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "common/outcome.h"
-#include "problems/adjustable_machine.h"
-#include "problems/machine_extent.h"
-#include "problems/machine_family.h"
+#include "problems/machine/adjustable_machine.h"
+#include "problems/machine/machine_extent.h"
+#include "problems/machine/machine_family.h"
 #include "trainer/pipeline.h"
 
 namespace synth {

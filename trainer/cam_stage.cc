@@ -12,10 +12,10 @@
 #include "common/number_text.h"
 #include "common/option_range.h"
 #include "common/units.h"
-#include "problems/cam_alpha_choice.h"
-#include "problems/cam_design.h"
-#include "problems/cam_json.h"
-#include "problems/cam_simulation.h"
+#include "problems/cam/cam_alpha_choice.h"
+#include "problems/cam/cam_design.h"
+#include "problems/cam/cam_json.h"
+#include "problems/cam/cam_simulation.h"
 
 namespace synth {
 namespace {

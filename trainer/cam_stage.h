@@ -8,10 +8,10 @@
 #include <nlohmann/json.hpp>
 
 #include "common/outcome.h"
-#include "problems/cam_design.h"
-#include "problems/cam_simulation.h"
-#include "problems/machine_layout.h"
-#include "problems/timing_json.h"
+#include "problems/cam/cam_design.h"
+#include "problems/cam/cam_simulation.h"
+#include "problems/machine/machine_layout.h"
+#include "problems/timing/timing_json.h"
 
 namespace synth {
 

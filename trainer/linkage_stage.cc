@@ -11,9 +11,9 @@
 #include "common/option_range.h"
 #include "common/number_text.h"
 #include "common/units.h"
-#include "problems/ankle_trajectory.h"
-#include "problems/gait_data.h"
-#include "problems/linkage_json.h"
+#include "problems/gait/ankle_trajectory.h"
+#include "problems/gait/gait_data.h"
+#include "problems/linkage/linkage_json.h"
 #include "trainer/points_file.h"
 
 namespace synth {

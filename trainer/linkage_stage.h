@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "common/outcome.h"
-#include "problems/ankle_trajectory.h"
-#include "problems/path_synthesis_search.h"
+#include "problems/gait/ankle_trajectory.h"
+#include "problems/linkage/path_synthesis_search.h"
 
 namespace synth {
 

@@ -10,9 +10,9 @@
 #include "common/input_error.h"
 #include "common/number_text.h"
 #include "common/units.h"
-#include "problems/linkage_evaluation.h"
-#include "problems/machine_extent.h"
-#include "problems/path_synthesis_search.h"
+#include "problems/linkage/linkage_evaluation.h"
+#include "problems/machine/machine_extent.h"
+#include "problems/linkage/path_synthesis_search.h"
 #include "trainer/design_config.h"
 
 namespace synth {

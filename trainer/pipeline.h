@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/outcome.h"
-#include "problems/machine_extent.h"
+#include "problems/machine/machine_extent.h"
 #include "trainer/cam_stage.h"
 #include "trainer/design_config.h"
 #include "trainer/linkage_stage.h"

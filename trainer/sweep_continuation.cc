@@ -6,10 +6,10 @@
 
 #include "common/input_error.h"
 #include "common/number_text.h"
-#include "problems/design_continuation.h"
-#include "problems/linkage_evaluation.h"
-#include "problems/path_synthesis_search.h"
-#include "problems/similar_design.h"
+#include "problems/linkage/design_continuation.h"
+#include "problems/linkage/linkage_evaluation.h"
+#include "problems/linkage/path_synthesis_search.h"
+#include "problems/linkage/similar_design.h"
 
 namespace synth {
 namespace {

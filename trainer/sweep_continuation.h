@@ -3,7 +3,7 @@
 // in proportion (thigh / shank), their problems are not similar, but
 // neighbouring proportions have neighbouring optima: a design of one leg,
 // scaled to the other's length, is walked through the legs between them
-// (problems/design_continuation.h), every step a local solve with every
+// (problems/linkage/design_continuation.h), every step a local solve with every
 // constraint and the cam's, and the result judged by the exact stages.
 #include <iosfwd>
 #include <optional>

@@ -8,8 +8,8 @@
 
 #include "common/input_error.h"
 #include "common/number_text.h"
-#include "problems/linkage_evaluation.h"
-#include "problems/similar_design.h"
+#include "problems/linkage/linkage_evaluation.h"
+#include "problems/linkage/similar_design.h"
 #include "trainer/sweep_continuation.h"
 
 namespace synth {

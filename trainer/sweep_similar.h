@@ -1,7 +1,7 @@
 #pragma once
 // Sweeps by similarity: where a patient's synthesis problem is an anchor
 // patient's scaled about the hip (the same leg proportions, every bound
-// relative; problems/similar_design.h), the anchor's design scaled to the
+// relative; problems/linkage/similar_design.h), the anchor's design scaled to the
 // patient is the patient's, and only the exact stages are run on it
 // (linkage checks, timing, cam, simulation, as run_pipeline does from its
 // linkage stage on). A design that is not similar, or whose copy fails a

@@ -11,8 +11,8 @@
 #include "common/outcome.h"
 #include "common/read_json.h"
 #include "common/units.h"
-#include "problems/gear_train.h"
-#include "problems/timing_json.h"
+#include "problems/timing/gear_train.h"
+#include "problems/timing/timing_json.h"
 #include "trainer/linkage_stage.h"
 
 namespace synth {

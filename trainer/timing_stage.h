@@ -9,11 +9,11 @@
 #include <nlohmann/json.hpp>
 
 #include "common/outcome.h"
-#include "problems/follower_profile.h"
-#include "problems/gear_train.h"
-#include "problems/timing_function.h"
-#include "problems/timing_json.h"
-#include "problems/timing_map.h"
+#include "problems/timing/follower_profile.h"
+#include "problems/timing/gear_train.h"
+#include "problems/timing/timing_function.h"
+#include "problems/timing/timing_json.h"
+#include "problems/timing/timing_map.h"
 
 namespace synth {
 

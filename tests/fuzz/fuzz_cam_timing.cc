@@ -3,7 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fuzz_common.h"
-#include "problems/timing_json.h"
+#include "problems/timing/timing_json.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const nlohmann::json j = nlohmann::json::parse(synth::fuzz::text(data, size), nullptr, false);

@@ -2,7 +2,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fuzz_common.h"
-#include "synth/design_command.h"
+#include "synth/commands/design_command.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const nlohmann::json j = nlohmann::json::parse(synth::fuzz::text(data, size), nullptr, false);

@@ -1,10 +1,10 @@
 // A `synth kinematics --recording` table: parsed, its samples read, their
 // integrity checked, gaps filled, and the inverse model run on them.
 #include "fuzz_common.h"
-#include "problems/pedalling_motion.h"
-#include "problems/recording.h"
-#include "synth/csv_table.h"
-#include "synth/kinematics_command.h"
+#include "problems/sensing/pedalling_motion.h"
+#include "problems/sensing/recording.h"
+#include "synth/io/csv_table.h"
+#include "synth/commands/kinematics_command.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   return synth::fuzz::expect_input_errors_only([&] {

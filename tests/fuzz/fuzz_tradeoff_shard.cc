@@ -3,8 +3,8 @@
 #include <nlohmann/json.hpp>
 
 #include "fuzz_common.h"
-#include "synth/tradeoff_command.h"
-#include "synth/tradeoff_report.h"
+#include "synth/commands/tradeoff_command.h"
+#include "synth/report/tradeoff_report.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const nlohmann::json j = nlohmann::json::parse(synth::fuzz::text(data, size), nullptr, false);

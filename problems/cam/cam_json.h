@@ -1,0 +1,15 @@
+#pragma once
+// JSON form of the cam stage (fields documented in docs/stages.md).
+#include <nlohmann/json.hpp>
+
+#include "problems/cam/cam_design.h"
+#include "problems/cam/cam_simulation.h"
+
+namespace synth::problems {
+
+// `scale` divides every length (1: metres; L: units of the follower length).
+nlohmann::json cam_to_json(const CamSpec& spec, const CamDesign& d, double scale = 1.0);
+nlohmann::json region_to_json(const CamSpec& spec, const CamDesign& d);
+nlohmann::json simulation_to_json(const CamSimulation& s);
+
+}  // namespace synth::problems

@@ -1,0 +1,320 @@
+#include "problems/linkage/path_synthesis_problem.h"
+
+#include <ceres/autodiff_cost_function.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/units.h"
+
+namespace synth::problems {
+
+using geometry::FourBarPose;
+using geometry::fourbar_pose;
+using geometry::kNumFourBarParams;
+
+double LegConditions::knee_lower(size_t i) const {
+  return std::max(knee_mean[i] - band_sd * knee_sd[i], knee_min);
+}
+double LegConditions::knee_upper(size_t i) const {
+  return std::min(knee_mean[i] + band_sd * knee_sd[i], deg_to_rad(179.0));
+}
+
+const char* to_string(Objective o) {
+  switch (o) {
+    case Objective::kJoints: return "joints";
+    case Objective::kSum: return "sum";
+    default: return "distance";
+  }
+}
+
+namespace {
+
+constexpr int N = kNumFourBarParams;
+// A zero SD (allowed in a table) would divide by zero in the z-score objective.
+constexpr double kMinSd = 1e-3;
+// Constraints are imposed this much inside the true bounds so that a point
+// the solver calls feasible (to ~1e-7) passes the exact checks with no slack.
+constexpr double kAngleMargin = 1e-5;  // rad
+constexpr double kRatioMargin = 1e-6;  // dimensionless (cosines, scaled lengths)
+
+// Eq. 2.16 as the least squares of Eq. 2.20: the two residuals f_k of
+// Eq. 2.21 at one target, their Jacobian (Eq. 2.22) by Ceres' autodiff.
+// theta_i is a variable too, so at the optimum dF/dtheta_i = 0, which is
+// the normality condition Eq. 2.17 (P_i the foot of the normal from Q_i).
+struct DistanceResidual {
+  geometry::Point2 q;
+  double scale;  // sqrt(w_i / W) / length_scale
+  int branch;
+  template <typename T>
+  bool operator()(const T* p, const T* theta, T* r) const {
+    FourBarPose<T> pose;
+    if (!fourbar_pose(p, branch, theta[0], &pose)) return false;
+    r[0] = scale * (pose.px - q.x);
+    r[1] = scale * (pose.py - q.y);
+    return true;
+  }
+};
+
+struct JointResidual {
+  geometry::LegLengths leg;
+  double cos_floor;
+  double hip_mean, hip_sd, knee_mean, knee_sd, scale;
+  int branch;
+  template <typename T>
+  bool operator()(const T* p, const T* theta, T* r) const {
+    FourBarPose<T> pose;
+    if (!fourbar_pose(p, branch, theta[0], &pose)) return false;
+    T hip, knee;
+    geometry::leg_inverse_clamped(leg, cos_floor, pose.px, pose.py, &hip, &knee);
+    r[0] = scale * (hip - hip_mean) / hip_sd;
+    r[1] = scale * (knee - knee_mean) / knee_sd;
+    return true;
+  }
+};
+
+// Outputs: squared reach over (L1 + L2)^2, and hip flexion (rad).
+struct LegConstraint {
+  geometry::LegLengths leg;
+  double cos_floor;
+  int branch;
+  template <typename T>
+  bool operator()(const T* p, const T* theta, T* g) const {
+    FourBarPose<T> pose;
+    if (!fourbar_pose(p, branch, theta[0], &pose)) return false;
+    const double full = leg.thigh + leg.shank;
+    g[0] = (pose.px * pose.px + pose.py * pose.py) / (full * full);
+    T knee;
+    geometry::leg_inverse_clamped(leg, cos_floor, pose.px, pose.py, &g[1], &knee);
+    return true;
+  }
+};
+
+// Outputs (see linkage_bounds): cos(mu) at |BD| = d - a and d + a; crank minus
+// each other link; squared pivot distances; rocker pivot coordinates.
+struct LinkageConstraint {
+  double scale;  // length scale
+  geometry::Point2 center;
+  template <typename T>
+  bool operator()(const T* p, T* g) const {
+    using std::cos;
+    using std::sin;
+    const T& a = p[geometry::kCrank];
+    const T& b = p[geometry::kCoupler];
+    const T& c = p[geometry::kRocker];
+    const T& d = p[geometry::kFrame];
+    const T near = d - a, far = d + a;
+    g[0] = (b * b + c * c - near * near) / (T(2) * b * c);
+    g[1] = (b * b + c * c - far * far) / (T(2) * b * c);
+    g[2] = (a - b) / scale;
+    g[3] = (a - c) / scale;
+    g[4] = (a - d) / scale;
+    const T ax = p[geometry::kPivotX] - center.x, ay = p[geometry::kPivotY] - center.y;
+    const T dx = ax + d * cos(p[geometry::kFrameAngle]);
+    const T dy = ay + d * sin(p[geometry::kFrameAngle]);
+    g[5] = (ax * ax + ay * ay) / (scale * scale);
+    g[6] = (dx * dx + dy * dy) / (scale * scale);
+    g[7] = dx + center.x;
+    g[8] = dy + center.y;
+    return true;
+  }
+};
+constexpr int kLinkageOutputs = 9;
+
+// psi_i - lo and hi - psi_i, psi_i = x_i - dir (theta_i - theta_0).
+struct LagConstraint {
+  double x, direction;
+  template <typename T>
+  bool operator()(const T* theta0, const T* theta, const T* bounds, T* g) const {
+    const T psi = x - direction * (theta[0] - theta0[0]);
+    g[0] = psi - bounds[0];
+    g[1] = bounds[1] - psi;
+    return true;
+  }
+};
+
+struct LagRange {
+  template <typename T>
+  bool operator()(const T* bounds, T* g) const {
+    g[0] = bounds[1] - bounds[0];
+    return true;
+  }
+};
+
+struct OrderConstraint {
+  double direction;
+  template <typename T>
+  bool operator()(const T* first, const T* second, T* g) const {
+    g[0] = direction * (second[0] - first[0]);
+    return true;
+  }
+};
+
+}  // namespace
+
+int add_linkage_block(const SynthesisSpec& spec, geometry::FourBar* linkage, solvers::ConstrainedLeastSquares* problem) {
+  const int lb = problem->add_block(linkage->p.data(), N);
+  for (int k : {geometry::kCrank, geometry::kCoupler, geometry::kRocker, geometry::kFrame,
+                geometry::kPointDistance}) {
+    problem->set_bounds(lb, k, spec.min_link, spec.max_link);
+  }
+  for (int axis : {0, 1}) {
+    const PivotBounds b = pivot_bounds(spec, axis);
+    problem->set_bounds(lb, axis == 0 ? geometry::kPivotX : geometry::kPivotY, b.lo, b.hi);
+  }
+  return lb;
+}
+
+PivotBounds pivot_bounds(const SynthesisSpec& spec, int axis) {
+  const double r = spec.max_pivot_radius;
+  if (axis == 0) return {std::max(spec.region.x_min, spec.size_center.x - r), std::min(spec.region.x_max, spec.size_center.x + r)};
+  return {std::max(spec.region.y_min, spec.size_center.y - r), std::min(spec.region.y_max, spec.size_center.y + r)};
+}
+
+namespace {
+// Clamped short of full extension even with no knee margin (the CLI asks
+// for one): acos has an infinite slope at 1.
+double cos_knee_floor(const SynthesisSpec& spec) {
+  constexpr double kMinKneeClamp = 1e-3;  // rad
+  return spec.leg ? std::cos(std::max(spec.leg->knee_min, kMinKneeClamp) * 0.5) : 1.0;
+}
+}  // namespace
+
+void add_linkage_terms(const SynthesisSpec& spec, Objective objective, int lb, const std::vector<int>& tb, int branch,
+                       double weight, solvers::ConstrainedLeastSquares* problem) {
+  using ceres::AutoDiffCostFunction;
+  const size_t n = spec.targets.size();
+  double wsum = 0.0;
+  for (double w : spec.weights) wsum += w;
+  const bool joints = objective == Objective::kJoints && spec.leg.has_value();
+  const double cos_floor = cos_knee_floor(spec);
+  for (size_t i = 0; i < n; ++i) {
+    if (joints) {
+      const LegConditions& L = *spec.leg;
+      problem->add_residual(
+          new AutoDiffCostFunction<JointResidual, 2, N, 1>(new JointResidual{
+              L.leg, cos_floor, L.hip_mean[i], std::max(L.hip_sd[i], kMinSd), L.knee_mean[i],
+              std::max(L.knee_sd[i], kMinSd),
+              std::sqrt(weight / (2.0 * static_cast<double>(n))), branch}),
+          {lb, tb[i]});
+    } else {
+      problem->add_residual(
+          new AutoDiffCostFunction<DistanceResidual, 2, N, 1>(new DistanceResidual{
+              spec.targets[i], std::sqrt(weight * spec.weights[i] / wsum) / spec.length_scale, branch}),
+          {lb, tb[i]});
+    }
+  }
+
+  const double cmu = std::cos(spec.min_transmission) - kRatioMargin;
+  const double r2max = spec.max_pivot_radius * spec.max_pivot_radius / (spec.length_scale * spec.length_scale);
+  const double inf = solvers::kUnbounded;
+  const double edge = kRatioMargin * spec.length_scale;  // m, inside the pivot region's edges
+  problem->add_constraint(
+      new AutoDiffCostFunction<LinkageConstraint, kLinkageOutputs, N>(
+          new LinkageConstraint{spec.length_scale, spec.size_center}),
+      {lb}, {-inf, -cmu, -inf, -inf, -inf, -inf, -inf, spec.region.x_min + edge, spec.region.y_min + edge},
+      {cmu, inf, -kRatioMargin, -kRatioMargin, -kRatioMargin, r2max - kRatioMargin, r2max - kRatioMargin,
+       spec.region.x_max - edge, spec.region.y_max - edge});
+}
+
+void add_leg_constraints(const SynthesisSpec& spec, int lb, const std::vector<int>& tb, int branch,
+                         solvers::ConstrainedLeastSquares* problem) {
+  using ceres::AutoDiffCostFunction;
+  const size_t n = spec.targets.size();
+  const double cos_floor = cos_knee_floor(spec);
+  if (spec.leg) {
+    const LegConditions& L = *spec.leg;
+    const double full2 = std::pow(L.leg.thigh + L.leg.shank, 2);
+    for (size_t i = 0; i < n; ++i) {
+      problem->add_constraint(
+          new AutoDiffCostFunction<LegConstraint, 2, N, 1>(new LegConstraint{L.leg, cos_floor, branch}),
+          {lb, tb[i]},
+          {geometry::reach2_at_knee(L.leg, L.knee_upper(i) - kAngleMargin) / full2, L.hip_lower(i) + kAngleMargin},
+          {geometry::reach2_at_knee(L.leg, L.knee_lower(i) + kAngleMargin) / full2, L.hip_upper(i) - kAngleMargin});
+    }
+  }
+}
+
+solvers::ConstrainedLeastSquares build_path_problem(const SynthesisSpec& spec, Objective objective,
+                                                    ConstraintSet constraints, LinkageState* state) {
+  using ceres::AutoDiffCostFunction;
+  const size_t n = spec.targets.size();
+  solvers::ConstrainedLeastSquares problem;
+  const int lb = add_linkage_block(spec, &state->linkage, &problem);
+  std::vector<int> tb(n);
+  for (size_t i = 0; i < n; ++i) tb[i] = problem.add_block(&state->theta[i], 1);
+  add_linkage_terms(spec, objective, lb, tb, state->linkage.branch, 1.0, &problem);
+
+  const double inf = solvers::kUnbounded;
+  const double dir = static_cast<double>(state->direction);
+  for (size_t i = 0; i + 1 < n; ++i) {
+    problem.add_constraint(new AutoDiffCostFunction<OrderConstraint, 1, 1, 1>(new OrderConstraint{dir}),
+                           {tb[i], tb[i + 1]}, {spec.min_crank_step + kAngleMargin}, {inf});
+  }
+  // Once round the crank at most: the last target stops short of the first.
+  problem.add_constraint(new AutoDiffCostFunction<OrderConstraint, 1, 1, 1>(new OrderConstraint{dir}),
+                         {tb[0], tb[n - 1]}, {-inf}, {kTwoPi - spec.min_crank_step - kAngleMargin});
+
+  if (spec.max_lag_range && spec.closed) {
+    const std::vector<double> psi = timing_lag(spec, *state);
+    state->lag_bounds[0] = *std::min_element(psi.begin(), psi.end());
+    state->lag_bounds[1] = *std::max_element(psi.begin(), psi.end());
+    const int bb = problem.add_block(state->lag_bounds, 2);
+    for (size_t i = 1; i < n; ++i) {
+      problem.add_constraint(new AutoDiffCostFunction<LagConstraint, 2, 1, 1, 2>(new LagConstraint{
+                                 kTwoPi * static_cast<double>(i) / static_cast<double>(n), dir}),
+                             {tb[0], tb[i], bb}, {0.0, 0.0}, {inf, inf});
+    }
+    // psi_0 = 0 lies within the bounds too.
+    problem.set_bounds(bb, 0, -inf, 0.0);
+    problem.set_bounds(bb, 1, 0.0, inf);
+    problem.add_constraint(new AutoDiffCostFunction<LagRange, 1, 2>(new LagRange{}), {bb}, {-inf},
+                           {*spec.max_lag_range - kAngleMargin});
+  }
+
+  if (constraints == ConstraintSet::kAll && spec.cam && spec.closed) {
+    add_cam_conditions(*spec.cam, tb, state->theta, state->direction, &state->cam, &problem);
+  }
+  if (constraints == ConstraintSet::kAll) add_leg_constraints(spec, lb, tb, state->linkage.branch, &problem);
+  return problem;
+}
+
+std::vector<double> timing_lag(const SynthesisSpec& spec, const LinkageState& s) {
+  std::vector<double> psi;
+  const double n = static_cast<double>(spec.targets.size());
+  for (size_t i = 0; i < s.theta.size(); ++i) {
+    psi.push_back(kTwoPi * static_cast<double>(i) / n - s.direction * (s.theta[i] - s.theta[0]));
+  }
+  return psi;
+}
+
+double weighted_mean_square_distance(const SynthesisSpec& spec, const LinkageState& s) {
+  double sum = 0.0, wsum = 0.0;
+  for (size_t i = 0; i < spec.targets.size(); ++i) {
+    FourBarPose<double> pose;
+    if (!fourbar_pose(s.linkage.p.data(), s.linkage.branch, s.theta[i], &pose)) return std::nan("");
+    const double dx = pose.px - spec.targets[i].x, dy = pose.py - spec.targets[i].y;
+    sum += spec.weights[i] * (dx * dx + dy * dy);
+    wsum += spec.weights[i];
+  }
+  return sum / wsum;
+}
+
+double mean_square_joint_z(const SynthesisSpec& spec, const LinkageState& s) {
+  if (!spec.leg) return std::nan("");
+  const LegConditions& L = *spec.leg;
+  double sum = 0.0;
+  for (size_t i = 0; i < spec.targets.size(); ++i) {
+    FourBarPose<double> pose;
+    double hip = 0, knee = 0;
+    if (!fourbar_pose(s.linkage.p.data(), s.linkage.branch, s.theta[i], &pose) ||
+        !geometry::leg_inverse(L.leg, pose.px, pose.py, &hip, &knee)) {
+      return std::nan("");
+    }
+    sum += std::pow((hip - L.hip_mean[i]) / std::max(L.hip_sd[i], kMinSd), 2) +
+           std::pow((knee - L.knee_mean[i]) / std::max(L.knee_sd[i], kMinSd), 2);
+  }
+  return sum / (2.0 * static_cast<double>(spec.targets.size()));
+}
+
+}  // namespace synth::problems

@@ -1,0 +1,178 @@
+#include "synth/report/report_html.h"
+
+#include <string>
+
+#include "synth/report/report_page.h"
+
+namespace synth {
+
+namespace {
+
+const char* kScript = R"JS(
+(function () {
+  const D = window.SYNTH_DESIGN, F = window.SYNTH_FIGURES;
+  const colors = { target: '#d62728', curve: '#1f77b4', matched: '#ff7f0e', timed: '#2ca02c', mean: '#444',
+                   band: 'rgba(120,120,120,0.18)', right: '#1f77b4', left: '#d62728', fit: '#9467bd' };
+  const { equalBounds, chart, line, dots, axes, table, fmt, machineChart } = window.SynthReport;
+  // Path (Fig. 2.21 / 3.1).
+  const P = F.path;
+  chart('fig-path', { type: 'scatter', data: { datasets: [
+      line('coupler curve', P.coupler_curve, colors.curve),
+      dots('gait targets (ankle, 2 % steps)', P.targets, colors.target, 3),
+      dots('matched coupler points', P.matched, colors.matched, 2),
+      dots('ankle at the gait times (cam-driven)', P.cam_timed.filter(p => p), colors.timed, 2)] },
+    options: Object.assign({ aspectRatio: 1 }, axes('x (m, forward, hip at 0)', 'y (m)', equalBounds([P.coupler_curve, P.targets]))) });
+  // Joints (Fig. 2.22 / 3.51).
+  const J = F.joints;
+  function jointChart(id, mean, sd, right, left, name) {
+    const pts = (arr) => arr.map((v, i) => ({ x: J.percent[i], y: v }));
+    const lo = mean.map((m, i) => m - sd[i]), hi = mean.map((m, i) => m + sd[i]);
+    chart(id, { type: 'scatter', data: { datasets: [
+        line('mean - 1 SD', pts(lo), colors.band, { borderWidth: 0 }),
+        line('mean + 1 SD', pts(hi), colors.band, { borderWidth: 0, fill: '-1', backgroundColor: colors.band }),
+        line('normative mean', pts(mean), colors.mean, { borderDash: [4, 3] }),
+        line('right leg (simulated)', pts(right), colors.right, { pointRadius: 2 }),
+        line('left leg (simulated)', pts(left), colors.left, { pointRadius: 2 })] },
+      options: axes('gait cycle (%)', name + ' flexion (deg)') });
+  }
+  jointChart('fig-hip', J.hip_mean, J.hip_sd, J.hip_right, J.hip_left, 'hip');
+  jointChart('fig-knee', J.knee_mean, J.knee_sd, J.knee_right, J.knee_left, 'knee');
+  // Timing (Fig. 3.4-3.7).
+  chart('fig-timing', { type: 'scatter', data: { datasets: [
+      dots('timing map (matched crank angles)', F.timing.samples, colors.target, 3),
+      line('fitted timing function y(x)', F.timing.fit, colors.fit),
+      line('constant crank speed', [{ x: 0, y: 0 }, { x: 360, y: 360 }], '#999', { borderDash: [3, 3] })] },
+    options: axes('gait time x (deg of cycle)', 'crank rotation from theta_ref (deg)') });
+  // Follower profile (Fig. 3.19 / 3.30).
+  chart('fig-follower', { type: 'scatter', data: { datasets: [
+      dots('discrete profile (shifted, rotated)', F.follower.samples, colors.target, 3),
+      line('refit (section 3.5.3)', F.follower.refit, colors.fit, { borderDash: [4, 3] }),
+      line('profile the cam is built on', F.follower.cam_profile, colors.timed)] },
+    options: axes('cam angle (deg from the base circle)', 'follower displacement (deg)') });
+  // Permissible region (Fig. 3.34 / 3.36).
+  const R = F.region;
+  const w = R.window;
+  chart('fig-region', { type: 'scatter', data: { datasets: [
+      line('permissible region', R.polygon, 'rgba(31,119,180,0.6)', { fill: 'shape', backgroundColor: 'rgba(31,119,180,0.15)' }),
+      dots('rise envelope', R.rise, '#2ca02c', 1), dots('return envelope', R.return, '#ff7f0e', 1),
+      line('roller centre path', R.roller_arc, '#444'),
+      dots('chosen cam centre', [R.center], colors.target, 6), dots('follower (crank) pivot', [R.pivot], '#000', 5)] },
+    options: Object.assign({ aspectRatio: 1 }, axes('x (m, carrier frame)', 'y (m)', { x: { min: -w, max: w }, y: { min: -w, max: w } })) });
+  // Cam (Fig. 3.35 / 3.37).
+  const C = F.cam;
+  chart('fig-cam', { type: 'scatter', data: { datasets: [
+      line('cam profile', C.profile, '#333', { borderWidth: 2 }), line('pitch curve (roller centre)', C.pitch, colors.curve, { borderDash: [4, 3] }),
+      line('base circle', C.base, '#2ca02c', { borderWidth: 1 })] },
+    options: Object.assign({ aspectRatio: 1 }, axes('x (m, cam frame)', 'y (m)', equalBounds([C.profile, C.pitch]))) });
+  chart('fig-pressure', { type: 'scatter', data: { datasets: [
+      line('pressure angle', C.pressure_deg, colors.fit),
+      line('+alpha_max', [{ x: 0, y: C.alpha_max_deg }, { x: 360, y: C.alpha_max_deg }], colors.target, { borderDash: [4, 3] }),
+      line('-alpha_max', [{ x: 0, y: -C.alpha_max_deg }, { x: 360, y: -C.alpha_max_deg }], colors.target, { borderDash: [4, 3] })] },
+    options: axes('cam angle (deg)', 'pressure angle (deg)') });
+  const clip = Math.max(0.2, 3 * C.prime_m);
+  const rhoClip = C.pitch_radius_m.map(p => ({ x: p.x, y: Math.max(-clip, Math.min(clip, p.y)) }));
+  chart('fig-curvature', { type: 'scatter', data: { datasets: [
+      line('pitch-curve radius of curvature (> 0 convex; clipped to +-' + clip.toFixed(2) + ' m)', rhoClip, colors.curve),
+      line('roller radius', [{ x: 0, y: C.roller_m }, { x: 360, y: C.roller_m }], colors.target, { borderDash: [4, 3] })] },
+    options: axes('cam angle (deg)', 'radius (m)') });
+  // Animation (Fig. 3.50).
+  const A = F.animation.frames;
+  const all = [];
+  A.forEach(f => ['right', 'left'].forEach(s => { if (f[s]) all.push(...f[s].linkage, ...f[s].leg); }));
+  const anim = chart('fig-animation', { type: 'scatter', data: { datasets: [
+      line('coupler curve', P.coupler_curve, 'rgba(31,119,180,0.35)'),
+      line('right linkage', [], colors.right, { pointRadius: 3, borderWidth: 2 }),
+      line('right coupler', [], colors.right, { borderWidth: 1 }),
+      line('right leg', [], '#111', { pointRadius: 4, borderWidth: 4 }),
+      line('left linkage', [], colors.left, { pointRadius: 3, borderWidth: 2 }),
+      line('left coupler', [], colors.left, { borderWidth: 1 }),
+      line('left leg', [], '#777', { pointRadius: 4, borderWidth: 4 })] },
+    options: Object.assign({ aspectRatio: 1 }, axes('x (m)', 'y (m)', equalBounds([all, P.coupler_curve]))) });
+  // The whole machine to scale (Fig. 3.39 / 3.50): the same frames, every part placed in C++.
+  const showMachine = machineChart('fig-machine', { machine: F.machine, animation: F.animation, coupler_curve: P.coupler_curve });
+  let frame = 0;
+  function show() {
+    const i = frame % A.length, f = A[i];
+    const ds = anim.data.datasets;
+    ds[1].data = f.right ? f.right.linkage : []; ds[2].data = f.right ? f.right.coupler : []; ds[3].data = f.right ? f.right.leg : [];
+    ds[4].data = f.left ? f.left.linkage : []; ds[5].data = f.left ? f.left.coupler : []; ds[6].data = f.left ? f.left.leg : [];
+    const label = (i * F.animation.cycle_percent_per_frame).toFixed(0) + ' % of the cycle';
+    document.getElementById('frame-label').textContent = label;
+    showMachine(i, label + ' (right leg blue, left red: half a cycle apart)');
+    anim.update('none');
+    document.getElementById('fig-machine').setAttribute('data-frame', String(frame));
+    frame++;
+  }
+  show();
+  setInterval(show, 80);
+  document.getElementById('fig-animation').setAttribute('data-rendered', '1');
+  const Mj = D.machine;
+  table('machine-table', ['quantity', 'value'], [
+    ['footprint of one leg\'s machine, w x h (m)', fmt(Mj.width_m, 3) + ' x ' + fmt(Mj.height_m, 3)],
+    ['footprint x / y (m, hip frame)', fmt(Mj.footprint_m.x_min, 3) + ' .. ' + fmt(Mj.footprint_m.x_max, 3) + ' / ' +
+      fmt(Mj.footprint_m.y_min, 3) + ' .. ' + fmt(Mj.footprint_m.y_max, 3)],
+    ['cam largest radius / swept about the crank pivot (m)', fmt(Mj.cam_max_radius_m, 3) + ' / ' + fmt(Mj.cam_swept_radius_m, 3)],
+    ['follower arm / roller radius (m)', fmt(D.cam.cam.follower_length_m, 3) + ' / ' + fmt(D.cam.cam.roller_radius_m, 3)],
+    ['shaft clearance (m)', fmt(Mj.shaft_clearance_m, 4)],
+    ...Mj.gears.map(g => [g.gear + ' gear: pitch radius, centre from the crank pivot (m)', fmt(g.pitch_radius_m, 4) + ', ' + fmt(g.from_pivot_m, 4)])]);
+  // Tables.
+  table('checks', ['stage', 'check', 'value', 'bound', 'result'],
+        D.checks.map(c => [c.stage, c.check, fmt(c.value, 6), fmt(c.bound, 6), c.pass ? '<span class="pass">pass</span>' : '<span class="fail">FAIL</span>']));
+  const Lk = D.linkage, Tm = D.timing, Cm = D.cam.cam, Sm = D.cam.simulation;
+  table('summary', ['quantity', 'value'], [
+    ['patient', D.input.description],
+    ['J = sum of distances (m)', fmt(Lk.fit.sum_distance_m, 4)], ['crank / coupler / rocker / frame (m)',
+      [Lk.linkage.crank_m, Lk.linkage.coupler_m, Lk.linkage.rocker_m, Lk.linkage.frame_m].map(v => v.toFixed(4)).join(' / ')],
+    ['transmission angle (deg)', fmt(Lk.transmission_angle_deg.min, 1) + ' - ' + fmt(Lk.transmission_angle_deg.max, 1)],
+    ['timing lag range (deg)', fmt(Lk.timing_lag_range_deg, 2)],
+    ['timing degree / hip F / knee F (deg^2)', Tm.timing.degree + ' / ' + fmt(Tm.timing.joints.hip_F_deg2, 1) + ' / ' + fmt(Tm.timing.joints.knee_F_deg2, 1)],
+    ['follower amplitude (deg)', fmt(Tm.follower.amplitude_deg, 2)],
+    ['gears (cam CW / CCW): Ns/Np', Tm.gears.map(g => g.cam_direction + ' ' + g.ns_over_np).join(', ')],
+    ['cam direction, alpha_max (deg)', Cm.direction + ', ' + fmt(Cm.alpha_max_deg, 1)],
+    ['pivot distance / prime / base radius (m)', [Cm.pivot_distance_m, Cm.prime_radius_m, Cm.base_radius_m].map(v => v.toFixed(4)).join(' / ')],
+    ['max pressure angle (deg)', fmt(Cm.max_pressure_angle_deg, 3)], ['undercut', Cm.undercut ? 'yes' : 'no'],
+    ['simulated crank error (deg)', Sm.max_crank_error_deg.toExponential(2)], ['phase shift between legs (%)', fmt(Sm.phase_shift_percent, 2)],
+    ['shaft clearance (m)', fmt(Sm.shaft_clearance_m, 4) + (Sm.cam_sweeps_shaft ? ' (the cam sweeps over the input shaft: give it its own plane)' : '')]]);
+  const rows = Tm.timing.degree_table.map(r => [r.degree, fmt(r.objective_deg2, 2), fmt(r.hip_F_deg2, 1), fmt(r.knee_F_deg2, 1), r.ik_failures]);
+  table('degree-table', ['degree', 'F (deg^2)', 'hip F', 'knee F', 'IK failures'], rows);
+  document.body.setAttribute('data-ready', '1');
+})();
+)JS";
+
+}  // namespace
+
+std::string report_html(const nlohmann::json& design, const nlohmann::json& figures) {
+  std::string h = report_page_start("synth design report", "synth: gait trainer design",
+                                    "synth " + design.value("synth_version", std::string()) +
+                                        ". Every number here is in design.json next to this page; the configuration "
+                                        "there reproduces it.");
+  h += "<h2>Summary and checks</h2><div class=\"grid\"><table id=\"summary\"></table><table id=\"checks\"></table></div>\n";
+  auto fig = [&](const char* id, const char* title) { h += report_figure(id, title); };
+  h += "<h2>Linkage and legs</h2><div class=\"grid\">";
+  fig("fig-path", "Ankle path, coupler curve and timing (Fig. 2.21 / 3.1)");
+  fig("fig-animation", "Both legs through one cycle, driven by the simulated cam (Fig. 3.50)");
+  fig("fig-hip", "Hip against the normative mean and 1 SD (Fig. 2.22 / 3.51)");
+  fig("fig-knee", "Knee against the normative mean and 1 SD (Fig. 2.22 / 3.51)");
+  h += "</div><p id=\"frame-label\"></p>\n";
+  h += "<h2>The machine to scale</h2><div class=\"grid wide-first\">";
+  fig("fig-machine", "The whole machine through one cycle, 1 m the same length across and up (Fig. 3.39 / 3.50)");
+  h += "<div><table id=\"machine-table\"></table><p>Both legs' mechanisms in one side view (they turn in parallel "
+       "planes), the right half a cycle ahead of the left. The carrier turns about the crank pivot with the input "
+       "shaft and carries the cam, on the planet gear; the fixed sun gear sits on the shaft. The cam turns once per "
+       "cycle about its centre relative to the carrier (the line from its centre marks its zero angle): with the "
+       "carrier it turns twice as fast, or keeps its orientation (Table 3.4). The roller rides on the follower arm, "
+       "which is the crank itself. The dashed box is design.json's machine footprint.</p></div></div>\n";
+  h += "<h2>Timing</h2><div class=\"grid\">";
+  fig("fig-timing", "Timing function (Fig. 3.4 - 3.7)");
+  fig("fig-follower", "Follower displacement profile, raw and fitted (Fig. 3.19 / 3.30)");
+  h += "</div><h3>Degree table (Tables 3.1 - 3.3)</h3><table id=\"degree-table\"></table>\n";
+  h += "<h2>Cam</h2><div class=\"grid\">";
+  fig("fig-region", "Permissible region, envelopes and the chosen centre (Fig. 3.34 / 3.36)");
+  fig("fig-cam", "Cam profile, pitch curve and base circle (Fig. 3.35 / 3.37)");
+  fig("fig-pressure", "Pressure angle");
+  fig("fig-curvature", "Pitch-curve radius of curvature");
+  h += "</div>\n";
+  return h + report_page_end({{"SYNTH_DESIGN", &design}, {"SYNTH_FIGURES", &figures}}, kScript);
+}
+
+}  // namespace synth
