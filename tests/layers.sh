@@ -7,21 +7,29 @@
 # the top of problems/ or synth/ (they hold only their systems' folders).
 set -u
 root=$(cd "$(dirname "$0")/.." && pwd)
+# Each folder may include what the folder below it may, and itself.
 base="common geometry solvers"
+gait="$base problems/gait"
+linkage="$gait problems/linkage"
+timing="$linkage problems/timing"
+cam="$timing problems/cam"
+machine="$cam problems/machine"
+trainer="$machine trainer"
+report="$trainer synth/io synth/report"
 declare -A allowed=(
   [common]="common"
   [geometry]="common geometry"
   [solvers]="common solvers"
-  [problems/gait]="$base problems/gait"
-  [problems/linkage]="$base problems/gait problems/linkage"
-  [problems/timing]="$base problems/gait problems/linkage problems/timing"
-  [problems/cam]="$base problems/gait problems/linkage problems/timing problems/cam"
-  [problems/machine]="$base problems/gait problems/linkage problems/timing problems/cam problems/machine"
+  [problems/gait]="$gait"
+  [problems/linkage]="$linkage"
+  [problems/timing]="$timing"
+  [problems/cam]="$cam"
+  [problems/machine]="$machine"
   [problems/sensing]="$base problems/sensing"
-  [trainer]="$base problems/gait problems/linkage problems/timing problems/cam problems/machine trainer"
+  [trainer]="$trainer"
   [synth/io]="common synth/io"
-  [synth/report]="$base problems/gait problems/linkage problems/timing problems/cam problems/machine trainer synth/io synth/report"
-  [synth/commands]="$base problems/gait problems/linkage problems/timing problems/cam problems/machine problems/sensing trainer synth/io synth/report synth/commands"
+  [synth/report]="$report"
+  [synth/commands]="$report problems/sensing synth/commands"
 )
 status=0
 for top in problems synth; do
