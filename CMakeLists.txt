@@ -44,7 +44,8 @@ add_library(synth_geometry STATIC
   geometry/curve_topology.cc
   geometry/function_basis.cc
   geometry/cam.cc
-  geometry/cam_region.cc)
+  geometry/cam_region.cc
+  geometry/coupler_reach.cc)
 target_link_libraries(synth_geometry PUBLIC synth_common Eigen3::Eigen PRIVATE CGAL::CGAL)
 
 # --- solvers: generic constrained least squares with Ceres and Ipopt backends -
@@ -69,6 +70,7 @@ add_library(synth_trainer STATIC
   trainer/linkage_stage.cc
   trainer/timing_stage.cc
   trainer/cam_stage.cc
+  trainer/safety_stage.cc
   trainer/design_config.cc
   trainer/pipeline.cc
   trainer/adjustable_design.cc

@@ -14,6 +14,7 @@ add_library(synth_problems STATIC
   linkage/linkage_evaluation.cc
   linkage/linkage_json.cc
   linkage/similar_design.cc
+  linkage/linkage_tolerance.cc
   # timing/: the crank's timing, the follower motion, the gears
   timing/timing_map.cc
   timing/timing_function.cc
@@ -33,6 +34,8 @@ add_library(synth_problems STATIC
   machine/adjustable_machine.cc
   machine/machine_family.cc
   machine/tradeoff_front.cc
+  machine/motion_safety.cc
+  machine/hip_window.cc
   # sensing/: accelerometers on a subject pedalling an ergometer
   sensing/pedalling_motion.cc
   sensing/sensor_error.cc

@@ -105,7 +105,7 @@ const std::vector<std::pair<std::string, std::vector<Field>>>& sections() {
         SYNTH_FIELD(linkage, "shank_m", shank_m), SYNTH_FIELD(linkage, "gait_file", gait_file),
         SYNTH_FIELD(linkage, "seed", seed), SYNTH_FIELD(linkage, "starts", starts), SYNTH_FIELD(linkage, "refine", refine),
         SYNTH_FIELD(linkage, "min_transmission_deg", min_transmission_deg), SYNTH_FIELD(linkage, "band_sd", band_sd),
-        SYNTH_FIELD(linkage, "knee_margin_deg", knee_margin_deg), SYNTH_FIELD(linkage, "pivot_region", pivot_region),
+        SYNTH_FIELD(linkage, "knee_margin_deg", knee_margin_deg), SYNTH_FIELD(linkage, "reach_margin_m", reach_margin_m), SYNTH_FIELD(linkage, "pivot_region", pivot_region),
         SYNTH_FIELD(linkage, "max_lag_range_deg", max_lag_range_deg),
         SYNTH_FIELD(linkage, "max_size_m", max_size_m), SYNTH_FIELD(linkage, "objective", objective),
         SYNTH_FIELD(linkage, "backend", backend), SYNTH_FIELD(linkage, "cam_aware", cam_aware),
@@ -124,7 +124,11 @@ const std::vector<std::pair<std::string, std::vector<Field>>>& sections() {
         SYNTH_FIELD(cam, "objective", objective), SYNTH_FIELD(cam, "profile", profile),
         SYNTH_FIELD(cam, "allow_undercut", allow_undercut), SYNTH_FIELD(cam, "shaft_radius_m", shaft_radius_m),
         SYNTH_FIELD(cam, "min_shaft_clearance_m", min_shaft_clearance_m),
-        SYNTH_FIELD(cam, "samples", samples), SYNTH_FIELD(cam, "cross_check", cross_check)}}};
+        SYNTH_FIELD(cam, "samples", samples), SYNTH_FIELD(cam, "cross_check", cross_check)}},
+      {"tolerance",
+       {SYNTH_FIELD(tolerance, "length_m", length_m), SYNTH_FIELD(tolerance, "machines", machines),
+        SYNTH_FIELD(tolerance, "seed", seed), SYNTH_FIELD(tolerance, "hip_box_m", hip_box_m),
+        SYNTH_FIELD(tolerance, "enforce", enforce)}}};
   return s;
 }
 
@@ -161,7 +165,7 @@ void apply_config_json(const json& j, const std::string& origin, DesignConfig* c
     const std::string section = item.key();
     const json& value = item.value();
     const auto s = std::find_if(sections().begin(), sections().end(), [&](const auto& x) { return x.first == section; });
-    if (s == sections().end()) throw InputError(origin + ": " + section, "", "unknown section (linkage, timing, cam)");
+    if (s == sections().end()) throw InputError(origin + ": " + section, "", "unknown section (linkage, timing, cam, tolerance)");
     if (!value.is_object()) throw InputError(origin + ": " + section, "", "must be an object");
     for (const auto& entry : value.items()) {
       const std::string key = entry.key();

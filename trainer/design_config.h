@@ -10,6 +10,7 @@
 #include "common/input_error.h"
 #include "trainer/cam_stage.h"
 #include "trainer/linkage_stage.h"
+#include "trainer/safety_stage.h"
 #include "trainer/timing_stage.h"
 
 namespace synth {
@@ -20,6 +21,7 @@ struct DesignConfig {
   LinkageStageOptions linkage;
   TimingStageOptions timing;
   CamStageOptions cam;
+  ToleranceOptions tolerance;
   // Where each value that is not a default came from, by "section.key": a
   // configuration file's name, "--set", or a patient shortcut's flag.
   std::map<std::string, std::string> origin;
@@ -32,7 +34,7 @@ void apply_config_json(const nlohmann::json& j, const std::string& origin, Desig
 // `origin` (the command's "--set", a shortcut's flag) names it in errors and
 // in DesignConfig::origin.
 void apply_config_setting(const std::string& setting, DesignConfig* c, const std::string& origin);
-// An error about an option of one stage (`section`: linkage, timing, cam),
+// An error about an option of one section (linkage, timing, cam, tolerance),
 // named by its key or as "section.key", renamed to where the value
 // came from: "FILE: section.key", "--set: section.key", the shortcut's flag,
 // or "section.key" for a default. Any other error as it is.

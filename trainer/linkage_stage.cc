@@ -79,6 +79,9 @@ problems::SynthesisSpec linkage_spec(const LinkageStageOptions& o, std::string* 
                          ", 10] degrees (at full extension the leg's inverse kinematics is singular)");
   }
 
+  require_finite("reach_margin_m", o.reach_margin_m);
+  require_in_range("reach_margin_m", o.reach_margin_m, 0.0, kMaxReachMarginM, "m");
+
   problems::SynthesisSpec spec;
   spec.min_transmission = deg_to_rad(o.min_transmission_deg);
   spec.min_crank_step = deg_to_rad(0.5);
@@ -131,6 +134,8 @@ problems::SynthesisSpec linkage_spec(const LinkageStageOptions& o, std::string* 
     cond.leg = leg;
     cond.band_sd = o.band_sd;
     cond.knee_min = deg_to_rad(o.knee_margin_deg);
+    cond.reach_margin = o.reach_margin_m;
+    spec.reach_tolerance = o.reach_tolerance_m;
     cond.gait_source = table.source;
     for (const problems::GaitSample& s : path.samples) {
       spec.targets.push_back(s.ankle);
@@ -223,6 +228,8 @@ void write_stage_doc(const LinkageStageOptions& o, LinkageStage* stage) {
                   {"min_transmission_deg", o.min_transmission_deg},
                   {"band_sd", o.band_sd},
                   {"knee_margin_deg", o.knee_margin_deg},
+                  {"reach_margin_m", o.reach_margin_m},
+                  {"reach_tolerance_m", o.reach_tolerance_m},
                   {"pivot_region", o.pivot_region},
                   {"max_lag_range_deg", o.max_lag_range_deg},
                   {"max_size_m", o.max_size_m ? nlohmann::json(*o.max_size_m) : nlohmann::json()},
@@ -253,11 +260,13 @@ Outcome leg_band_outcome(const problems::SynthesisSpec& spec) {
   const problems::LegConditions& cond = *spec.leg;
   for (size_t i = 0; i < cond.knee_mean.size(); ++i) {
     if (cond.knee_lower(i) > cond.knee_upper(i)) {
-      return Outcome::missed("knee_band", cond.knee_upper(i), cond.knee_min,
+      return Outcome::missed("knee_band", cond.knee_upper(i), cond.knee_floor(),
                              "gait sample " + std::to_string(i + 1) + ": knee band [" +
                                  number_text(rad_to_deg(cond.knee_mean[i] - cond.band_sd * cond.knee_sd[i])) + ", " +
-                                 number_text(rad_to_deg(cond.knee_upper(i))) + "] deg lies below the knee margin " +
-                                 number_text(rad_to_deg(cond.knee_min)) + " deg: no reachable ankle position satisfies it");
+                                 number_text(rad_to_deg(cond.knee_upper(i))) + "] deg lies below the knee's floor " +
+                                 number_text(rad_to_deg(cond.knee_floor())) + " deg (knee margin " +
+                                 number_text(rad_to_deg(cond.knee_min)) + " deg, reach margin " +
+                                 number_text(cond.reach_margin) + " m): no reachable ankle position satisfies it");
     }
   }
   return Outcome::success();

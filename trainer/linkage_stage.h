@@ -21,6 +21,8 @@ constexpr double kMinSegmentM = problems::kMinSegmentLength, kMaxSegmentM = prob
 // hip, over the patient's height (for a measured leg, the height whose
 // Winter leg it is).
 constexpr double kMaxSizeOverHeight = 1.2;
+// The default reach margin and the largest accepted, m.
+constexpr double kDefaultReachMarginM = 0.0, kMaxReachMarginM = 0.05;
 std::string height_range();   // "must be between 0.5 and 2.5 m" (kept with the constants)
 std::string segment_range();  // "must be between 0.1 and 1.0 m"
 
@@ -35,6 +37,8 @@ struct LinkageStageOptions {
   double min_transmission_deg = 30.0;
   double band_sd = 1.0;
   double knee_margin_deg = 0.5;  // the knee is kept this far from full extension
+  // The ankle is kept this far inside thigh + shank at every crank angle, m.
+  double reach_margin_m = kDefaultReachMarginM;
   std::string pivot_region = "any";
   // Largest range of the crank's timing lag (deg): the follower amplitude a
   // timing cam must produce; <= 0: no limit.
@@ -52,6 +56,9 @@ struct LinkageStageOptions {
   // gait samples carry ((n - 1) / 2, 24 for the shipped table).
   std::optional<int> cam_harmonics;
   std::optional<problems::CamProxy> cam;  // set by the design pipeline when cam_aware
+  // The drawing dimensions' tolerance the linkage is designed for (m; 0:
+  // none), set by the design pipeline when tolerance.enforce.
+  double reach_tolerance_m = 0.0;
   bool quiet = false;  // no progress on the error stream
 };
 

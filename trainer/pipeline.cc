@@ -69,10 +69,11 @@ problems::CamProxy cam_proxy_of(const DesignConfig& c) {
 struct CheckList {
   DesignRun* run;
   bool ok() const { return run->outcome.solved(); }
-  void require(const std::string& stage, const std::string& check, double value, double bound, bool pass) {
+  void require(const std::string& stage, const std::string& check, double value, double bound, bool pass,
+               bool enforced = true) {
     if (!ok()) return;
-    run->checks.push_back({stage, check, value, bound, pass});
-    if (!pass) {
+    run->checks.push_back({stage, check, value, bound, pass, enforced});
+    if (!pass && enforced) {
       std::ostringstream s;
       s << "stage " << stage << ": check " << check << " failed: " << value << " (bound " << bound << ")";
       run->outcome = Outcome::missed(check, value, bound, s.str());
@@ -114,6 +115,30 @@ CamStage smaller_cam(const CamStageOptions& o, const problems::TimingDocument& t
   CamStage none;
   none.outcome = status == Status::kInfeasible ? Outcome::infeasible(why) : Outcome::solver_failure(why);
   return none;
+}
+
+// The leg at every instant of the motion and within tolerance, and where
+// the hip may sit (gait paths only).
+void run_safety(const DesignConfig& config, DesignRun* run, CheckList* c) {
+  const problems::SynthesisSpec& spec = run->linkage.spec;
+  if (!c->ok() || !spec.leg) return;
+  const problems::LegConditions& leg = *spec.leg;
+  run->safety = safety_stage(config.tolerance, leg, spec.targets, run->linkage.result.design, run->timing.handoff);
+  const SafetyStage& s = run->safety;
+  constexpr double kLengthTol = 1e-9, kAngleTolDeg = 1e-7;
+  const double full = leg.leg.thigh + leg.leg.shank;
+  const double margin = full - leg.max_reach();
+  c->require("safety", "reach_margin_m", s.motion.reach_margin, margin, s.motion.reach_margin >= margin - kLengthTol);
+  const double knee_deg = rad_to_deg(s.motion.knee_min), knee_margin = rad_to_deg(leg.knee_min);
+  c->require("safety", "knee_margin_deg", knee_deg, knee_margin, knee_deg >= knee_margin - kAngleTolDeg);
+  const double band = rad_to_deg(std::min(s.motion.hip_band_margin, s.motion.knee_band_margin));
+  c->require("safety", "band_margin_deg", band, 0.0, band >= -kAngleTolDeg && s.motion.out_of_reach == 0);
+  const double mu = rad_to_deg(s.motion.transmission_min), mu_min = rad_to_deg(spec.min_transmission);
+  c->require("safety", "transmission_angle_min_deg", mu, mu_min, mu >= mu_min - kAngleTolDeg);
+  c->require("safety", "tolerance_reach_margin_m", s.tolerance.worst_reach_margin, 0.0,
+             s.tolerance.worst_reach_margin > 0.0, config.tolerance.enforce);
+  const double box = config.tolerance.hip_box_m;
+  c->require("safety", "hip_window_m", s.window.box_half_width, box, s.window.contains_design && s.window.box_half_width >= box);
 }
 
 // Timing, follower profile and gears; then the cam and the simulation, each checked.
@@ -168,6 +193,7 @@ void run_timing_and_cam(const DesignConfig& config, TimingStageOptions timing_op
   c->require("simulation", "outside_band", outside, 2 * sim.linkage_outside_band, outside <= 2 * sim.linkage_outside_band);
   c->require("simulation", "phase_shift_percent", sim.phase_shift_percent, 50.0,
              std::abs(sim.phase_shift_percent - 50.0) <= 1.0);
+  run_safety(config, run, c);
 }
 
 // The nearest linkage of a cam-aware search that missed, judged by the
@@ -256,6 +282,7 @@ void validate_design_config(const DesignConfig& config) {
     if (config.linkage.cam_aware) cam_proxy_of(config);
   });
   named_by_origin_in("timing", config, [&] { timing_fit_options(config.timing); });
+  named_by_origin_in("tolerance", config, [&] { validate_tolerance_options(config.tolerance); });
   named_by_origin_in("cam", config, [&] {
     CamStageOptions cam = config.cam;
     if (cam.direction == "either") cam.direction = "ccw";  // both are tried; each is a valid direction
@@ -277,6 +304,7 @@ LinkageStageOptions design_linkage_options(const DesignConfig& config) {
     named_by_origin_in("linkage", config, [&] { linkage_options.cam = cam_proxy_of(config); });
     if (!linkage_options.cam_harmonics) linkage_options.cam_harmonics = config.timing.degree;
   }
+  if (config.tolerance.enforce) linkage_options.reach_tolerance_m = config.tolerance.length_m;
   return linkage_options;
 }
 
@@ -301,7 +329,8 @@ bool polish_sum_for(const DesignConfig& config, const problems::SynthesisSpec& s
 json checks_json(const std::vector<DesignCheck>& checks) {
   json cj = json::array();
   for (const DesignCheck& c : checks) {
-    cj.push_back({{"stage", c.stage}, {"check", c.check}, {"value", c.value}, {"bound", c.bound}, {"pass", c.pass}});
+    cj.push_back({{"stage", c.stage}, {"check", c.check}, {"value", c.value}, {"bound", c.bound}, {"pass", c.pass},
+                  {"enforced", c.enforced}});
   }
   return cj;
 }
@@ -358,6 +387,7 @@ json design_document(const DesignConfig& config, const DesignRun& run, const pro
   doc["linkage"] = run.linkage.doc;
   doc["timing"] = run.timing.doc;
   doc["cam"] = run.cam.doc;
+  if (!run.safety.doc.is_null()) doc["safety"] = run.safety.doc;
   doc["checks"] = checks_json(run.checks);
   doc["machine"] = machine_json(run.cam.machine, extent, run.cam.simulation);
   doc["passed"] = true;

@@ -13,6 +13,7 @@
 #include "trainer/cam_stage.h"
 #include "trainer/design_config.h"
 #include "trainer/linkage_stage.h"
+#include "trainer/safety_stage.h"
 #include "trainer/timing_stage.h"
 
 namespace synth {
@@ -25,8 +26,10 @@ struct DesignCheck {
   std::string stage, check;
   double value = 0, bound = 0;
   bool pass = true;
+  bool enforced = true;  // false: reported only (a failed one does not fail the run)
+  bool held() const { return pass || !enforced; }
 };
-// The checks as design.json lists them ({stage, check, value, bound, pass}).
+// The checks as design.json lists them ({stage, check, value, bound, pass, enforced}).
 nlohmann::json checks_json(const std::vector<DesignCheck>& checks);
 
 // One run of the pipeline: every stage, checked in order. Its outcome is
@@ -39,6 +42,7 @@ struct DesignRun {
   LinkageStage linkage;
   TimingStage timing;
   CamStage cam;
+  SafetyStage safety;
   std::vector<DesignCheck> checks;
 };
 DesignRun run_pipeline(const DesignConfig& config, std::ostream& err);

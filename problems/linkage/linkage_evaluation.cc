@@ -5,8 +5,10 @@
 #include <iterator>
 #include <sstream>
 
+#include "common/number_text.h"
 #include "common/units.h"
 #include "geometry/leg.h"
+#include "problems/linkage/linkage_tolerance.h"
 
 namespace synth::problems {
 namespace {
@@ -119,6 +121,26 @@ void check_cam_proxy(const CamProxy& proxy, const LinkageState& s, LinkageEvalua
   require_at_most(&ev->violations, "timing_interpolation", "cam proxy", f.interpolation_error, 0.0, kInterpolationTol);
 }
 
+// The leg at every crank angle, not only at the targets: never beyond the
+// reach the margins allow, never folded past the knee's 179 deg.
+void check_reach(const LegConditions& L, const geometry::FourBar& fb, double tolerance, LinkageEvaluation* ev) {
+  ev->reach = geometry::coupler_reach(fb, {0.0, 0.0});
+  if (!ev->reach.closes) return;  // full_turn_on_branch has said so
+  const double full = L.leg.thigh + L.leg.shank;
+  ev->reach_margin = full - ev->reach.farthest;
+  const std::string where = "crank angle " + number_text(rad_to_deg(ev->reach.farthest_theta)) + " deg";
+  require_at_least(&ev->violations, "reach_margin_m", where, ev->reach_margin, full - L.max_reach(), kLengthTol);
+  const std::string near = "crank angle " + number_text(rad_to_deg(ev->reach.nearest_theta)) + " deg";
+  if (tolerance > 0) {
+    const WorstReach w = worst_reach_margin(fb, full, tolerance);
+    ev->worst_reach_margin = w.margin;
+    require_at_least(&ev->violations, "tolerance_reach_margin_m", "crank angle " + number_text(rad_to_deg(w.theta)) + " deg",
+                     w.margin, 0.0, 0.0);
+  }
+  require_at_least(&ev->violations, "leg_reach_min", near, ev->reach.nearest,
+                   std::sqrt(geometry::reach2_at_knee(L.leg, deg_to_rad(179.0))), kLengthTol);
+}
+
 }  // namespace
 
 LinkageEvaluation evaluate_linkage(const SynthesisSpec& spec, const LinkageState& s) {
@@ -205,6 +227,7 @@ LinkageEvaluation evaluate_linkage(const SynthesisSpec& spec, const LinkageState
       ev.knee.push_back(knee);
     }
     ev.joint_z_mean_square = zsum / (2.0 * static_cast<double>(n));
+    check_reach(L, fb, spec.reach_tolerance, &ev);
   }
   return ev;
 }

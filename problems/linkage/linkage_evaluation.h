@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/outcome.h"
+#include "geometry/coupler_reach.h"
 #include "geometry/fourbar.h"
 #include "problems/linkage/path_synthesis_problem.h"
 
@@ -32,6 +33,12 @@ struct LinkageEvaluation {
   int outside_one_sd = 0;   // hip or knee samples outside mean +- 1 SD
   int outside_band = 0;     // ... outside mean +- band_sd SD
   double joint_z_mean_square = 0;
+  // The leg's reach over the whole crank turn (every instant of the motion),
+  // and the least distance of the ankle inside thigh + shank.
+  geometry::ReachExtremes reach;
+  double reach_margin = 0;  // m
+  // With SynthesisSpec::reach_tolerance: the same of the worst machine within it, to first order.
+  double worst_reach_margin = 0;  // m
   // Linkage.
   geometry::GrashofClass grashof = geometry::GrashofClass::kNonGrashof;
   bool closes_full_turn = false;  // on its branch, at every crank angle

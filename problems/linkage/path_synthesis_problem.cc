@@ -1,6 +1,7 @@
 #include "problems/linkage/path_synthesis_problem.h"
 
 #include <ceres/autodiff_cost_function.h>
+#include <ceres/sized_cost_function.h>
 
 #include <algorithm>
 #include <cmath>
@@ -13,8 +14,16 @@ using geometry::FourBarPose;
 using geometry::fourbar_pose;
 using geometry::kNumFourBarParams;
 
+double LegConditions::max_reach() const {
+  return std::min(std::sqrt(geometry::reach2_at_knee(leg, knee_min)), leg.thigh + leg.shank - reach_margin);
+}
+double LegConditions::knee_floor() const {
+  const double r = leg.thigh + leg.shank - reach_margin;
+  const double c = (r * r - leg.thigh * leg.thigh - leg.shank * leg.shank) / (2.0 * leg.thigh * leg.shank);
+  return std::max(knee_min, std::acos(std::clamp(c, -1.0, 1.0)));
+}
 double LegConditions::knee_lower(size_t i) const {
-  return std::max(knee_mean[i] - band_sd * knee_sd[i], knee_min);
+  return std::max(knee_mean[i] - band_sd * knee_sd[i], knee_floor());
 }
 double LegConditions::knee_upper(size_t i) const {
   return std::min(knee_mean[i] + band_sd * knee_sd[i], deg_to_rad(179.0));
@@ -86,6 +95,63 @@ struct LegConstraint {
     g[0] = (pose.px * pose.px + pose.py * pose.py) / (full * full);
     T knee;
     geometry::leg_inverse_clamped(leg, cos_floor, pose.px, pose.py, &g[1], &knee);
+    return true;
+  }
+};
+
+// Output: squared reach over (L1 + L2)^2 at a fixed crank angle, with its
+// gradient in closed form (coupler_point_sensitivity): 360 of these are
+// evaluated at every iterate, and by the Hessian's differences. Where the
+// loop does not close at that angle the linkage constraints are violated
+// and restore it; this one then holds (0) rather than fail the evaluation,
+// which would stop a solver's step there.
+class ReachConstraint : public ceres::SizedCostFunction<1, N> {
+ public:
+  ReachConstraint(double theta, double full, int branch) : theta_(theta), full_(full), branch_(branch) {}
+  bool Evaluate(double const* const* parameters, double* g, double** jacobians) const override {
+    const double* p = parameters[0];
+    double x = 0, y = 0;
+    std::array<double, geometry::kNumDrawingDims> dx, dy;
+    const bool closes = geometry::coupler_point_sensitivity(p, branch_, theta_, &x, &y, &dx, &dy);
+    const double f2 = full_ * full_;
+    g[0] = closes ? (x * x + y * y) / f2 : 0.0;
+    if (jacobians && jacobians[0]) {
+      double g_q[geometry::kNumDrawingDims];
+      for (int k = 0; k < geometry::kNumDrawingDims; ++k) {
+        g_q[k] = closes ? 2.0 * (x * dx[static_cast<size_t>(k)] + y * dy[static_cast<size_t>(k)]) / f2 : 0.0;
+      }
+      geometry::params_gradient_of_dims_gradient(p, g_q, jacobians[0]);
+    }
+    return true;
+  }
+
+ private:
+  double theta_, full_;
+  int branch_;
+};
+
+// Output: the reach plus what a machine within +- tol of every drawing
+// dimension can add to it, to first order, over thigh + shank. |s| is
+// smoothed as sqrt(s^2 + eps^2), which only overstates it.
+struct RobustReachConstraint {
+  double theta, full, tol;
+  int branch;
+  template <typename T>
+  bool operator()(const T* p, T* g) const {
+    constexpr double kEps = 1e-3;  // m per m
+    T x, y;
+    std::array<T, geometry::kNumDrawingDims> dx, dy;
+    if (!geometry::coupler_point_sensitivity(p, branch, T(theta), &x, &y, &dx, &dy)) {
+      g[0] = T(0.0);  // as ReachConstraint
+      return true;
+    }
+    const T r = sqrt(x * x + y * y);
+    T worst = r;
+    for (int k = 0; k < geometry::kNumDrawingDims; ++k) {
+      const T s = (x * dx[static_cast<size_t>(k)] + y * dy[static_cast<size_t>(k)]) / r;
+      worst += tol * sqrt(s * s + kEps * kEps);
+    }
+    g[0] = worst / full;
     return true;
   }
 };
@@ -176,7 +242,7 @@ namespace {
 // for one): acos has an infinite slope at 1.
 double cos_knee_floor(const SynthesisSpec& spec) {
   constexpr double kMinKneeClamp = 1e-3;  // rad
-  return spec.leg ? std::cos(std::max(spec.leg->knee_min, kMinKneeClamp) * 0.5) : 1.0;
+  return spec.leg ? std::cos(std::max(spec.leg->knee_floor(), kMinKneeClamp) * 0.5) : 1.0;
 }
 }  // namespace
 
@@ -231,6 +297,18 @@ void add_leg_constraints(const SynthesisSpec& spec, int lb, const std::vector<in
           {lb, tb[i]},
           {geometry::reach2_at_knee(L.leg, L.knee_upper(i) - kAngleMargin) / full2, L.hip_lower(i) + kAngleMargin},
           {geometry::reach2_at_knee(L.leg, L.knee_lower(i) + kAngleMargin) / full2, L.hip_upper(i) - kAngleMargin});
+    }
+    // Between the targets too: the crank passes every angle once a cycle.
+    const double full = L.leg.thigh + L.leg.shank;
+    const double bound = std::pow(L.max_reach() - kReachGridSlack * full, 2) / full2;
+    for (int k = 0; k < kReachConstraintPoints; ++k) {
+      problem->add_constraint(new ReachConstraint(kTwoPi * k / kReachConstraintPoints, full, branch), {lb},
+                              {-solvers::kUnbounded}, {bound});
+      if (spec.reach_tolerance > 0) {
+        problem->add_constraint(new AutoDiffCostFunction<RobustReachConstraint, 1, N>(new RobustReachConstraint{
+                                    kTwoPi * k / kReachConstraintPoints, full, spec.reach_tolerance, branch}),
+                                {lb}, {-solvers::kUnbounded}, {1.0 - kReachGridSlack});
+      }
     }
   }
 }

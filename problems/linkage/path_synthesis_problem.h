@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "geometry/fourbar.h"
+#include "geometry/fourbar_dimensions.h"
 #include "geometry/leg.h"
 #include "geometry/ordered_match.h"
 #include "problems/linkage/cam_proxy.h"
@@ -33,13 +34,28 @@ struct LegConditions {
   geometry::LegLengths leg;
   std::vector<double> hip_mean, hip_sd, knee_mean, knee_sd;  // rad, one per target
   double band_sd = 1.0;   // hip and knee within mean +- band_sd * SD
-  double knee_min = 0.0;  // rad: the knee may not straighten beyond this (reach margin)
+  double knee_min = 0.0;  // rad: the knee may not straighten beyond this
+  double reach_margin = 0.0;  // m: the ankle stays this far inside thigh + shank, at every crank angle
   std::string gait_source;  // the gait table's name (reported by the later stages)
+  // The farthest the ankle may be from the hip (the tighter of the two
+  // margins), and the knee flexion there: the knee's floor at every instant.
+  double max_reach() const;
+  double knee_floor() const;
   double hip_lower(size_t i) const { return hip_mean[i] - band_sd * hip_sd[i]; }
   double hip_upper(size_t i) const { return hip_mean[i] + band_sd * hip_sd[i]; }
   double knee_lower(size_t i) const;
   double knee_upper(size_t i) const;
 };
+
+// The reach is constrained at kReachConstraintPoints crank angles (every
+// 2 deg), each kReachGridSlack (relative to thigh + shank: 21 um at 1.75 m)
+// inside the bound: between grid points a coupler curve near full reach
+// rises above its grid values by |f''| h^2 / 8, 17 um at 2 deg for the
+// default design (|f''| 0.11 m/rad^2). Fewer points than that cost the fit
+// the slack; more cost time (360 took the default design from 7 to 11 s).
+// The exact check on the whole turn (coupler_reach) is the judge.
+constexpr int kReachConstraintPoints = 180;
+constexpr double kReachGridSlack = 2.4e-5;
 
 struct SynthesisSpec {
   std::vector<geometry::Point2> targets;  // visiting order
@@ -61,6 +77,11 @@ struct SynthesisSpec {
   // The cam the linkage's timing will need (closed paths only): its
   // conditions at the proxy's points become constraints of the problem.
   std::optional<CamProxy> cam;
+  // With a leg: every drawing dimension is made within +- this (m), and the
+  // knee must stay off full extension for every machine so made, to first
+  // order (the reach plus tolerance times the sum of |dr/dq| over the nine
+  // dimensions of geometry/fourbar_dimensions.h, at every crank angle).
+  double reach_tolerance = 0.0;
 };
 
 

@@ -5,6 +5,7 @@
 #include <complex>
 #include <sstream>
 
+#include "common/splitmix_rng.h"
 #include "common/units.h"
 #include "geometry/cognates.h"
 #include "geometry/crank_match.h"
@@ -17,22 +18,7 @@ namespace {
 using geometry::FourBar;
 using geometry::Point2;
 
-// splitmix64: a fixed, portable stream so that a seed means the same design everywhere.
-class Rng {
- public:
-  explicit Rng(uint64_t seed) : s_(seed) {}
-  uint64_t next() {
-    uint64_t z = (s_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  double uniform(double lo, double hi) { return lo + (hi - lo) * (static_cast<double>(next() >> 11) * 0x1.0p-53); }
-  double log_uniform(double lo, double hi) { return std::exp(uniform(std::log(lo), std::log(hi))); }
-
- private:
-  uint64_t s_;
-};
+using Rng = SplitMixRng;
 
 // A random crank-rocker with unit crank whose transmission angle stays in range.
 FourBar random_shape(Rng& rng, double min_transmission) {
@@ -413,11 +399,18 @@ bool restricted(const PivotRegion& r) {
   return std::isfinite(r.x_min) || std::isfinite(r.x_max) || std::isfinite(r.y_min) || std::isfinite(r.y_max);
 }
 
+// A design for the drawing's tolerance is walked to it from none, in steps
+// of at most this.
+constexpr double kToleranceStep = 0.05e-3;  // m
+int tolerance_steps(const SynthesisSpec& spec) {
+  return static_cast<int>(std::ceil(spec.reach_tolerance / kToleranceStep));
+}
+
 bool walk_to_spec(const SynthesisSpec& spec, const PivotRegion& from, Refined* r) {
   const double lag0 = evaluate_linkage(spec, r->state).lag_range;
   const bool lag_walk = spec.max_lag_range && lag0 > *spec.max_lag_range;
   ContinuationOptions o;
-  o.steps = restricted(spec.region) ? kRegionSteps : 1;
+  o.steps = std::max(restricted(spec.region) ? kRegionSteps : 1, tolerance_steps(spec));
   if (lag_walk) o.steps = std::max(o.steps, static_cast<int>(std::ceil((lag0 - *spec.max_lag_range) / kLagStep)));
   auto lerp = [](double a, double b, double t) { return std::isfinite(a) ? a + (b - a) * t : b; };
   const auto spec_at = [&](double t) {
@@ -427,6 +420,7 @@ bool walk_to_spec(const SynthesisSpec& spec, const PivotRegion& from, Refined* r
     s.region.y_min = lerp(from.y_min, spec.region.y_min, t);
     s.region.y_max = lerp(from.y_max, spec.region.y_max, t);
     if (lag_walk) s.max_lag_range = lag0 + (*spec.max_lag_range - lag0) * t;
+    s.reach_tolerance = spec.reach_tolerance * t;
     return s;
   };
   return continue_design(spec_at, o, &r->state, &r->status);
@@ -534,6 +528,17 @@ void synthesize_with_cam(const SynthesisSpec& spec, const SearchOptions& options
   const std::vector<Refined> found =
       refine(plain, o, explore(plain, o, "without the cam: ", &side), "without the cam: ", &side, nullptr);
   std::vector<Refined> starts = distinct_feasible(plain, found);
+  if (starts.empty() && spec.reach_tolerance > 0) {
+    // None made for the tolerance directly: the designs made for none,
+    // walked to it before the cam.
+    SynthesisSpec untoleranced = plain;
+    untoleranced.reach_tolerance = 0;
+    for (Refined r : distinct_feasible(untoleranced, refine(untoleranced, o, explore(untoleranced, o, "without the cam or the tolerance: ", &side),
+                                                              "without the cam or the tolerance: ", &side, nullptr))) {
+      if (walk_to_spec(plain, plain.region, &r)) starts.push_back(std::move(r));
+    }
+    if (options.progress) options.progress("walked " + std::to_string(starts.size()) + " designs to the tolerance");
+  }
   result->local_solves += side.local_solves;
   const size_t walk_starts = static_cast<size_t>(std::max(1, options.refine / 2));
   if (starts.size() > walk_starts) starts.resize(walk_starts);
@@ -603,12 +608,13 @@ SearchResult synthesize_path(const SynthesisSpec& spec, const SearchOptions& opt
     return result;
   }
   refine(spec, options, explore(spec, options, "", &result), "", &result, &best);
-  // Tight limits (a pivot region, a lag limit): also search the relaxed
+  // Tight limits (a pivot region, a lag limit, a drawing tolerance): also search the relaxed
   // problem and walk its designs to the requested one.
   const bool lag_limited = spec.max_lag_range && spec.closed;
-  if ((lag_limited || restricted(spec.region)) && options.objective != Objective::kJoints) {
+  if ((lag_limited || restricted(spec.region) || spec.reach_tolerance > 0) && options.objective != Objective::kJoints) {
     SynthesisSpec relaxed = spec;
     relaxed.max_lag_range.reset();
+    relaxed.reach_tolerance = 0;
     if (restricted(spec.region)) relaxed.region = relaxed_region(spec);
     SearchResult side;
     SearchOptions plain = options;  // the sum is polished after the walk, not before

@@ -31,6 +31,11 @@ bool same_leg_bands(const LegConditions& a, const LegConditions& b) {
          a.band_sd == b.band_sd && a.knee_min == b.knee_min;
 }
 
+// The reach margin is a length: a scaled problem scales it too.
+bool scaled_reach_margin(const LegConditions& a, const LegConditions& b, double factor, double tol) {
+  return std::abs(factor * a.reach_margin - b.reach_margin) <= tol;
+}
+
 }  // namespace
 
 bool is_scaled_problem(const SynthesisSpec& anchor, const SynthesisSpec& spec, double factor, double rel_tol) {
@@ -41,6 +46,8 @@ bool is_scaled_problem(const SynthesisSpec& anchor, const SynthesisSpec& spec, d
     return false;
   }
   if (anchor.leg && !same_leg_bands(*anchor.leg, *spec.leg)) return false;
+  if (anchor.leg && !scaled_reach_margin(*anchor.leg, *spec.leg, factor, rel_tol * spec.length_scale)) return false;
+  if (std::abs(factor * anchor.reach_tolerance - spec.reach_tolerance) > rel_tol * spec.length_scale) return false;
   if (anchor.cam && !same_cam(*anchor.cam, *spec.cam)) return false;
   const double tol = rel_tol * spec.length_scale;
   for (size_t i = 0; i < spec.targets.size(); ++i) {

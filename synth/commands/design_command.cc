@@ -142,7 +142,13 @@ int run_design(const DesignCommandOptions& o, std::ostream& out, std::ostream& e
   }
   const geometry::FourBar& fb = linkage.result.design.linkage;
   out << std::fixed << std::setprecision(4);
-  out << "design: every check passed (" << checks.size() << " checks); written to " << o.output_dir << "/ (design.json, report.html, cam.dxf)\n";
+  std::string reported;
+  for (const DesignCheck& c : checks) {
+    if (!c.pass) reported += (reported.empty() ? "" : ", ") + c.check;
+  }
+  out << "design: every " << (reported.empty() ? "" : "enforced ") << "check passed (" << checks.size() << " checks"
+      << (reported.empty() ? "" : "; not met, reported only: " + reported) << "); written to " << o.output_dir
+      << "/ (design.json, report.html, cam.dxf)\n";
   out << "  linkage: J " << ev.sum_distance << " m, crank " << fb.crank() << " m, transmission "
       << std::setprecision(1) << rad_to_deg(ev.transmission_min) << "-" << rad_to_deg(ev.transmission_max)
       << " deg, timing lag range " << rad_to_deg(ev.lag_range) << " deg\n";
@@ -156,6 +162,15 @@ int run_design(const DesignCommandOptions& o, std::ostream& out, std::ostream& e
   out << "  simulation: crank error " << std::scientific << std::setprecision(2) << sim.max_crank_error_deg << std::fixed
       << " deg, phase " << sim.phase_shift_percent << " %, outside +-1 SD " << outside << ", shaft clearance "
       << std::setprecision(4) << sim.shaft_clearance_m << " m\n";
+  if (doc.contains("safety")) {
+    const json& s = doc["safety"];
+    const json& t = s["tolerance"];
+    out << std::setprecision(2) << "  safety: reach margin " << 1000 * s["motion"]["reach_margin_m"].get<double>()
+        << " mm at every instant; within +-" << 1000 * t["length_m"].get<double>() << " mm: worst machine "
+        << 1000 * t["linearized_worst"]["reach_margin_m"].get<double>() << " mm (linearized), "
+        << t["monte_carlo"]["overreaching"].get<int>() << " of " << t["machines"].get<int>()
+        << " machines overreach; hip window +-" << 1000 * s["hip_window"]["box_half_width_m"].get<double>() << " mm\n";
+  }
   const json& m = doc["machine"];
   out << std::setprecision(3) << "  machine (one leg): footprint " << m["width_m"].get<double>() << " x "
       << m["height_m"].get<double>() << " m, cam largest radius " << m["cam_max_radius_m"].get<double>()

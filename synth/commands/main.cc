@@ -57,6 +57,9 @@ void add_linkage_command(CLI::App& app, synth::LinkageCommandOptions& o, std::st
   c->add_option("--knee-margin", o.knee_margin_deg, "Knee kept at least this far from full extension, degrees")
       ->capture_default_str()
       ->excludes(points);
+  c->add_option("--reach-margin", o.reach_margin_m, "Ankle kept at least this far inside thigh + shank at every instant, m")
+      ->capture_default_str()
+      ->excludes(points);
   c->add_option("--pivot-region", o.pivot_region, "Fixed pivots: any | floor (0.05 m below the lowest target) | floor:CLEARANCE (m; negative: above it) | "
                 "XMIN,XMAX,YMIN,YMAX (m, hip at origin)")
       ->capture_default_str();

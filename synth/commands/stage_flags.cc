@@ -22,6 +22,7 @@ const FlagTable& flags() {
       {{"linkage", "min_transmission_deg"}, "--min-transmission"},
       {{"linkage", "band_sd"}, "--band-sd"},
       {{"linkage", "knee_margin_deg"}, "--knee-margin"},
+      {{"linkage", "reach_margin_m"}, "--reach-margin"},
       {{"linkage", "pivot_region"}, "--pivot-region"},
       {{"linkage", "max_lag_range_deg"}, "--max-lag-range"},
       {{"linkage", "max_size_m"}, "--max-size"},

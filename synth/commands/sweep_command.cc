@@ -34,7 +34,8 @@ const std::vector<std::string> kColumns = {
     "height_m", "thigh_m", "shank_m", "passed", "sum_distance_m", "rms_distance_m", "crank_m", "b_over_a", "c_over_a",
     "d_over_a", "e_over_a", "gamma_deg", "transmission_min_deg", "transmission_max_deg", "timing_lag_range_deg",
     "timing_degree", "hip_F_deg2", "knee_F_deg2", "follower_amplitude_deg", "pivot_distance_m", "prime_radius_m",
-    "base_radius_m", "alpha_max_deg", "max_pressure_angle_deg", "max_crank_error_deg", "phase_shift_percent", "shaft_clearance_m"};
+    "base_radius_m", "alpha_max_deg", "max_pressure_angle_deg", "max_crank_error_deg", "phase_shift_percent", "shaft_clearance_m",
+    "reach_margin_m", "tolerance_reach_margin_m", "machines_overreaching", "hip_window_m"};
 
 constexpr int kMaxGridValues = 10000;
 
@@ -243,6 +244,14 @@ json sweep_row(double height, double thigh, double shank, const DesignRun* run, 
   r["max_crank_error_deg"] = run->cam.simulation.max_crank_error_deg;
   r["phase_shift_percent"] = run->cam.simulation.phase_shift_percent;
   r["shaft_clearance_m"] = run->cam.simulation.shaft_clearance_m;
+  // The safety stage's (absent for a design that never reached it).
+  if (!run->safety.doc.is_null()) {
+    const SafetyStage& s = run->safety;
+    r["reach_margin_m"] = s.motion.reach_margin;
+    r["tolerance_reach_margin_m"] = s.tolerance.worst_reach_margin;
+    r["machines_overreaching"] = s.tolerance.overreaching;
+    r["hip_window_m"] = s.window.box_half_width;
+  }
   return r;
 }
 

@@ -73,7 +73,7 @@ window.SynthRange = (function () {
   function failures(id, ms) {
     const rows = [];
     ms.forEach(m => m.heights.forEach(h => {
-      const missed = (h.checks || []).filter(c => !c.pass);
+      const missed = (h.checks || []).filter(c => !c.pass && c.enforced);
       missed.forEach(c => rows.push([fmt(h.height_m, 2), c.stage, c.check, fmt(c.value, 6), fmt(c.bound, 6)]));
       if (!h.passed && missed.length === 0) rows.push([fmt(h.height_m, 2), '', esc(h.failure), '', '']);
     }));

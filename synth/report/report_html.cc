@@ -117,7 +117,7 @@ const char* kScript = R"JS(
     ...Mj.gears.map(g => [g.gear + ' gear: pitch radius, centre from the crank pivot (m)', fmt(g.pitch_radius_m, 4) + ', ' + fmt(g.from_pivot_m, 4)])]);
   // Tables.
   table('checks', ['stage', 'check', 'value', 'bound', 'result'],
-        D.checks.map(c => [c.stage, c.check, fmt(c.value, 6), fmt(c.bound, 6), c.pass ? '<span class="pass">pass</span>' : '<span class="fail">FAIL</span>']));
+        D.checks.map(c => [c.stage, c.check, fmt(c.value, 6), fmt(c.bound, 6), c.pass ? '<span class="pass">pass</span>' : c.enforced ? '<span class="fail">FAIL</span>' : '<span class="warn">not met (reported)</span>']));
   const Lk = D.linkage, Tm = D.timing, Cm = D.cam.cam, Sm = D.cam.simulation;
   table('summary', ['quantity', 'value'], [
     ['patient', D.input.description],
@@ -133,6 +133,55 @@ const char* kScript = R"JS(
     ['max pressure angle (deg)', fmt(Cm.max_pressure_angle_deg, 3)], ['undercut', Cm.undercut ? 'yes' : 'no'],
     ['simulated crank error (deg)', Sm.max_crank_error_deg.toExponential(2)], ['phase shift between legs (%)', fmt(Sm.phase_shift_percent, 2)],
     ['shaft clearance (m)', fmt(Sm.shaft_clearance_m, 4) + (Sm.cam_sweeps_shaft ? ' (the cam sweeps over the input shaft: give it its own plane)' : '')]]);
+  // Safety: the leg at every instant, within tolerance, and the hip window.
+  const S = D.safety;
+  if (S) {
+    const leg = Lk.input.leg, full = leg.thigh_m + leg.shank_m, mm = (v) => fmt(1000 * v, 3);
+    const curve = S.motion.reach_margin_curve;
+    const samples = Lk.targets.map((t, i) => ({ x: 360 * i / Lk.targets.length,
+                                                y: 1000 * (full - Math.hypot(t.coupler.x_m, t.coupler.y_m)) }));
+    const bound = 1000 * D.checks.find(c => c.check === 'reach_margin_m').bound;
+    chart('fig-reach', { type: 'scatter', data: { datasets: [
+        line('reach margin at every 0.5 deg of the cycle', curve.x_deg.map((x, i) => ({ x: x, y: 1000 * curve.margin_m[i] })), colors.curve),
+        dots('at the gait samples', samples, colors.target, 3),
+        line('the margin asked (linkage.reach_margin_m, or the knee margin)', [{ x: 0, y: bound }, { x: 360, y: bound }], colors.matched, { borderDash: [4, 3] }),
+        line('full extension', [{ x: 0, y: 0 }, { x: 360, y: 0 }], '#000', { borderWidth: 1 }),
+        line('worst machine within tolerance (linearized)', [{ x: 0, y: 1000 * S.tolerance.linearized_worst.reach_margin_m },
+          { x: 360, y: 1000 * S.tolerance.linearized_worst.reach_margin_m }], colors.left, { borderDash: [2, 2] })] },
+      options: axes('gait time x (deg of cycle)', 'thigh + shank - |hip to ankle| (mm, shown up to 10)',
+                    { x: { min: 0, max: 360 }, y: { min: Math.floor(Math.min(0, 1000 * S.tolerance.linearized_worst.reach_margin_m) - 1), max: 10 } }) });
+    const W = S.hip_window;
+    const ring = W.boundary_m.map(p => ({ x: 1000 * p[0], y: 1000 * p[1] }));
+    const box = D.config.tolerance.hip_box_m * 1000;
+    chart('fig-window', { type: 'scatter', data: { datasets: [
+        line('safe hip window (leg never overstretched, knee within its band)', ring.concat(ring.slice(0, 1)), colors.timed,
+             { fill: 'shape', backgroundColor: 'rgba(44,160,44,0.15)' }),
+        line('largest centred square inside it', [[-1, -1], [1, -1], [1, 1], [-1, 1], [-1, -1]].map(
+          ([a, b]) => ({ x: a * 1000 * W.box_half_width_m, y: b * 1000 * W.box_half_width_m })), colors.curve, { borderDash: [4, 3] }),
+        line('hip placement asked (tolerance.hip_box_m)', box > 0 ? [[-1, -1], [1, -1], [1, 1], [-1, 1], [-1, -1]].map(
+          ([a, b]) => ({ x: a * box, y: b * box })) : [], colors.target),
+        dots('design hip position', [{ x: 0, y: 0 }], '#000', 4)] },
+      options: Object.assign({ aspectRatio: 1 }, axes('hip offset forward (mm)', 'hip offset up (mm)', equalBounds([ring]))) });
+    const side = (name, s) => [name, mm(s.extent_m) + ' mm', s.bound + (s.bound === 'none' ? '' : ' at x = ' + fmt(s.x_deg, 1) + ' deg')];
+    const M = S.motion, T = S.tolerance;
+    table('safety-table', ['quantity', 'value', 'where / bound'], [
+      ['reach margin over the whole motion', mm(M.reach_margin_m) + ' mm', 'crank ' + fmt(M.farthest_crank_deg, 1) + ' deg (grid bound ' + (1000 * M.grid_bound_m).toExponential(1) + ' mm)'],
+      ['least knee flexion', fmt(M.knee_min_deg, 3) + ' deg', ''],
+      ['least hip / knee band margin, any instant', fmt(M.hip_band_margin_deg, 3) + ' / ' + fmt(M.knee_band_margin_deg, 3) + ' deg',
+        'x = ' + fmt(M.hip_band_x_deg, 1) + ' / ' + fmt(M.knee_band_x_deg, 1) + ' deg'],
+      ['transmission angle over the turn', fmt(M.transmission_min_deg, 2) + ' - ' + fmt(M.transmission_max_deg, 2) + ' deg', ''],
+      ['tolerance on every drawing dimension', '+- ' + mm(T.length_m) + ' mm', T.machines + ' Monte Carlo machines, seed ' + T.seed],
+      ['reach margin: nominal / linearized worst / Monte Carlo least', mm(T.nominal.reach_margin_m) + ' / ' + mm(T.linearized_worst.reach_margin_m) + ' / ' +
+        mm(T.monte_carlo.min_reach_margin_m) + ' mm', T.monte_carlo.overreaching + ' of ' + T.machines + ' machines overreach'],
+      ['largest path error: nominal / linearized worst / Monte Carlo 95 %', mm(T.nominal.max_path_error_m) + ' / ' + mm(T.linearized_worst.max_path_error_m) + ' / ' +
+        mm(T.monte_carlo.p95_path_error_m) + ' mm', ''],
+      ['knee band margin: nominal / linearized worst / Monte Carlo least', fmt(T.nominal.knee_band_margin_deg, 2) + ' / ' +
+        fmt(T.linearized_worst.knee_band_margin_deg, 2) + ' / ' + fmt(T.monte_carlo.min_knee_band_margin_deg, 2) + ' deg', 'at the gait samples'],
+      side('hip window forward', W.forward), side('hip window back', W.back), side('hip window up', W.up), side('hip window down', W.down),
+      ['largest centred square in the window', '+- ' + mm(W.box_half_width_m) + ' mm', W.contains_design ? '' : 'the design position itself fails']]);
+    table('sensitivity-table', ['drawing dimension', 'largest ankle motion (mm per mm)', 'reach margin (mm per mm, at its least)'],
+          T.sensitivity.map(s => [s.dimension, fmt(s.ankle_m_per_m, 3), fmt(s.reach_margin_m_per_m, 3)]));
+  }
   const rows = Tm.timing.degree_table.map(r => [r.degree, fmt(r.objective_deg2, 2), fmt(r.hip_F_deg2, 1), fmt(r.knee_F_deg2, 1), r.ik_failures]);
   table('degree-table', ['degree', 'F (deg^2)', 'hip F', 'knee F', 'IK failures'], rows);
   document.body.setAttribute('data-ready', '1');
@@ -162,6 +211,12 @@ std::string report_html(const nlohmann::json& design, const nlohmann::json& figu
        "cycle about its centre relative to the carrier (the line from its centre marks its zero angle): with the "
        "carrier it turns twice as fast, or keeps its orientation (Table 3.4). The roller rides on the follower arm, "
        "which is the crank itself. The dashed box is design.json's machine footprint.</p></div></div>\n";
+  if (design.contains("safety")) {
+    h += "<h2>Safety: every instant, every machine within tolerance, where the hip may sit</h2><div class=\"grid\">";
+    fig("fig-reach", "How far inside full extension the ankle stays, over the whole cycle");
+    fig("fig-window", "Safe hip window about the design hip position (mm)");
+    h += "</div><div class=\"grid\"><table id=\"safety-table\"></table><table id=\"sensitivity-table\"></table></div>\n";
+  }
   h += "<h2>Timing</h2><div class=\"grid\">";
   fig("fig-timing", "Timing function (Fig. 3.4 - 3.7)");
   fig("fig-follower", "Follower displacement profile, raw and fitted (Fig. 3.19 / 3.30)");

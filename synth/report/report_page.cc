@@ -34,7 +34,7 @@ h1 { font-size: 22px; } h2 { font-size: 17px; margin-top: 28px; }
 table { border-collapse: collapse; font-size: 13px; }
 td, th { border: 1px solid #ccc; padding: 3px 8px; text-align: right; }
 th { background: #f3f3f3; } td.l, th.l { text-align: left; }
-.pass { color: #176b27; font-weight: 600; } .fail { color: #b00020; font-weight: 600; }
+.pass { color: #176b27; font-weight: 600; } .fail { color: #b00020; font-weight: 600; } .warn { color: #8a5a00; font-weight: 600; }
 #errors { color: #b00020; white-space: pre-wrap; }
 )CSS";
 

@@ -17,7 +17,7 @@ checks = {(c["stage"], c["check"]): c for c in d["checks"]}
 failures = []
 def want(ok, what):
     if not ok: failures.append(what)
-want(d["passed"] and all(c["pass"] for c in d["checks"]), "every check passes")
+want(d["passed"] and all(c["pass"] or not c["enforced"] for c in d["checks"]), "every enforced check passes")
 want(("cam", "base_radius_max_m") in checks, "the base radius bound is a check")
 want(fit["sum_distance_m"] <= 0.055, f"J {fit['sum_distance_m']} <= 0.055 m")
 want(cam["alpha_max_deg"] == 50 and cam["max_pressure_angle_deg"] <= 50.01, f"pressure angle {cam['max_pressure_angle_deg']} <= 50 deg")

@@ -21,9 +21,10 @@ assert len(sim["rows"]) == len(ind["rows"]) == 2
 for s, i in zip(sim["rows"], ind["rows"]):
     assert s["height_m"] == i["height_m"] and s["passed"] and i["passed"], (s, i)
     assert s["sum_distance_m"] <= i["sum_distance_m"] * (1 + 1e-6), (s["height_m"], s["sum_distance_m"], i["sum_distance_m"])
-    # The same basin: the shape within the independent search's own spread.
+    # The same basin: the shape within the independent search's own spread
+    # (2.6 % in c / a at 20 starts since the reach is held at every crank angle).
     for k in ("b_over_a", "c_over_a", "d_over_a", "e_over_a", "gamma_deg"):
-        assert abs(s[k] - i[k]) < 0.02 * abs(i[k]), (k, s[k], i[k])
+        assert abs(s[k] - i[k]) < 0.04 * abs(i[k]), (k, s[k], i[k])
 # Scaled copies: J / H and the shape the anchor's to rounding.
 jh = [r["sum_distance_m"] / r["height_m"] for r in sim["rows"]]
 assert max(jh) - min(jh) < 1e-9 * max(jh), jh

@@ -5,16 +5,10 @@
 #include <cmath>
 
 #include "common/units.h"
+#include "tests/support/sample_linkage.h"
 
 namespace synth::geometry {
 namespace {
-
-FourBar sample_linkage() {
-  FourBar fb;
-  fb.p = {0.25, -0.22, 0.12, 0.22, 0.30, 0.33, deg_to_rad(140.0), 0.69, deg_to_rad(42.0)};
-  fb.branch = 1;
-  return fb;
-}
 
 TEST(FourBar, LoopClosesWithLinkLengths) {
   const FourBar fb = sample_linkage();

@@ -55,7 +55,8 @@ TEST(DesignConfig, SettingsAndErrorsNameTheField) {
 // renamed to it: a key renamed in one table and not the other fails here.
 TEST(DesignConfig, EveryStageOptionHasItsCommandsFlag) {
   const std::set<std::string> design_only = {"linkage.cam_aware", "linkage.cam_harmonics", "cam.max_base_radius_m",
-                                             "cam.min_shaft_clearance_m"};
+                                             "cam.min_shaft_clearance_m", "tolerance.length_m", "tolerance.machines",
+                                             "tolerance.seed", "tolerance.hip_box_m", "tolerance.enforce"};
   int flagged = 0;
   const nlohmann::json config = config_to_json(DesignConfig{});
   for (const auto& [section, fields] : config.items()) {
@@ -69,7 +70,7 @@ TEST(DesignConfig, EveryStageOptionHasItsCommandsFlag) {
       }
     }
   }
-  EXPECT_EQ(flagged, 15 + 9 + 11);  // linkage, timing, cam: every option but the four design-only ones
+  EXPECT_EQ(flagged, 16 + 9 + 11);  // linkage, timing, cam: every option but the design-only ones
 }
 
 // A stage names its option by key; the stage command renames it to its
@@ -128,7 +129,8 @@ TEST(Design, WholePipelinePassesAndReproducesFromItsConfig) {
   ASSERT_EQ(run_design(o, out, err), 0) << err.str();
   const nlohmann::json doc = nlohmann::json::parse(read_text_file(dir + "/design.json", "test"));
   EXPECT_TRUE(doc.at("passed").get<bool>());
-  for (const auto& c : doc.at("checks")) EXPECT_TRUE(c.at("pass").get<bool>()) << c.dump();
+  // Every enforced check passed; the tolerance's worst case is reported (and fails at +-0.5 mm).
+  for (const auto& c : doc.at("checks")) EXPECT_TRUE(c.at("pass").get<bool>() || !c.at("enforced").get<bool>()) << c.dump();
   for (const char* key : {"linkage", "timing", "cam", "config", "synth_version"}) EXPECT_TRUE(doc.contains(key)) << key;
   EXPECT_TRUE(std::filesystem::exists(dir + "/cam.dxf"));
   // The config in the file alone reproduces the design.

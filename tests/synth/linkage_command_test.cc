@@ -50,7 +50,12 @@ TEST(LinkageCommand, JointsObjectiveIsNoWorseInZScore) {
 }
 
 TEST(LinkageCommand, SumObjectiveLowersTheSumAndMeetsEveryCondition) {
+  // Ipopt: with the reach held at every crank angle the penalty method of
+  // the Ceres backend stops short of Eq. 2.16's optimum (J 0.0409 m against
+  // 0.0398 m, docs/results.md), so each objective's own optimum is compared
+  // with the interior point's.
   LinkageCommandOptions o;
+  o.backend = solvers::Backend::kIpopt;
   const problems::SearchResult d = design(o);
   o.objective = problems::Objective::kSum;
   const problems::SearchResult s = design(o);
@@ -121,16 +126,20 @@ namespace {
 
 TEST(LinkageCommand, FloorStandingMachineMeetsEveryCondition) {
   // Both fixed pivots below the lowest ankle point by 0.05 m, as for an elliptical trainer.
-  // Default options: the direct search alone ends at 0.2716 m here; walking
-  // the designs of a region 0.4 m higher down to the floor reaches 0.2515.
+  // The leg's reach held at every crank angle (not only at the samples)
+  // costs such a machine most: 0.3103 m with Ipopt (the designs judged at
+  // the samples only, 0.2515 m, overreached by up to 14 mm between them),
+  // and the penalty method of the Ceres backend ends at 1.88 m.
   LinkageCommandOptions o;
   o.pivot_region = "floor";
+  o.backend = solvers::Backend::kIpopt;
   const problems::SearchResult r = design(o);
-  expect_acceptable(r, 0.26);  // 6x the free region's: see docs/results.md, the trade-off
-  // Minimizing J itself (the sum of distances) beats the prototype's 0.244 m there.
+  expect_acceptable(r, 0.32);  // 7x the free region's: see docs/results.md, the trade-off
+  // Minimizing J itself (the sum of distances) lowers it to 0.3032 m; the
+  // prototype's 0.244 m was judged at its samples only.
   o.objective = problems::Objective::kSum;
   const problems::SearchResult sum = design(o);
-  expect_acceptable(sum, 0.244);
+  expect_acceptable(sum, 0.31);
   EXPECT_LT(sum.evaluation.sum_distance, r.evaluation.sum_distance);
   EXPECT_GT(sum.evaluation.mean_square_distance, r.evaluation.mean_square_distance);  // each optimizes its own
   const problems::SynthesisSpec spec = linkage_spec(o, nullptr);

@@ -53,7 +53,7 @@ TEST(Outcome, AMissedCheckIsTheRunsOutcomeWithItsValueAndBound) {
   EXPECT_EQ(run.outcome.value, run.cam.design.base_radius);
   EXPECT_EQ(run.outcome.bound, 0.001);
   EXPECT_EQ(run.outcome.reason.rfind("stage cam: check base_radius_max_m failed: ", 0), 0u) << run.outcome.reason;
-  for (size_t k = 0; k + 1 < run.checks.size(); ++k) EXPECT_TRUE(run.checks[k].pass) << run.checks[k].check;
+  for (size_t k = 0; k + 1 < run.checks.size(); ++k) EXPECT_TRUE(run.checks[k].held()) << run.checks[k].check;
   // The same linkage with the bound met: every check passes, none after the last.
   const DesignRun made = judged({"cam.alpha_max_deg=60", "cam.max_pivot_distance_m=10", "cam.max_base_radius_m=10"});
   EXPECT_TRUE(made.outcome.solved()) << made.outcome.reason;
@@ -70,7 +70,7 @@ TEST(Outcome, AStageWithNoResultIsTheRunsOutcomeNamedByTheStage) {
   EXPECT_FALSE(run.cam.outcome.solved());
   // The checks before the cam stage, every one passed.
   ASSERT_EQ(run.checks.size(), 4u);
-  for (const DesignCheck& c : run.checks) EXPECT_TRUE(c.pass) << c.check;
+  for (const DesignCheck& c : run.checks) EXPECT_TRUE(c.held()) << c.check;
   // Both directions tried: each one's reason.
   const DesignRun either = judged({"cam.alpha_max_deg=20", "cam.direction=either"});
   EXPECT_EQ(either.outcome.status, Status::kInfeasible);
