@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 
 mode=${1:-design}
 packages=(g++ cmake make pkg-config
-          libceres-dev coinor-libipopt-dev libeigen3-dev libcgal-dev
+          libceres-dev coinor-libipopt-dev libeigen3-dev libcgal-dev libboost-dev
           nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev libdxflib-dev)
 
 missing=()

@@ -18,8 +18,7 @@ double LegConditions::max_reach() const {
   return std::min(std::sqrt(geometry::reach2_at_knee(leg, knee_min)), leg.thigh + leg.shank - reach_margin);
 }
 double LegConditions::knee_floor() const {
-  const double r = leg.thigh + leg.shank - reach_margin;
-  const double c = (r * r - leg.thigh * leg.thigh - leg.shank * leg.shank) / (2.0 * leg.thigh * leg.shank);
+  const double c = geometry::knee_cosine(leg, leg.thigh + leg.shank - reach_margin, 0.0);
   return std::max(knee_min, std::acos(std::clamp(c, -1.0, 1.0)));
 }
 double LegConditions::knee_lower(size_t i) const {

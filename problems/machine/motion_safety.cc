@@ -58,9 +58,8 @@ MotionSafety motion_safety(const LegConditions& L, const geometry::FourBar& fb, 
   const double full = L.leg.thigh + L.leg.shank;
   s.reach = geometry::coupler_reach(fb, {0.0, 0.0});
   s.reach_margin = full - s.reach.farthest;
-  const double c = (s.reach.farthest * s.reach.farthest - L.leg.thigh * L.leg.thigh - L.leg.shank * L.leg.shank) /
-                   (2.0 * L.leg.thigh * L.leg.shank);
-  s.knee_min = c > 1.0 ? -1.0 : std::acos(std::max(-1.0, c));  // past full extension: no knee (reported as -1 rad)
+  const double c = geometry::knee_cosine(L.leg, s.reach.farthest, 0.0);
+  s.knee_min = c > 1.0 ? std::nan("") : std::acos(std::max(-1.0, c));  // past full extension: no knee
   if (!geometry::transmission_range(fb, &s.transmission_min, &s.transmission_max)) {
     s.transmission_min = s.transmission_max = std::nan("");
   }

@@ -26,7 +26,7 @@ BandEdges band_edges_at(const LegConditions& L, double x_deg);
 struct MotionSafety {
   geometry::ReachExtremes reach;  // over the crank turn
   double reach_margin = 0;        // m: thigh + shank - the farthest reach
-  double knee_min = 0;            // rad: the least knee flexion of the motion (at the farthest reach)
+  double knee_min = 0;            // rad: the least knee flexion of the motion (at the farthest reach; NaN beyond full reach)
   // rad: least inside the bands at any instant the leg reaches (< 0: outside), and where.
   double hip_band_margin = 0, knee_band_margin = 0;
   double hip_band_x_deg = 0, knee_band_x_deg = 0;

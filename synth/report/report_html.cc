@@ -153,13 +153,12 @@ const char* kScript = R"JS(
     const W = S.hip_window;
     const ring = W.boundary_m.map(p => ({ x: 1000 * p[0], y: 1000 * p[1] }));
     const box = D.config.tolerance.hip_box_m * 1000;
+    const square = (half) => [[-1, -1], [1, -1], [1, 1], [-1, 1], [-1, -1]].map(([u, v]) => ({ x: u * half, y: v * half }));
     chart('fig-window', { type: 'scatter', data: { datasets: [
         line('safe hip window (leg never overstretched, knee within its band)', ring.concat(ring.slice(0, 1)), colors.timed,
              { fill: 'shape', backgroundColor: 'rgba(44,160,44,0.15)' }),
-        line('largest centred square inside it', [[-1, -1], [1, -1], [1, 1], [-1, 1], [-1, -1]].map(
-          ([a, b]) => ({ x: a * 1000 * W.box_half_width_m, y: b * 1000 * W.box_half_width_m })), colors.curve, { borderDash: [4, 3] }),
-        line('hip placement asked (tolerance.hip_box_m)', box > 0 ? [[-1, -1], [1, -1], [1, 1], [-1, 1], [-1, -1]].map(
-          ([a, b]) => ({ x: a * box, y: b * box })) : [], colors.target),
+        line('largest centred square inside it', square(1000 * W.box_half_width_m), colors.curve, { borderDash: [4, 3] }),
+        line('hip placement asked (tolerance.hip_box_m)', box > 0 ? square(box) : [], colors.target),
         dots('design hip position', [{ x: 0, y: 0 }], '#000', 4)] },
       options: Object.assign({ aspectRatio: 1 }, axes('hip offset forward (mm)', 'hip offset up (mm)', equalBounds([ring]))) });
     const side = (name, s) => [name, mm(s.extent_m) + ' mm', s.bound + (s.bound === 'none' ? '' : ' at x = ' + fmt(s.x_deg, 1) + ' deg')];
