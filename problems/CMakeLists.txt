@@ -15,6 +15,7 @@ add_library(synth_problems STATIC
   linkage/linkage_json.cc
   linkage/similar_design.cc
   linkage/linkage_tolerance.cc
+  linkage/motion_bands.cc
   # timing/: the crank's timing, the follower motion, the gears
   timing/timing_map.cc
   timing/timing_function.cc

@@ -192,8 +192,7 @@ problems::SynthesisSpec linkage_spec(const LinkageStageOptions& o, std::string* 
     spec.cam = *o.cam;
     const int n = static_cast<int>(spec.targets.size());
     const int harmonics = o.cam_harmonics.value_or(problems::max_proxy_harmonics(n));
-    spec.cam->interpolation =
-        problems::follower_interpolation(n, harmonics, problems::kDefaultProxyPoints);
+    problems::set_interpolations(&*spec.cam, n, harmonics);
     what << "; designed for its cam (alpha_max " << rad_to_deg(spec.cam->alpha_max) << " deg)";
   }
   if (description) *description = what.str();

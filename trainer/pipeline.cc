@@ -131,8 +131,8 @@ void run_safety(const DesignConfig& config, DesignRun* run, CheckList* c) {
   c->require("safety", "reach_margin_m", s.motion.reach_margin, margin, s.motion.reach_margin >= margin - kLengthTol);
   const double knee_deg = rad_to_deg(s.motion.knee_min), knee_margin = rad_to_deg(leg.knee_min);
   c->require("safety", "knee_margin_deg", knee_deg, knee_margin, knee_deg >= knee_margin - kAngleTolDeg);
-  const double band = rad_to_deg(std::min(s.motion.hip_band_margin, s.motion.knee_band_margin));
-  c->require("safety", "band_margin_deg", band, 0.0, band >= -kAngleTolDeg && s.motion.out_of_reach == 0);
+  const double band = rad_to_deg(s.motion.bands.least());
+  c->require("safety", "band_margin_deg", band, 0.0, band >= -kAngleTolDeg && s.motion.bands.out_of_reach == 0);
   const double mu = rad_to_deg(s.motion.transmission_min), mu_min = rad_to_deg(spec.min_transmission);
   c->require("safety", "transmission_angle_min_deg", mu, mu_min, mu >= mu_min - kAngleTolDeg);
   c->require("safety", "tolerance_reach_margin_m", s.tolerance.worst_reach_margin, 0.0,

@@ -21,9 +21,9 @@ json side_json(const problems::WindowSide& s) {
 
 json motion_json(const problems::MotionSafety& m) {
   json curve_x = json::array(), curve_m = json::array();
-  const size_t every = std::max<size_t>(1, m.x_deg.size() / kCurvePoints);
-  for (size_t k = 0; k < m.x_deg.size(); k += every) {
-    curve_x.push_back(m.x_deg[k]);
+  const size_t every = std::max<size_t>(1, m.bands.x_deg.size() / kCurvePoints);
+  for (size_t k = 0; k < m.bands.x_deg.size(); k += every) {
+    curve_x.push_back(m.bands.x_deg[k]);
     curve_m.push_back(m.reach_margin_at[k]);
   }
   return {{"reach_margin_m", m.reach_margin},
@@ -31,13 +31,13 @@ json motion_json(const problems::MotionSafety& m) {
           {"nearest_reach_m", m.reach.nearest},
           {"grid_bound_m", m.reach.grid_bound},
           {"knee_min_deg", rad_to_deg(m.knee_min)},
-          {"hip_band_margin_deg", rad_to_deg(m.hip_band_margin)},
-          {"hip_band_x_deg", m.hip_band_x_deg},
-          {"knee_band_margin_deg", rad_to_deg(m.knee_band_margin)},
-          {"knee_band_x_deg", m.knee_band_x_deg},
-          {"instants", m.instants},
-          {"instants_out_of_reach", m.out_of_reach},
-          {"instants_outside_band", m.instants_outside},
+          {"hip_band_margin_deg", rad_to_deg(m.bands.hip_margin)},
+          {"hip_band_x_deg", m.bands.hip_x_deg},
+          {"knee_band_margin_deg", rad_to_deg(m.bands.knee_margin)},
+          {"knee_band_x_deg", m.bands.knee_x_deg},
+          {"instants", m.bands.instants},
+          {"instants_out_of_reach", m.bands.out_of_reach},
+          {"instants_outside_band", m.bands.instants_outside},
           {"transmission_min_deg", rad_to_deg(m.transmission_min)},
           {"transmission_max_deg", rad_to_deg(m.transmission_max)},
           {"reach_margin_curve", {{"x_deg", curve_x}, {"margin_m", curve_m}}}};

@@ -250,6 +250,11 @@ std::shared_ptr<const FollowerInterpolation> follower_interpolation(int samples,
   return f;
 }
 
+void set_interpolations(CamProxy* proxy, int samples, int harmonics) {
+  proxy->interpolation = follower_interpolation(samples, harmonics, kDefaultProxyPoints);
+  proxy->band_interpolation = follower_interpolation(samples, harmonics, kBandPointsPerSample * samples);
+}
+
 std::vector<geometry::FollowerState> proxy_follower(const FollowerInterpolation& f, const std::vector<double>& theta,
                                                     int crank_direction) {
   const std::vector<double> psi = lag_samples(theta, crank_direction);

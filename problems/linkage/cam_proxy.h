@@ -53,6 +53,11 @@ int max_proxy_harmonics(int samples);
 // y(360) = 360). Throws InputError if the samples cannot carry the harmonics.
 std::shared_ptr<const FollowerInterpolation> follower_interpolation(int samples, int harmonics, int points);
 
+// Gait times per gait sample at which the linkage problem holds the hip and
+// knee bands: the sample itself and three between it and the next (1.8 deg
+// apart for 51 samples).
+constexpr int kBandPointsPerSample = 4;
+
 struct CamProxy {
   double alpha_max = 0.0;        // rad
   int cam_direction = 0;         // physical, relative to the carrier: +1 CCW, -1 CW, 0 either (the search tries both)
@@ -73,7 +78,12 @@ struct CamProxy {
   // the inertia, and walks some steps the compact one does not).
   bool full_follower_state = false;
   std::shared_ptr<const FollowerInterpolation> interpolation;
+  // The same fit at kBandPointsPerSample points per sample (the timing
+  // between the samples, where the bands are held); null: bands at the samples only.
+  std::shared_ptr<const FollowerInterpolation> band_interpolation;
 };
+// Sets both interpolations of `proxy` for `samples` gait samples.
+void set_interpolations(CamProxy* proxy, int samples, int harmonics);
 
 // The proxy's variables in a linkage state.
 struct CamProxyState {

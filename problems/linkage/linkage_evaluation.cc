@@ -9,6 +9,7 @@
 #include "common/units.h"
 #include "geometry/leg.h"
 #include "problems/linkage/linkage_tolerance.h"
+#include "problems/linkage/motion_bands.h"
 
 namespace synth::problems {
 namespace {
@@ -26,12 +27,22 @@ void require_at_least(std::vector<Violation>* out, const std::string& check, con
   if (!(value >= bound - tol)) out->push_back({check, where, value, bound});
 }
 
+// The bands at every instant, on the timing the timing stage will fit (the
+// cam proxy's): what the safety stage judges after the simulation.
+void check_motion_bands(const SynthesisSpec& spec, const LinkageState& s, LinkageEvaluation* ev) {
+  const MotionBands b = motion_bands(*spec.leg, s.linkage, fitted_crank_of_time(spec, s));
+  ev->motion_band_margin = b.least();
+  const double x = b.hip_margin < b.knee_margin ? b.hip_x_deg : b.knee_x_deg;
+  require_at_least(&ev->violations, "motion_band", "gait time " + number_text(x) + " deg", ev->motion_band_margin, 0.0,
+                   kAngleTol);
+}
+
 }  // namespace
 
 std::string describe(const Violation& v) {
   // Messages speak the CLI's units: angles in degrees (the JSON keeps SI).
   static const char* const kAngles[] = {"transmission_angle_min", "transmission_angle_max", "crank_order", "crank_once_round",
-                                        "timing_lag_range", "hip_band", "knee_band", "loop_closes"};
+                                        "timing_lag_range", "hip_band", "knee_band", "motion_band", "loop_closes"};
   const bool angle = std::find(std::begin(kAngles), std::end(kAngles), v.check) != std::end(kAngles);
   std::ostringstream s;
   if (angle) {
@@ -228,6 +239,7 @@ LinkageEvaluation evaluate_linkage(const SynthesisSpec& spec, const LinkageState
     }
     ev.joint_z_mean_square = zsum / (2.0 * static_cast<double>(n));
     check_reach(L, fb, spec.reach_tolerance, &ev);
+    if (spec.cam && spec.closed && ev.closes_full_turn) check_motion_bands(spec, s, &ev);
   }
   return ev;
 }

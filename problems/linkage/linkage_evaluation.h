@@ -39,6 +39,9 @@ struct LinkageEvaluation {
   double reach_margin = 0;  // m
   // With SynthesisSpec::reach_tolerance: the same of the worst machine within it, to first order.
   double worst_reach_margin = 0;  // m
+  // With SynthesisSpec::cam: the least hip or knee band margin at any
+  // instant (rad), the crank where the proxy's timing puts it.
+  double motion_band_margin = 0;
   // Linkage.
   geometry::GrashofClass grashof = geometry::GrashofClass::kNonGrashof;
   bool closes_full_turn = false;  // on its branch, at every crank angle

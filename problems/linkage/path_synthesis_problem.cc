@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "common/units.h"
+#include "problems/linkage/motion_bands.h"
 
 namespace synth::problems {
 
@@ -45,6 +46,10 @@ constexpr double kMinSd = 1e-3;
 // the solver calls feasible (to ~1e-7) passes the exact checks with no slack.
 constexpr double kAngleMargin = 1e-5;  // rad
 constexpr double kRatioMargin = 1e-6;  // dimensionless (cosines, scaled lengths)
+// The bands between the samples are held this much inside (rad) at their
+// points, for what a margin may dip between two of them.
+constexpr double kBandGridSlack = 2e-4;
+constexpr double kBandNear = 0.05;  // rad (2.9 deg)
 
 // Eq. 2.16 as the least squares of Eq. 2.20: the two residuals f_k of
 // Eq. 2.21 at one target, their Jacobian (Eq. 2.22) by Ceres' autodiff.
@@ -215,6 +220,39 @@ struct OrderConstraint {
   }
 };
 
+// phi_j - theta(x_j): zero when the auxiliary crank angle phi_j at gait
+// time x_j is where the timing fit through the samples' crank angles puts
+// it, theta(x) = theta_0 + d (x - psi(x)), psi(x) = sum_i V_ji psi_i,
+// psi_i = x_i - d (theta_i - theta_0). Affine; blocks theta_0 .. theta_{n-1}, phi_j.
+class CrankBetweenSamples : public ceres::CostFunction {
+ public:
+  CrankBetweenSamples(std::shared_ptr<const FollowerInterpolation> f, int point, int crank_direction)
+      : f_(std::move(f)), j_(point), d_(crank_direction) {
+    set_num_residuals(1);
+    mutable_parameter_block_sizes()->assign(static_cast<size_t>(f_->samples) + 1, 1);
+  }
+  bool Evaluate(double const* const* p, double* r, double** jac) const override {
+    const int n = f_->samples;
+    const double theta0 = p[0][0];
+    const double x = kTwoPi * j_ / f_->points;
+    double psi = 0, sum = 0;
+    for (int i = 1; i < n; ++i) {
+      const double v = f_->value[static_cast<size_t>(j_ * n + i)];
+      psi += v * (kTwoPi * i / n - d_ * (p[i][0] - theta0));
+      sum += v;
+      if (jac && jac[i]) jac[i][0] = -v;
+    }
+    r[0] = p[n][0] - theta0 - d_ * (x - psi);
+    if (jac && jac[0]) jac[0][0] = sum - 1.0;
+    if (jac && jac[n]) jac[n][0] = 1.0;
+    return true;
+  }
+
+ private:
+  std::shared_ptr<const FollowerInterpolation> f_;
+  int j_, d_;
+};
+
 }  // namespace
 
 int add_linkage_block(const SynthesisSpec& spec, geometry::FourBar* linkage, solvers::ConstrainedLeastSquares* problem) {
@@ -312,6 +350,52 @@ void add_leg_constraints(const SynthesisSpec& spec, int lb, const std::vector<in
   }
 }
 
+namespace {
+
+// The hip and knee bands at the gait times between the samples, each on an
+// auxiliary crank angle tied to the samples' by the timing fit.
+void add_band_constraints(const SynthesisSpec& spec, int lb, const std::vector<int>& tb, LinkageState* state,
+                          solvers::ConstrainedLeastSquares* problem) {
+  using ceres::AutoDiffCostFunction;
+  const LegConditions& L = *spec.leg;
+  const std::shared_ptr<const FollowerInterpolation>& f = spec.cam->band_interpolation;
+  const int per = f->points / f->samples;
+  const double full2 = std::pow(L.leg.thigh + L.leg.shank, 2);
+  const double margin = kAngleMargin + kBandGridSlack;
+  const CrankOfTime crank = fitted_crank_of_time(spec, *state);
+  // Only the points whose margin at the start is within kBandNear of a bound
+  // carry it: most of the band is far from the motion.
+  std::vector<int> points;
+  std::vector<double> start;
+  for (int j = 0; j < f->points; ++j) {
+    if (j % per == 0) continue;  // a sample: held by its own crank angle
+    const double x = 360.0 * j / f->points, phi = crank(x);
+    double px = 0, py = 0, hip = 0, knee = 0;
+    if (geometry::coupler_point(state->linkage, phi, &px, &py) && geometry::leg_inverse(L.leg, px, py, &hip, &knee)) {
+      const BandEdges b = band_edges_at(L, x);
+      if (std::min({hip - b.hip_lo, b.hip_hi - hip, knee - b.knee_lo, b.knee_hi - knee}) > kBandNear) continue;
+    }
+    points.push_back(j);
+    start.push_back(phi);
+  }
+  state->band_theta = start;
+  for (size_t k = 0; k < points.size(); ++k) {
+    const int j = points[k];
+    const int pb = problem->add_block(&state->band_theta[k], 1);
+    std::vector<int> blocks = tb;
+    blocks.push_back(pb);
+    problem->add_constraint(new CrankBetweenSamples(f, j, state->direction), blocks, {0.0}, {0.0}, true);
+    const BandEdges b = band_edges_at(L, 360.0 * j / f->points);
+    const double knee_lo = std::max(b.knee_lo, L.knee_floor()), knee_hi = std::min(b.knee_hi, deg_to_rad(179.0));
+    problem->add_constraint(
+        new AutoDiffCostFunction<LegConstraint, 2, N, 1>(new LegConstraint{L.leg, cos_knee_floor(spec), state->linkage.branch}),
+        {lb, pb}, {geometry::reach2_at_knee(L.leg, knee_hi - margin) / full2, b.hip_lo + margin},
+        {geometry::reach2_at_knee(L.leg, knee_lo + margin) / full2, b.hip_hi - margin});
+  }
+}
+
+}  // namespace
+
 solvers::ConstrainedLeastSquares build_path_problem(const SynthesisSpec& spec, Objective objective,
                                                     ConstraintSet constraints, LinkageState* state) {
   using ceres::AutoDiffCostFunction;
@@ -352,7 +436,10 @@ solvers::ConstrainedLeastSquares build_path_problem(const SynthesisSpec& spec, O
   if (constraints == ConstraintSet::kAll && spec.cam && spec.closed) {
     add_cam_conditions(*spec.cam, tb, state->theta, state->direction, &state->cam, &problem);
   }
-  if (constraints == ConstraintSet::kAll) add_leg_constraints(spec, lb, tb, state->linkage.branch, &problem);
+  if (constraints == ConstraintSet::kAll) {
+    add_leg_constraints(spec, lb, tb, state->linkage.branch, &problem);
+    if (spec.leg && spec.closed && spec.cam && spec.cam->band_interpolation) add_band_constraints(spec, lb, tb, state, &problem);
+  }
   return problem;
 }
 

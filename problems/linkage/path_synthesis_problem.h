@@ -102,6 +102,9 @@ struct LinkageState {
   double lag_bounds[2] = {0.0, 0.0};
   // The cam proxy's variables (with SynthesisSpec::cam).
   CamProxyState cam;
+  // The crank angles at the gait times between the samples where the bands
+  // are held (with CamProxy::band_interpolation; auxiliary variables).
+  std::vector<double> band_theta;
 };
 
 // psi_i of the state (rad), see SynthesisSpec::max_lag_range.

@@ -89,7 +89,8 @@ const char* kScript = R"JS(
       line('left leg', [], '#777', { pointRadius: 4, borderWidth: 4 })] },
     options: Object.assign({ aspectRatio: 1 }, axes('x (m)', 'y (m)', equalBounds([all, P.coupler_curve]))) });
   // The whole machine to scale (Fig. 3.39 / 3.50): the same frames, every part placed in C++.
-  const showMachine = machineChart('fig-machine', { machine: F.machine, animation: F.animation, coupler_curve: P.coupler_curve });
+  const showMachine = machineChart('fig-machine', { machine: F.machine, animation: F.animation, coupler_curve: P.coupler_curve,
+                                                  hip_window: D.safety ? D.safety.hip_window : null });
   let frame = 0;
   function show() {
     const i = frame % A.length, f = A[i];
@@ -209,7 +210,8 @@ std::string report_html(const nlohmann::json& design, const nlohmann::json& figu
        "shaft and carries the cam, on the planet gear; the fixed sun gear sits on the shaft. The cam turns once per "
        "cycle about its centre relative to the carrier (the line from its centre marks its zero angle): with the "
        "carrier it turns twice as fast, or keeps its orientation (Table 3.4). The roller rides on the follower arm, "
-       "which is the crank itself. The dashed box is design.json's machine footprint.</p></div></div>\n";
+       "which is the crank itself. The dashed box is design.json's machine footprint; the green patch at the hip is "
+       "the safe hip window, magnified as its legend says (the Safety section draws it in mm).</p></div></div>\n";
   if (design.contains("safety")) {
     h += "<h2>Safety: every instant, every machine within tolerance, where the hip may sit</h2><div class=\"grid\">";
     fig("fig-reach", "How far inside full extension the ankle stays, over the whole cycle");

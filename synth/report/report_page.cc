@@ -98,7 +98,16 @@ window.SynthReport = (function () {
       rows.map(r => '<tr>' + r.map((c, i) => '<td' + (i === 0 ? ' class="l"' : '') + '>' + c + '</td>').join('') + '</tr>').join('');
   }
   // The whole machine to scale, from machine_drawing() (machine, animation,
-  // coupler_curve): returns show(frame, title), which draws one frame.
+  // coupler_curve; hip_window, design.json's safety.hip_window, if given):
+  // returns show(frame, title), which draws one frame. The window is drawn
+  // about the hip, magnified by a power of ten to about 2 cm across.
+  function hipWindow(W) {
+    const far = Math.max(...W.boundary_m.map(p => Math.hypot(p[0], p[1])));
+    if (!(far > 0)) return { label: 'safe hip window', points: [] };
+    const k = Math.pow(10, Math.max(0, Math.ceil(Math.log10(0.02 / far))));
+    const ring = W.boundary_m.map(p => ({ x: k * p[0], y: k * p[1] }));
+    return { label: 'safe hip window about the hip' + (k > 1 ? ', magnified ' + k + 'x' : ''), points: ring.concat(ring.slice(0, 1)) };
+  }
   function machineChart(id, D) {
     const M = D.machine, A = D.animation.frames, colors = { right: '#1f77b4', left: '#d62728' };
     const side = (name, c, fill) => [
@@ -115,7 +124,8 @@ window.SynthReport = (function () {
         line('footprint of one leg\'s machine', M.footprint, '#999', { borderDash: [6, 4], borderWidth: 1 }),
         line('coupler curve', D.coupler_curve, 'rgba(31,119,180,0.35)'),
         line('input shaft', M.shaft, '#000', { fill: 'shape', backgroundColor: '#000' }),
-        ...side('right', colors.right, 'rgba(31,119,180,0.12)'), ...side('left', colors.left, 'rgba(214,39,40,0.12)')] },
+        ...side('right', colors.right, 'rgba(31,119,180,0.12)'), ...side('left', colors.left, 'rgba(214,39,40,0.12)'),
+        ...(D.hip_window ? [(w => line(w.label, w.points, '#2ca02c', { borderWidth: 2, fill: 'shape', backgroundColor: 'rgba(44,160,44,0.25)' }))(hipWindow(D.hip_window))] : [])] },
       options: Object.assign({ aspectRatio: 1, plugins: { title: { display: true, text: ' ' }, legend: { labels: { boxWidth: 12, font: { size: 10 },
         filter: (item) => !item.text.startsWith('left') } } } },
         axes('x (m, forward, hip at 0)', 'y (m)', { x: { min: M.view.x_min, max: M.view.x_max }, y: { min: M.view.y_min, max: M.view.y_max } })) });

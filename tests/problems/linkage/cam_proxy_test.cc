@@ -55,7 +55,7 @@ std::vector<double> crank_angles(const Lag& lag, int direction, double theta0 = 
 CamProxy proxy_at(double alpha_deg, int harmonics = 24) {
   CamProxy p;
   p.alpha_max = deg_to_rad(alpha_deg);
-  p.interpolation = follower_interpolation(kSamples, harmonics, kDefaultProxyPoints);
+  set_interpolations(&p, kSamples, harmonics);
   return p;
 }
 

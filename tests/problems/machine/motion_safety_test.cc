@@ -64,14 +64,14 @@ TEST(MotionSafety, LeastBandMarginsEqualAFinerIndependentScan) {
   // inside the leg's reach at every instant.
   const geometry::FourBar fb = geometry::transformed(t.context.linkage, 0.998, 0.0);
   const MotionSafety s = motion_safety(L, fb, t);
-  EXPECT_EQ(s.instants, 3600);
-  EXPECT_EQ(s.out_of_reach, 0);
+  EXPECT_EQ(s.bands.instants, 3600);
+  EXPECT_EQ(s.bands.out_of_reach, 0);
   const Scan scan = scan_bands(L, fb, t);
   EXPECT_EQ(scan.unreached, 0);
-  EXPECT_LE(s.hip_band_margin, scan.hip + 1e-12);
-  EXPECT_LE(s.knee_band_margin, scan.knee + 1e-12);
-  EXPECT_NEAR(s.hip_band_margin, scan.hip, 1e-6);
-  EXPECT_NEAR(s.knee_band_margin, scan.knee, 1e-6);
+  EXPECT_LE(s.bands.hip_margin, scan.hip + 1e-12);
+  EXPECT_LE(s.bands.knee_margin, scan.knee + 1e-12);
+  EXPECT_NEAR(s.bands.hip_margin, scan.hip, 1e-6);
+  EXPECT_NEAR(s.bands.knee_margin, scan.knee, 1e-6);
   // The reach over the whole turn is the linkage evaluation's.
   const double full = L.leg.thigh + L.leg.shank;
   EXPECT_NEAR(s.reach_margin, full - geometry::coupler_reach(fb, {0, 0}).farthest, 1e-15);
@@ -92,13 +92,13 @@ TEST(MotionSafety, OverreachBetweenTheSamplesIsCountedOutOfReach) {
   const MotionSafety s = motion_safety(L, t.context.linkage, t);
   const Scan scan = scan_bands(L, t.context.linkage, t);
   EXPECT_GT(scan.unreached, 0);
-  EXPECT_GT(s.out_of_reach, 0);
-  EXPECT_GE(s.instants_outside, s.out_of_reach);
+  EXPECT_GT(s.bands.out_of_reach, 0);
+  EXPECT_GE(s.bands.instants_outside, s.bands.out_of_reach);
   EXPECT_LT(s.reach_margin, 0.0);
   // Near the edge of reach the knee's slope is unbounded: the refined
   // minimum may lie below the scan's, never above it.
-  EXPECT_LE(s.knee_band_margin, scan.knee + 1e-12);
-  EXPECT_LT(s.knee_band_margin, 0.0);
+  EXPECT_LE(s.bands.knee_margin, scan.knee + 1e-12);
+  EXPECT_LT(s.bands.knee_margin, 0.0);
 }
 
 }  // namespace
