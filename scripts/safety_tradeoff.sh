@@ -15,7 +15,7 @@ trap 'rm -rf "$dir"' EXIT
 row() {
   local label=$1
   shift
-  if "$synth" design -q --json "$@" > "$dir/d.json" 2> "$dir/err"; then
+  if "$synth" design -q --json -o "$dir/design" "$@" > "$dir/d.json" 2> "$dir/err"; then
     python3 - "$dir/d.json" "$label" <<'PY'
 import json, sys
 d = json.load(open(sys.argv[1]))

@@ -81,6 +81,9 @@ struct CamProxy {
   // The same fit at kBandPointsPerSample points per sample (the timing
   // between the samples, where the bands are held); null: bands at the samples only.
   std::shared_ptr<const FollowerInterpolation> band_interpolation;
+  // rad: the bands between the samples widened by this, in the problem and
+  // its exact check (the start of a walk to the cam-aware problem; 0 at its end).
+  double band_relaxation = 0.0;
 };
 // Sets both interpolations of `proxy` for `samples` gait samples.
 void set_interpolations(CamProxy* proxy, int samples, int harmonics);

@@ -33,8 +33,8 @@ void check_motion_bands(const SynthesisSpec& spec, const LinkageState& s, Linkag
   const MotionBands b = motion_bands(*spec.leg, s.linkage, fitted_crank_of_time(spec, s));
   ev->motion_band_margin = b.least();
   const double x = b.hip_margin < b.knee_margin ? b.hip_x_deg : b.knee_x_deg;
-  require_at_least(&ev->violations, "motion_band", "gait time " + number_text(x) + " deg", ev->motion_band_margin, 0.0,
-                   kAngleTol);
+  require_at_least(&ev->violations, "motion_band", "gait time " + number_text(x) + " deg", ev->motion_band_margin,
+                   -spec.cam->band_relaxation, kAngleTol);
 }
 
 }  // namespace

@@ -361,7 +361,7 @@ void add_band_constraints(const SynthesisSpec& spec, int lb, const std::vector<i
   const std::shared_ptr<const FollowerInterpolation>& f = spec.cam->band_interpolation;
   const int per = f->points / f->samples;
   const double full2 = std::pow(L.leg.thigh + L.leg.shank, 2);
-  const double margin = kAngleMargin + kBandGridSlack;
+  const double margin = kAngleMargin + kBandGridSlack - spec.cam->band_relaxation;
   const CrankOfTime crank = fitted_crank_of_time(spec, *state);
   // Only the points whose margin at the start is within kBandNear of a bound
   // carry it: most of the band is far from the motion.

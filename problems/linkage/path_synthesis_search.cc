@@ -11,6 +11,7 @@
 #include "geometry/crank_match.h"
 #include "geometry/ordered_match.h"
 #include "problems/linkage/design_continuation.h"
+#include "problems/linkage/motion_bands.h"
 
 namespace synth::problems {
 namespace {
@@ -448,6 +449,15 @@ constexpr int kCamMinSteps = 2;
 // designs, and a step that cannot be met would run to 1000 before halving.
 constexpr int kCamStepIterations = 80;
 
+constexpr double kCamStartBandMargin = deg_to_rad(0.05);
+
+// The least hip or knee band margin at any instant of a design of the
+// problem without the cam, on the timing the cam-aware problem will give it.
+double start_band_margin(const SynthesisSpec& spec, const LinkageState& s) {
+  if (!spec.leg || !spec.closed || !spec.cam->band_interpolation) return 0.0;
+  return motion_bands(*spec.leg, s.linkage, fitted_crank_of_time(spec, s)).least();
+}
+
 bool walk_cam(const SynthesisSpec& spec, int cam_direction, Refined* r, SearchResult::CamReach* reach) {
   const CamProxy& target = *spec.cam;
   double alpha0 = 0;
@@ -468,6 +478,9 @@ bool walk_cam(const SynthesisSpec& spec, int cam_direction, Refined* r, SearchRe
   auto between = [](double a, double b, double t) {
     return std::isfinite(a) && a > 0 && b > 0 ? a * std::pow(b / a, t) : b;
   };
+  // A start whose hip or knee leaves its band between the samples (the
+  // problem without the cam does not know the timing there) walks to the bands too.
+  const double band0 = std::max(0.0, -start_band_margin(spec, r->state)) + (spec.leg ? kCamStartBandMargin : 0.0);
   const auto spec_at = [&](double t) {
     SynthesisSpec s = spec;
     CamProxy& c = *s.cam;
@@ -478,6 +491,7 @@ bool walk_cam(const SynthesisSpec& spec, int cam_direction, Refined* r, SearchRe
     if (std::isfinite(target.min_shaft_clearance)) {
       c.min_shaft_clearance = start.min_shaft_clearance + (target.min_shaft_clearance - start.min_shaft_clearance) * t;
     }
+    c.band_relaxation = target.band_relaxation + band0 * (1.0 - t);
     return s;
   };
   ContinuationOptions o;

@@ -96,6 +96,17 @@ TEST(MotionBands, ANarrowBandMetAtTheSamplesAndMissedBetweenThemIsRefused) {
   EXPECT_LE(ev.motion_band_margin, scan + 1e-12);
   EXPECT_NEAR(ev.motion_band_margin, scan, 1e-6);
   EXPECT_NEAR(v->value, ev.motion_band_margin, 1e-15);
+
+  // A walk's start widens the bands between the samples: by what they
+  // miss, the design meets them; by less, it does not.
+  f.spec.cam->band_relaxation = -scan + 1e-6;
+  const LinkageEvaluation relaxed = evaluate_linkage(f.spec, f.design);
+  EXPECT_TRUE(std::none_of(relaxed.violations.begin(), relaxed.violations.end(),
+                           [](const Violation& x) { return x.check == "motion_band"; }));
+  f.spec.cam->band_relaxation = -scan - 1e-6;
+  const LinkageEvaluation short_of_it = evaluate_linkage(f.spec, f.design);
+  EXPECT_TRUE(std::any_of(short_of_it.violations.begin(), short_of_it.violations.end(),
+                          [](const Violation& x) { return x.check == "motion_band"; }));
 }
 
 // Every constraint of the cam-aware problem (the crank angles between the
