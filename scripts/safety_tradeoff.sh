@@ -6,7 +6,7 @@
 # tolerance (+-0.5 mm unless the row says; linearized) and the least of
 # 1000 Monte Carlo machines, how many of them overreach, and the safe hip
 # window (the largest centred square). A row with "none" found no design
-# meeting every enforced check. About 6 minutes.
+# meeting every enforced check. Several minutes, most of them the +-0.5 mm rows.
 # Usage: bash scripts/safety_tradeoff.sh [build/synth]
 set -eu
 synth=${1:-build/synth}

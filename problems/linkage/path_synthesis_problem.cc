@@ -386,11 +386,14 @@ void add_band_constraints(const SynthesisSpec& spec, int lb, const std::vector<i
     blocks.push_back(pb);
     problem->add_constraint(new CrankBetweenSamples(f, j, state->direction), blocks, {0.0}, {0.0}, true);
     const BandEdges b = band_edges_at(L, 360.0 * j / f->points);
-    const double knee_lo = std::max(b.knee_lo, L.knee_floor()), knee_hi = std::min(b.knee_hi, deg_to_rad(179.0));
+    // A relaxed band (margin < 0) stops at full extension and full flexion:
+    // the reach is quadratic in the knee there, and the reach constraints hold the floor.
+    const double knee_lo = std::max(0.0, std::max(b.knee_lo, L.knee_floor()) + margin);
+    const double knee_hi = std::min(kPi, std::min(b.knee_hi, deg_to_rad(179.0)) - margin);
     problem->add_constraint(
         new AutoDiffCostFunction<LegConstraint, 2, N, 1>(new LegConstraint{L.leg, cos_knee_floor(spec), state->linkage.branch}),
-        {lb, pb}, {geometry::reach2_at_knee(L.leg, knee_hi - margin) / full2, b.hip_lo + margin},
-        {geometry::reach2_at_knee(L.leg, knee_lo + margin) / full2, b.hip_hi - margin});
+        {lb, pb}, {geometry::reach2_at_knee(L.leg, knee_hi) / full2, b.hip_lo + margin},
+        {geometry::reach2_at_knee(L.leg, knee_lo) / full2, b.hip_hi - margin});
   }
 }
 
