@@ -195,11 +195,7 @@ constexpr double kShaftScreen = 0.3;
 
 int max_proxy_harmonics(int samples) { return std::max(0, (samples - 1) / 2); }
 
-std::shared_ptr<const FollowerInterpolation> follower_interpolation(int samples, int harmonics, int points) {
-  auto f = std::make_shared<FollowerInterpolation>();
-  f->samples = samples;
-  f->harmonics = harmonics;
-  f->points = points;
+CycleFitSpec proxy_fit_spec(int samples, int harmonics) {
   CycleFitSpec s;
   s.basis = geometry::BasisKind::kFourier;
   s.degree = harmonics;
@@ -208,6 +204,15 @@ std::shared_ptr<const FollowerInterpolation> follower_interpolation(int samples,
   s.start_value = 0.0;
   s.end_value = 360.0;
   for (int i = 0; i <= samples; ++i) s.x.push_back(360.0 * i / samples);
+  return s;
+}
+
+std::shared_ptr<const FollowerInterpolation> follower_interpolation(int samples, int harmonics, int points) {
+  auto f = std::make_shared<FollowerInterpolation>();
+  f->samples = samples;
+  f->harmonics = harmonics;
+  f->points = points;
+  CycleFitSpec s = proxy_fit_spec(samples, harmonics);
   require_supported_degree(s, "cam proxy harmonics", harmonics);
   if (points < 8) throw InputError("cam proxy points", std::to_string(points), "must be at least 8");
   const size_t n = static_cast<size_t>(samples), m = static_cast<size_t>(points);

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "geometry/cam.h"
+#include "problems/gait/cycle_fit.h"
 
 namespace synth::solvers {
 class ConstrainedLeastSquares;
@@ -48,6 +49,11 @@ constexpr int kDefaultProxyPoints = 180;
 
 // The most harmonics n lag samples carry (with y(0) = 0 pinned): (n - 1) / 2.
 int max_proxy_harmonics(int samples);
+
+// The timing stage's fit of a cam-aware design (Fourier of `harmonics`,
+// y(0) = 0, y(360) = 360) at the gait times of `samples` samples and the
+// seam (x = 360), values to be filled in.
+CycleFitSpec proxy_fit_spec(int samples, int harmonics);
 
 // Built from the same fit the timing stage runs (Fourier, y(0) = 0,
 // y(360) = 360). Throws InputError if the samples cannot carry the harmonics.

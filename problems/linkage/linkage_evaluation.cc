@@ -30,7 +30,7 @@ void require_at_least(std::vector<Violation>* out, const std::string& check, con
 // The bands at every instant, on the timing the timing stage will fit (the
 // cam proxy's): what the safety stage judges after the simulation.
 void check_motion_bands(const SynthesisSpec& spec, const LinkageState& s, LinkageEvaluation* ev) {
-  const MotionBands b = motion_bands(*spec.leg, s.linkage, fitted_crank_of_time(spec, s));
+  const MotionBands b = motion_bands(spec, s);
   ev->motion_band_margin = b.least();
   const double x = b.hip_margin < b.knee_margin ? b.hip_x_deg : b.knee_x_deg;
   require_at_least(&ev->violations, "motion_band", "gait time " + number_text(x) + " deg", ev->motion_band_margin,

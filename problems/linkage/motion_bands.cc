@@ -28,16 +28,20 @@ struct Instant {
 Instant instant_at(const LegConditions& L, const geometry::FourBar& fb, const CrankOfTime& crank, double x) {
   Instant in;
   if (!geometry::coupler_point(fb, crank(x), &in.ankle.x, &in.ankle.y)) return in;
-  double hip = 0, knee = 0;
-  if (!geometry::leg_inverse(L.leg, in.ankle.x, in.ankle.y, &hip, &knee)) return in;
-  const BandEdges b = band_edges_at(L, x);
-  in.reached = true;
-  in.hip_margin = std::min(hip - b.hip_lo, b.hip_hi - hip);
-  in.knee_margin = std::min(knee - b.knee_lo, b.knee_hi - knee);
+  in.reached = hip_knee_margins(L, in.ankle, x, &in.hip_margin, &in.knee_margin);
   return in;
 }
 
 }  // namespace
+
+bool hip_knee_margins(const LegConditions& L, geometry::Point2 ankle, double x_deg, double* hip_margin, double* knee_margin) {
+  double hip = 0, knee = 0;
+  if (!geometry::leg_inverse(L.leg, ankle.x, ankle.y, &hip, &knee)) return false;
+  const BandEdges b = band_edges_at(L, x_deg);
+  *hip_margin = std::min(hip - b.hip_lo, b.hip_hi - hip);
+  *knee_margin = std::min(knee - b.knee_lo, b.knee_hi - knee);
+  return true;
+}
 
 BandEdges band_edges_at(const LegConditions& L, double x_deg) {
   const size_t n = L.hip_mean.size();
@@ -53,15 +57,8 @@ BandEdges band_edges_at(const LegConditions& L, double x_deg) {
 CrankOfTime fitted_crank_of_time(const SynthesisSpec& spec, const LinkageState& state) {
   if (!spec.cam || !spec.cam->interpolation) throw InputError("linkage.cam_aware", "false", "the timing between the samples is the cam proxy's");
   const size_t n = state.theta.size();
-  CycleFitSpec s;
-  s.basis = geometry::BasisKind::kFourier;
-  s.degree = spec.cam->interpolation->harmonics;
-  s.x0 = 0.0;
-  s.x1 = 360.0;
-  s.start_value = 0.0;
-  s.end_value = 360.0;
+  CycleFitSpec s = proxy_fit_spec(static_cast<int>(n), spec.cam->interpolation->harmonics);
   for (size_t i = 0; i <= n; ++i) {
-    s.x.push_back(360.0 * static_cast<double>(i) / static_cast<double>(n));
     s.value.push_back(i == n ? 360.0 : rad_to_deg(state.direction * (state.theta[i] - state.theta[0])));
   }
   const CycleFit fit = fit_cycle(s);
@@ -69,6 +66,10 @@ CrankOfTime fitted_crank_of_time(const SynthesisSpec& spec, const LinkageState& 
   const double theta0 = state.theta[0];
   const int d = state.direction;
   return [f = fit.function, theta0, d](double x) { return theta0 + d * deg_to_rad(f(x)); };
+}
+
+MotionBands motion_bands(const SynthesisSpec& spec, const LinkageState& state) {
+  return motion_bands(*spec.leg, state.linkage, fitted_crank_of_time(spec, state));
 }
 
 MotionBands motion_bands(const LegConditions& L, const geometry::FourBar& fb, const CrankOfTime& crank, int instants) {

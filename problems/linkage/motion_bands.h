@@ -18,6 +18,10 @@ struct BandEdges {
 // The bands at gait time x (deg; sample i of n at 360 i / n, periodic).
 BandEdges band_edges_at(const LegConditions& L, double x_deg);
 
+// Hip and knee margins inside their bands (rad, < 0 outside) with the
+// ankle at `ankle` at gait time x; false if the leg cannot reach it.
+bool hip_knee_margins(const LegConditions& L, geometry::Point2 ankle, double x_deg, double* hip_margin, double* knee_margin);
+
 // The crank angle (rad) at gait time x (deg).
 using CrankOfTime = std::function<double(double x_deg)>;
 
@@ -41,5 +45,7 @@ struct MotionBands {
 
 MotionBands motion_bands(const LegConditions& L, const geometry::FourBar& fb, const CrankOfTime& crank,
                          int instants = 3600);
+// A cam-aware design's, on fitted_crank_of_time.
+MotionBands motion_bands(const SynthesisSpec& spec, const LinkageState& state);
 
 }  // namespace synth::problems

@@ -370,10 +370,11 @@ void add_band_constraints(const SynthesisSpec& spec, int lb, const std::vector<i
   for (int j = 0; j < f->points; ++j) {
     if (j % per == 0) continue;  // a sample: held by its own crank angle
     const double x = 360.0 * j / f->points, phi = crank(x);
-    double px = 0, py = 0, hip = 0, knee = 0;
-    if (geometry::coupler_point(state->linkage, phi, &px, &py) && geometry::leg_inverse(L.leg, px, py, &hip, &knee)) {
-      const BandEdges b = band_edges_at(L, x);
-      if (std::min({hip - b.hip_lo, b.hip_hi - hip, knee - b.knee_lo, b.knee_hi - knee}) > kBandNear) continue;
+    geometry::Point2 ankle;
+    double hip = 0, knee = 0;
+    if (geometry::coupler_point(state->linkage, phi, &ankle.x, &ankle.y) && hip_knee_margins(L, ankle, x, &hip, &knee) &&
+        std::min(hip, knee) > kBandNear) {
+      continue;
     }
     points.push_back(j);
     start.push_back(phi);

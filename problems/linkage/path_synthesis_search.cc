@@ -455,7 +455,7 @@ constexpr double kCamStartBandMargin = deg_to_rad(0.05);
 // problem without the cam, on the timing the cam-aware problem will give it.
 double start_band_margin(const SynthesisSpec& spec, const LinkageState& s) {
   if (!spec.leg || !spec.closed || !spec.cam->band_interpolation) return 0.0;
-  return motion_bands(*spec.leg, s.linkage, fitted_crank_of_time(spec, s)).least();
+  return motion_bands(spec, s).least();
 }
 
 bool walk_cam(const SynthesisSpec& spec, int cam_direction, Refined* r, SearchResult::CamReach* reach) {
