@@ -1,15 +1,21 @@
 #pragma once
 // Invalid user input: names the offending field (or file:line) and its value.
-// The CLI prints what() on one line and exits with status 2.
+// The CLI prints what() on one line and exits with status 2: what()
+// quotes the field, the value and the reason through printable()
+// (common/message_text.h), escaped and the value cut to 200 bytes; field()
+// and value() keep them as given.
 #include <stdexcept>
 #include <string>
+
+#include "common/message_text.h"
 
 namespace synth {
 
 class InputError : public std::runtime_error {
  public:
   InputError(std::string field, std::string value, const std::string& why)
-      : std::runtime_error(field + (value.empty() ? "" : " = " + value) + ": " + why),
+      : std::runtime_error(printable(field, 1000) + (value.empty() ? "" : " = " + printable(value)) + ": " +
+                           printable(why, 4000)),
         field_(std::move(field)),
         value_(std::move(value)),
         why_(why) {}

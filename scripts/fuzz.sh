@@ -62,6 +62,21 @@ json.dump({"crank": "35", "pedal": -15, "calf": 40, "thigh": 40, "rc1": [-10], "
            "rt1": [-10, -5], "rt2": [-10, -5], "g": 980}, open(f"{c}/params-bad.json", "w"))
 PY
 seed fuzz_linkage_json "$corpus/negcrank.json"
+# The second round (issue 31): nesting past the depth limit, a repeated key,
+# bytes that are not UTF-8, a subnormal and a hexadecimal cell.
+python3 - "$corpus" <<'PY'
+import sys
+c = sys.argv[1]
+open(f"{c}/deep.json", "w").write('{"linkage": {"starts": ' + "[" * 5000 + "]" * 5000 + "}}")
+open(f"{c}/twice.json", "w").write('{"linkage": {"starts": 10}, "linkage": {"refine": 3}}')
+open(f"{c}/latin1.csv", "wb").write(b"id,height_m\nM\xfcller,1.75\n")
+open(f"{c}/odd-numbers.csv", "w").write("x_m,y_m\n1e-320,0x10\n0,1\n1,1\n1,0\n")
+PY
+for t in fuzz_linkage_json fuzz_timing_json fuzz_design_config fuzz_sweep_shard fuzz_tradeoff_shard fuzz_cam_timing fuzz_accel_params fuzz_gait_json; do
+  seed $t "$corpus/deep.json"; seed $t "$corpus/twice.json"
+done
+seed fuzz_patients_csv "$corpus/latin1.csv"
+for t in fuzz_points_csv fuzz_csv_table fuzz_recording fuzz_gait_csv; do seed $t "$corpus/odd-numbers.csv"; done
 seed fuzz_sweep_shard "$corpus/shard-types.json"
 seed fuzz_sweep_shard "$corpus/shards-mixed.json"
 seed fuzz_tradeoff_shard "$corpus/tradeoff-shards.json"

@@ -30,6 +30,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_S
 
 add_library(synth_app STATIC
   io/atomic_file.cc
+  io/standard_streams.cc
   io/interrupt_cleanup.cc
   io/csv_table.cc
   io/json_csv.cc

@@ -52,6 +52,7 @@ synth_test(problems/machine/machine_drawing_test)
 target_compile_definitions(machine_drawing_test PRIVATE SYNTH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 synth_test(problems/machine/tradeoff_front_test)
 synth_test(synth/patients_file_test)
+synth_test(synth/input_hardening_test)
 synth_test(problems/machine/adjustable_test)
 synth_test(trainer/sweep_similar_test COST 200)
 synth_test(trainer/stage_handoff_test)
@@ -78,6 +79,7 @@ add_test(NAME cli_parallel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_para
 add_test(NAME slurm_shards COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/slurm_shards.sh $<TARGET_FILE:synth>)
 add_test(NAME cli_safety COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_safety.sh $<TARGET_FILE:synth>)
 add_test(NAME cli_dynamics COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_dynamics.sh $<TARGET_FILE:synth>)
+add_test(NAME cli_hardening COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_hardening.sh $<TARGET_FILE:synth>)
 
 # The checks of the tree itself: include rules, and the documented examples.
 add_test(NAME layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers.sh)
@@ -87,7 +89,7 @@ set_tests_properties(layers docs_examples PROPERTIES LABELS static)
 add_test(NAME cli_smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_smoke.sh $<TARGET_FILE:synth>)
 set_tests_properties(cli_smoke PROPERTIES LABELS smoke)
 # The long CLI tests run once, in the Release build (docs/testing.md).
-set_tests_properties(cli_errors report_browser cli_sweep cli_sweep_similar cli_tradeoff cli_codesign cli_cam_unreached cli_interrupt cli_determinism cli_sizes cli_adjustable cli_sweep_family cli_option_contract cli_parallel slurm_shards cli_safety cli_dynamics PROPERTIES LABELS cli)
+set_tests_properties(cli_errors report_browser cli_sweep cli_sweep_similar cli_tradeoff cli_codesign cli_cam_unreached cli_interrupt cli_determinism cli_sizes cli_adjustable cli_sweep_family cli_option_contract cli_parallel slurm_shards cli_safety cli_dynamics cli_hardening PROPERTIES LABELS cli)
 # Their seconds in Release (docs/testing.md), so that a parallel run starts
 # the longest first instead of ending on one of them.
 set_tests_properties(report_browser PROPERTIES COST 81)

@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "common/input_error.h"
+#include "common/read_json.h"
 
 namespace synth {
 namespace {
@@ -200,8 +201,8 @@ void apply_config_setting(const std::string& setting, DesignConfig* c, const std
   const std::string text = setting.substr(eq + 1);
   json value;
   try {
-    value = json::parse(text);
-  } catch (const json::exception&) {
+    value = parse_json_text(text, origin, setting);
+  } catch (const InputError&) {
     value = text;  // a bare word: a string
   }
   apply_config_json(json{{section, {{key, value}}}}, origin, c);

@@ -4,6 +4,7 @@
 #include <map>
 #include <sstream>
 
+#include "common/decimal_number.h"
 #include "common/input_error.h"
 #include "common/number_text.h"
 #include "common/read_file.h"
@@ -36,13 +37,7 @@ std::vector<geometry::Point2> parse_points_csv(const std::string& text, const st
     double v[2];
     const std::string cells[2] = {compact.substr(0, comma), compact.substr(comma + 1)};
     for (int k = 0; k < 2; ++k) {
-      size_t used = 0;
-      try {
-        v[k] = std::stod(cells[k], &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used == 0 || used != cells[k].size() || !std::isfinite(v[k])) {
+      if (!finite_decimal(cells[k], &v[k])) {
         throw InputError(where + (k == 0 ? " x" : " y"), cells[k], "must be a finite number");
       }
     }

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "common/decimal_number.h"
 #include "common/input_error.h"
 #include "common/number_text.h"
 #include "common/read_file.h"
@@ -158,14 +159,8 @@ GaitTable parse_gait_csv(const std::string& text, const std::string& origin) {
                        "expected " + std::to_string(header.size()) + " comma-separated values, found " + std::to_string(cells.size()));
     }
     for (size_t k = 0; k < cells.size(); ++k) {
-      size_t used = 0;
       double v = 0.0;
-      try {
-        v = std::stod(cells[k], &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used == 0 || used != cells[k].size() || !std::isfinite(v)) {
+      if (!finite_decimal(cells[k], &v)) {
         throw InputError(where + " column " + header[k], cells[k], "must be a finite number");
       }
       cols[k]->push_back(v);

@@ -154,7 +154,7 @@ int run_accel(const AccelCommandOptions& o, std::ostream& out, std::ostream& err
   if (o.omega_sign != "positive" && o.omega_sign != "continuity") {
     throw InputError("--omega-sign", o.omega_sign, "must be positive or continuity");
   }
-  const CsvTable t = parse_csv_table(read_text_file(o.input_file, "--input"), o.input_file);
+  const CsvTable t = parse_csv_table(read_text_file(o.input_file, "--input", kMaxRecordingBytes), o.input_file);
   std::vector<size_t> enc, seg, rd;
   for (const auto& c : kEncoderColumns) enc.push_back(t.column(c, o.input_file));
   std::vector<std::string> header = kEncoderColumns;

@@ -34,6 +34,10 @@ DesignConfig case_config(const DesignConfig& base, const DesignCase& c) {
 
 }  // namespace
 
+void require_jobs(int jobs) {
+  if (jobs < 1 || jobs > kMaxJobs) throw InputError("--jobs", std::to_string(jobs), "must be in [1, " + std::to_string(kMaxJobs) + "]");
+}
+
 std::vector<json> design_cases(const std::vector<DesignCase>& grid, const std::vector<DesignCase>& cases, const DesignConfig& base,
                                int jobs, bool independent, bool quiet, std::ostream& err) {
   std::vector<json> rows(cases.size());

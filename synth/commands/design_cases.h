@@ -15,6 +15,12 @@
 
 namespace synth {
 
+// Every --jobs (the sweeps, the trade-off) is a whole number of threads in
+// [1, kMaxJobs]: more threads than any machine has cores, and not so many
+// that starting them fails.
+constexpr int kMaxJobs = 1024;
+void require_jobs(int jobs);
+
 // The sweep_row of each of `cases` (a slice of `grid`), in order, with
 // `jobs` threads; progress on `err` unless quiet. Unless `independent`,
 // each leg proportion's middle patient of the whole grid is searched and

@@ -5,6 +5,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -46,6 +47,41 @@ void remove_stale_staging(const std::string& dir) {
   }
 }
 
+// This run's staging folder inside DIR.
+std::filesystem::path staging_path(const std::string& dir) {
+  return std::filesystem::path(dir) / (kStagingPrefix + std::to_string(static_cast<long>(::getpid())));
+}
+
+const char* const kDesignFiles[] = {"design.json", "cam.dxf", "report.html"};
+
+// Before any stage runs: DIR is a folder synth may write into (or one it
+// may create), and each file it writes there is a regular file or absent.
+// A link or a device named design.json is refused, not replaced.
+void check_design_folder(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(dir, ec);
+  if (fs::exists(st)) {
+    if (!fs::is_directory(st)) throw InputError("-o", dir, "exists and is not a directory");
+    if (::access(dir.c_str(), W_OK | X_OK) != 0) throw InputError("-o", dir, std::string("cannot write into the directory: ") + std::strerror(errno));
+    for (const char* f : kDesignFiles) {
+      const fs::path p = fs::path(dir) / f;
+      const fs::file_status fst = fs::symlink_status(p, ec);
+      if (fs::exists(fst) && !fs::is_regular_file(fst)) {
+        throw InputError("-o", p.string(), "is not a regular file: synth design writes design.json, cam.dxf and report.html as files");
+      }
+    }
+    return;
+  }
+  fs::path parent = fs::path(dir).parent_path();
+  while (!parent.empty() && !fs::exists(parent, ec)) parent = parent.parent_path();
+  if (parent.empty()) parent = ".";
+  if (!fs::is_directory(parent, ec)) throw InputError("-o", dir, parent.string() + " is not a directory");
+  if (::access(parent.c_str(), W_OK | X_OK) != 0) {
+    throw InputError("-o", dir, "cannot create the directory in " + parent.string() + ": " + std::strerror(errno));
+  }
+}
+
 }  // namespace
 
 std::vector<std::pair<std::string, std::string>> shortcut_settings(const DesignShortcuts& s) {
@@ -81,6 +117,7 @@ int run_design(const DesignCommandOptions& o, std::ostream& out, std::ostream& e
     return 0;
   }
   if (o.output_dir.empty()) throw InputError("-o", "", "needs a directory");
+  check_design_folder(o.output_dir);
   // A killed run's staging folder goes whatever this run's outcome (exit 3 too).
   if (std::filesystem::is_directory(o.output_dir)) remove_stale_staging(o.output_dir);
   config.linkage.quiet = config.timing.quiet = config.cam.quiet = o.quiet;
@@ -99,40 +136,41 @@ int run_design(const DesignCommandOptions& o, std::ostream& out, std::ostream& e
   const Outcome machine = design_extent(cam, &extent);
   if (!machine.solved()) return unsolved_exit(machine, err);
   const json doc = design_document(config, run, extent, o.config_file, o.settings);
+  const std::string text = doc.dump(1) + "\n";
   // All or nothing: every file is written into a private staging folder
   // inside DIR and moved into place only when all of them are complete, so
   // an interrupted or failed run leaves no half-written design in DIR.
   namespace fs = std::filesystem;
   std::error_code ec;
+  const bool created = !fs::exists(o.output_dir, ec);
   fs::create_directories(o.output_dir, ec);
   if (ec) throw InputError("-o", o.output_dir, "cannot create the directory: " + ec.message());
+  // A failed write leaves DIR as it found it: absent, if this run made it.
+  const auto undo = [&] {
+    fs::remove_all(staging_path(o.output_dir), ec);
+    if (created) fs::remove(o.output_dir, ec);  // only if empty
+  };
   remove_stale_staging(o.output_dir);
-  const fs::path staging = fs::path(o.output_dir) / (kStagingPrefix + std::to_string(static_cast<long>(::getpid())));
+  const fs::path staging = staging_path(o.output_dir);
   // An interrupt (SIGINT, SIGTERM, SIGHUP) removes the staging folder (the
   // guard is there before the folder is), and, once the files are being
   // moved into place, the moved ones too: a design is in DIR whole or not
   // at all.
   const RemoveOnInterrupt staging_guard(staging.string(), true);
-  fs::create_directories(staging, ec);
-  if (ec) throw InputError("-o", staging.string(), "cannot create the staging directory: " + ec.message());
-  const char* files[] = {"design.json", "cam.dxf", "report.html"};
-  const std::string text = doc.dump(1) + "\n";
   try {
+    fs::create_directories(staging, ec);
+    if (ec) throw InputError("-o", staging.string(), "cannot create the staging directory: " + ec.message());
     std::vector<std::unique_ptr<RemoveOnInterrupt>> guards;
-    for (const char* f : files) guards.push_back(std::make_unique<RemoveOnInterrupt>((staging / f).string(), false));
-    write_file_atomically((staging / files[0]).string(), text);
-    write_cam_dxf((staging / files[1]).string(), d);
-    write_file_atomically((staging / files[2]).string(), report_html(doc, report_figures(linkage, timing, cam, extent)));
-    for (const char* f : files) {
-      if (fs::is_directory(fs::path(o.output_dir) / f)) {
-        throw InputError("-o", (fs::path(o.output_dir) / f).string(), "is a directory: cannot write the design there");
-      }
-    }
-    for (const char* f : files) guards.push_back(std::make_unique<RemoveOnInterrupt>((fs::path(o.output_dir) / f).string(), false));
-    for (const char* f : files) fs::rename(staging / f, fs::path(o.output_dir) / f);
+    for (const char* f : kDesignFiles) guards.push_back(std::make_unique<RemoveOnInterrupt>((staging / f).string(), false));
+    write_file_atomically((staging / kDesignFiles[0]).string(), text);
+    write_cam_dxf((staging / kDesignFiles[1]).string(), d);
+    write_file_atomically((staging / kDesignFiles[2]).string(), report_html(doc, report_figures(linkage, timing, cam, extent)));
+    check_design_folder(o.output_dir);  // again: the run took a while
+    for (const char* f : kDesignFiles) guards.push_back(std::make_unique<RemoveOnInterrupt>((fs::path(o.output_dir) / f).string(), false));
+    for (const char* f : kDesignFiles) fs::rename(staging / f, fs::path(o.output_dir) / f);
     guards.clear();
   } catch (...) {
-    fs::remove_all(staging, ec);
+    undo();
     throw;
   }
   fs::remove_all(staging, ec);

@@ -129,7 +129,7 @@ int run_kinematics(const KinematicsCommandOptions& o, std::ostream& out, std::os
   require_in_range("--counts-per-rev", o.counts_per_rev, 1.0, 1e9, "");
   require_in_range("--window", o.half_window, 1e-4, 10.0, "s");
   const geometry::AccelParams params = accel_params(o.preset.empty() && o.params_file.empty() ? "thesis" : o.preset, o.params_file);
-  const CsvTable t = parse_csv_table(read_text_file(o.recording_file, "--recording"), o.recording_file);
+  const CsvTable t = parse_csv_table(read_text_file(o.recording_file, "--recording", kMaxRecordingBytes), o.recording_file);
   std::vector<problems::RecordingSample> samples = recording_samples(t, o.counts_per_rev, o.recording_file);
   problems::IntegrityOptions io;
   io.counts_per_rev = o.counts_per_rev;

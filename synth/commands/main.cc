@@ -4,10 +4,12 @@
 #include <iostream>
 
 #include "common/input_error.h"
+#include "common/message_text.h"
 #include "common/number_text.h"
 #include "problems/gait/ankle_trajectory.h"
 #include "solvers/constrained_lsq.h"
 #include "synth/io/interrupt_cleanup.h"
+#include "synth/io/standard_streams.h"
 #include "synth/commands/linkage_command.h"
 #include "synth/commands/timing_command.h"
 #include "synth/commands/cam_command.h"
@@ -379,17 +381,26 @@ void add_tradeoff_command(CLI::App& app, synth::TradeoffOptions& o, synth::Trade
 }
 
 // An option given with an empty value (-o '') is an error, not "not given".
-void refuse_empty_values(const CLI::App* app) {
+// What every option's value must be, whatever its own check: not empty,
+// UTF-8 text (it may end up in a JSON document or a message), and, for a
+// number, decimal (CLI11 alone takes 0x10, 0b101 and 0o17).
+void refuse_bad_values(const CLI::App* app) {
   for (const CLI::Option* opt : app->get_options()) {
     if (opt->count() == 0 || opt->get_expected_min() == 0) continue;
+    const std::string name = opt->get_snames().empty() ? opt->get_name() : "-" + opt->get_snames().front();
+    const std::string type = opt->get_type_name();
+    const bool number = type == "FLOAT" || type == "INT" || type == "UINT" || type == "UINT64";
     for (const std::string& v : opt->results()) {
-      if (v.empty()) {
-        const std::string name = opt->get_snames().empty() ? opt->get_name() : "-" + opt->get_snames().front();
-        throw synth::InputError(name, "''", "must not be empty");
+      if (v.empty()) throw synth::InputError(name, "''", "must not be empty");
+      if (!synth::is_utf8(v)) throw synth::InputError(name, v, "is not UTF-8 text (a name or value in another encoding?)");
+      const size_t digits = v.find_first_not_of("+-");
+      if (number && digits != std::string::npos && v.compare(digits, 1, "0") == 0 && v.size() > digits + 1 &&
+          std::string("xXbBoO").find(v[digits + 1]) != std::string::npos) {
+        throw synth::InputError(name, v, "must be a decimal number");
       }
     }
   }
-  for (const CLI::App* sub : app->get_subcommands()) refuse_empty_values(sub);
+  for (const CLI::App* sub : app->get_subcommands()) refuse_bad_values(sub);
 }
 
 // The first words of the command line must name a command (and, under
@@ -415,9 +426,8 @@ void refuse_unknown_commands(CLI::App& app, int argc, char** argv) {
   }
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+// The command line parsed and run: its exit status.
+int run_synth(int argc, char** argv) {
   CLI::App app{"synth: design optimization and synthesis of gait trainers"};
   app.require_subcommand(1);
   app.set_version_flag("--version", SYNTH_VERSION);
@@ -456,7 +466,7 @@ int main(int argc, char** argv) {
   try {
     refuse_unknown_commands(app, argc, argv);
     app.parse(argc, argv);
-    refuse_empty_values(&app);
+    refuse_bad_values(&app);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
@@ -464,7 +474,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "synth: " << e.what() << "\n";
+    std::cerr << "synth: " << synth::printable(e.what(), 4000) << "\n";
     return 2;
   } catch (const synth::InputError& e) {  // from an option's own parser (--alpha-max)
     std::cerr << "synth: " << e.what() << "\n";
@@ -517,8 +527,19 @@ int main(int argc, char** argv) {
     // a model that no stage turned into one still ends as "no solution".
     return synth::unsolved_exit(synth::Outcome::infeasible(e.what()), std::cerr);
   } catch (const std::exception& e) {
-    std::cerr << "synth: internal error: " << e.what() << "\n";
+    std::cerr << "synth: internal error: " << synth::printable(e.what(), 4000) << "\n";
     return 1;
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  synth::guard_standard_streams();
+  const int status = run_synth(argc, argv);
+  const std::string lost = synth::stdout_failure();
+  if (lost.empty()) return status;
+  std::cerr << "synth: stdout: " << lost << ": the output is lost\n";
+  return status == 0 ? 2 : status;
 }

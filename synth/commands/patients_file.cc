@@ -3,6 +3,7 @@
 #include <map>
 
 #include "common/input_error.h"
+#include "common/message_text.h"
 #include "common/number_text.h"
 #include "common/read_file.h"
 #include "problems/gait/ankle_trajectory.h"
@@ -45,6 +46,7 @@ void check_id(const std::string& id, const std::string& where) {
     if (ch == '"') throw InputError(where, id, "must not hold quotes (cells are read as they stand, unquoted)");
     if (ch < 0x20 || ch == 0x7f) throw InputError(where, "byte " + std::to_string(ch), "control characters are not allowed in an id");
   }
+  if (!is_utf8(id)) throw InputError(where, id, "is not UTF-8 text: save the file as UTF-8 (a spreadsheet's Latin-1 export?)");
 }
 
 double value(const std::string& cell, const std::string& where, double lo, double hi, const std::string& range) {

@@ -270,7 +270,7 @@ namespace {
 // The options' checks every sweep makes first, and this run's shard.
 Shard check_run_options(const SweepRunOptions& o, const std::vector<std::string>& inputs) {
   check_outputs({{"-o", o.output_file, ""}, {"--csv", o.csv_file, ""}, {"--report", o.report_file, ""}}, inputs);
-  if (o.jobs < 1) throw InputError("--jobs", std::to_string(o.jobs), "must be >= 1");
+  require_jobs(o.jobs);
   return parse_shard(o.shard, "--shard");
 }
 
@@ -305,6 +305,11 @@ int run_sweep_heights(const SweepHeightsOptions& o, std::ostream& out, std::ostr
   }
   const std::vector<double> thigh = o.thigh_ratio.empty() ? std::vector<double>{problems::kThighOverHeight} : range_values(o.thigh_ratio, "--thigh-ratio");
   const std::vector<double> shank = o.shank_ratio.empty() ? std::vector<double>{problems::kShankOverHeight} : range_values(o.shank_ratio, "--shank-ratio");
+  if (heights.size() * thigh.size() * shank.size() > static_cast<size_t>(kMaxGridValues + 1)) {
+    throw InputError("--from/--to/--step x --thigh-ratio x --shank-ratio",
+                     std::to_string(heights.size()) + " x " + std::to_string(thigh.size()) + " x " + std::to_string(shank.size()),
+                     "at most " + std::to_string(kMaxGridValues + 1) + " designs in one grid (each shard runs a slice of it)");
+  }
   const DesignConfig base = sweep_base_config(o);
   // The whole grid, then this shard's interleaved slice of it.
   const bool measured = !o.thigh_ratio.empty() || !o.shank_ratio.empty();

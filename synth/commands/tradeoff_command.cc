@@ -310,7 +310,7 @@ json with_tradeoff_front(json doc) {
 
 int run_tradeoff(const TradeoffOptions& o, std::ostream& out, std::ostream& err) {
   check_outputs({{"-o", o.output_file, ""}, {"--csv", o.csv_file, ""}, {"--report", o.report_file, ""}}, {o.config_file});
-  if (o.jobs < 1 || o.jobs > 1024) throw InputError("--jobs", std::to_string(o.jobs), "must be in [1, 1024]");
+  require_jobs(o.jobs);
   const Shard shard = parse_shard(o.shard, "--shard");
   if (!shard.whole() && !o.report_file.empty()) {
     throw InputError("--report", o.report_file, "needs the whole grid: merge the shards (synth tradeoff merge) and report that");

@@ -3,14 +3,20 @@
 // all of them or none. Each destination is checked before any is written
 // (the option that names it is in every error): not empty, its folder
 // exists, not a directory, not one of the command's inputs, not another
-// output. A regular (or new) file is written to FILE.tmp and renamed into
-// place once every file is complete; a symbolic link is followed (its
-// target is replaced, not the link); a character device or a FIFO is
-// written into, never replaced; anything else is refused.
+// output. A regular (or new) file is written to a temporary beside it,
+// created exclusively under a random name (.FILE.synth-XXXXXX: a prepared
+// file or link is never followed), and renamed into place once every file is complete; a
+// symbolic link is followed to the end of its chain (its target is
+// replaced or, for a dangling link, created; a loop is refused); a
+// character device or a FIFO is written into, never replaced; anything
+// else is refused. Every write and close is checked.
 #include <string>
 #include <vector>
 
 namespace synth {
+
+// What the name of every temporary holds, after a dot and the file's name.
+constexpr const char* kTemporaryMark = ".synth-";
 
 struct OutputFile {
   std::string option;  // e.g. "-o", "--csv"

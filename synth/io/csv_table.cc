@@ -1,9 +1,10 @@
 #include "synth/io/csv_table.h"
 
-#include <charconv>
 #include <cmath>
 #include <string_view>
+#include <unordered_map>
 
+#include "common/decimal_number.h"
 #include "common/input_error.h"
 #include "common/number_text.h"
 #include "common/read_file.h"
@@ -39,12 +40,18 @@ size_t CsvTable::column(const std::string& name, const std::string& origin) cons
   throw InputError(origin + ": header", "", "missing column " + name);
 }
 
-CsvCells parse_csv_cells(const std::string& input, const std::string& origin) {
-  CsvCells t;
+namespace {
+
+// Every row of a CSV text with a header, cells as views into `text`: the
+// header once (each column once), then each data row with as many cells
+// and its line number. At least one row.
+template <typename OnHeader, typename OnRow>
+void scan_csv(const std::string& text, const std::string& origin, OnHeader on_header, OnRow on_row) {
   std::vector<std::string_view> cells;
-  const std::string text = without_utf8_bom(input);
+  std::unordered_map<std::string_view, size_t> columns;
+  size_t width = 0, rows = 0;
   const std::string_view all(text);
-  size_t pos = 0;
+  size_t pos = utf8_bom_size(all);
   int number = 0;
   while (pos <= all.size()) {
     const size_t end = all.find('\n', pos);
@@ -54,54 +61,62 @@ CsvCells parse_csv_cells(const std::string& input, const std::string& origin) {
     const std::string_view line = trim(raw);
     if (line.empty() || line.front() == '#') continue;
     split(line, &cells);
-    if (t.header.empty()) {
-      for (std::string_view c : cells) {
-        for (size_t k = 0; k < t.header.size(); ++k) {
-          if (t.header[k] == c) {
-            throw InputError(origin + ":" + std::to_string(number) + " column " + std::to_string(t.header.size() + 1),
-                             std::string(c), "repeats column " + std::to_string(k + 1) + ": each column once");
-          }
+    if (width == 0) {
+      for (size_t k = 0; k < cells.size(); ++k) {
+        const auto [at, fresh] = columns.emplace(cells[k], k);
+        if (!fresh) {
+          throw InputError(origin + ":" + std::to_string(number) + " column " + std::to_string(k + 1), std::string(cells[k]),
+                           "repeats column " + std::to_string(at->second + 1) + ": each column once");
         }
-        t.header.emplace_back(c);
       }
+      width = cells.size();
+      on_header(cells);
       continue;
     }
-    if (cells.size() != t.header.size()) {
+    if (cells.size() != width) {
       throw InputError(origin + ":" + std::to_string(number), std::to_string(cells.size()) + " cells",
-                       "expected " + std::to_string(t.header.size()) + " (one per header column)");
+                       "expected " + std::to_string(width) + " (one per header column)");
     }
-    t.rows.emplace_back(cells.begin(), cells.end());
-    t.lines.push_back(number);
+    on_row(cells, number);
+    ++rows;
   }
-  if (t.header.empty()) throw InputError(origin, "", "empty file: expected a header row");
-  if (t.rows.empty()) throw InputError(origin, "", "no data rows");
+  if (width == 0) throw InputError(origin, "", "empty file: expected a header row");
+  if (rows == 0) throw InputError(origin, "", "no data rows");
+}
+
+}  // namespace
+
+CsvCells parse_csv_cells(const std::string& text, const std::string& origin) {
+  CsvCells t;
+  scan_csv(
+      text, origin, [&](const std::vector<std::string_view>& h) { t.header.assign(h.begin(), h.end()); },
+      [&](const std::vector<std::string_view>& cells, int line) {
+        t.rows.emplace_back(cells.begin(), cells.end());
+        t.lines.push_back(line);
+      });
   return t;
 }
 
 double parse_csv_number(const std::string& cell, const std::string& where) {
   double v = 0;
-  const char* first = cell.data();
-  if (!cell.empty() && *first == '+') ++first;
-  const auto [ptr, ec] = std::from_chars(first, cell.data() + cell.size(), v);
-  if (cell.empty() || ec != std::errc() || ptr != cell.data() + cell.size() || !std::isfinite(v)) {
-    throw InputError(where, cell, "must be a finite number");
-  }
+  if (!finite_decimal(cell, &v)) throw InputError(where, cell, "must be a finite number");
   return v;
 }
 
-CsvTable parse_csv_table(const std::string& input, const std::string& origin) {
-  CsvCells cells = parse_csv_cells(input, origin);
+CsvTable parse_csv_table(const std::string& text, const std::string& origin) {
   CsvTable t;
-  t.header = std::move(cells.header);
-  t.lines = std::move(cells.lines);
-  t.rows.reserve(cells.rows.size());
-  for (size_t i = 0; i < cells.rows.size(); ++i) {
-    std::vector<double> row(t.header.size());
-    for (size_t c = 0; c < row.size(); ++c) {
-      row[c] = parse_csv_number(cells.rows[i][c], origin + ":" + std::to_string(t.lines[i]) + " column " + t.header[c]);
-    }
-    t.rows.push_back(std::move(row));
-  }
+  scan_csv(
+      text, origin, [&](const std::vector<std::string_view>& h) { t.header.assign(h.begin(), h.end()); },
+      [&](const std::vector<std::string_view>& cells, int line) {
+        std::vector<double> row(cells.size());
+        for (size_t c = 0; c < row.size(); ++c) {
+          if (!finite_decimal(cells[c], &row[c])) {
+            parse_csv_number(std::string(cells[c]), origin + ":" + std::to_string(line) + " column " + t.header[c]);
+          }
+        }
+        t.rows.push_back(std::move(row));
+        t.lines.push_back(line);
+      });
   return t;
 }
 
@@ -117,9 +132,16 @@ void require_finite_rows(const std::vector<std::string>& header, const std::vect
   }
 }
 
+std::string csv_cell(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (const char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
 std::string format_csv_table(const std::vector<std::string>& header, const std::vector<std::vector<double>>& rows) {
   std::string s;
-  for (size_t i = 0; i < header.size(); ++i) s += (i ? "," : "") + header[i];
+  for (size_t i = 0; i < header.size(); ++i) s += (i ? "," : "") + csv_cell(header[i]);
   s += '\n';
   s.reserve(s.size() + rows.size() * header.size() * 20);
   char buf[64];

@@ -36,6 +36,10 @@ double parse_csv_number(const std::string& cell, const std::string& where);
 void require_finite_rows(const std::vector<std::string>& header, const std::vector<std::vector<double>>& rows,
                          const std::vector<int>& lines, const std::string& origin);
 
+// A text cell as RFC 4180 writes it: in double quotes, its quotes doubled,
+// when it holds a comma, a quote or a line end; as it is otherwise.
+std::string csv_cell(const std::string& text);
+
 // Writes a header and rows with full precision.
 std::string format_csv_table(const std::vector<std::string>& header, const std::vector<std::vector<double>>& rows);
 

@@ -1,6 +1,7 @@
 #include "synth/io/json_csv.h"
 
-#include <algorithm>
+#include "synth/io/csv_table.h"
+
 #include <iomanip>
 #include <sstream>
 
@@ -8,7 +9,7 @@ namespace synth {
 
 std::string json_rows_to_csv(const std::vector<std::string>& columns, const nlohmann::json& rows) {
   std::ostringstream s;
-  for (size_t i = 0; i < columns.size(); ++i) s << (i ? "," : "") << columns[i];
+  for (size_t i = 0; i < columns.size(); ++i) s << (i ? "," : "") << csv_cell(columns[i]);
   s << "\n" << std::setprecision(10);
   for (const nlohmann::json& r : rows) {
     for (size_t i = 0; i < columns.size(); ++i) {
@@ -19,9 +20,7 @@ std::string json_rows_to_csv(const std::vector<std::string>& columns, const nloh
       } else if (v.is_number()) {
         s << v.get<double>();
       } else if (v.is_string()) {
-        std::string t = v.get<std::string>();
-        std::replace(t.begin(), t.end(), ',', ';');
-        s << t;
+        s << csv_cell(v.get<std::string>());
       }
     }
     s << "\n";

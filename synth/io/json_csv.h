@@ -1,7 +1,8 @@
 #pragma once
 // A table of JSON rows as CSV: one column per key, in order; numbers at
-// full precision, booleans as true/false, text with its commas turned into
-// semicolons, absent or null cells empty.
+// full precision, booleans as true/false, text (and a column name) quoted
+// as RFC 4180 says when it holds a comma, a quote or a line end, absent or
+// null cells empty.
 #include <string>
 #include <vector>
 

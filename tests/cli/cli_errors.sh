@@ -18,7 +18,7 @@ expect_error() {  # expect_error NEEDLE SUBCOMMAND ARGS...
   if [ $rc -ne 2 ]; then echo "FAIL ($*): exit $rc, expected 2"; fail=$((fail+1)); return; fi
   if ! grep -q -- "$needle" "$dir/stderr"; then echo "FAIL ($*): stderr lacks '$needle':"; cat "$dir/stderr"; fail=$((fail+1)); return; fi
   if [ "$(wc -l < "$dir/stderr")" -ne 1 ]; then echo "FAIL ($*): more than one line on stderr"; cat "$dir/stderr"; fail=$((fail+1)); return; fi
-  if [ -n "$out" ] && { [ -e "$out" ] || [ -e "$out.tmp" ]; }; then echo "FAIL ($*): output file written"; fail=$((fail+1)); return; fi
+  if [ -n "$out" ] && { [ -e "$out" ] || compgen -G "$(dirname "$out")/.$(basename "$out").synth-*" > /dev/null; }; then echo "FAIL ($*): output file written"; fail=$((fail+1)); return; fi
   pass=$((pass+1))
 }
 printf 'hip_mean_deg,hip_sd_deg,knee_mean_deg,knee_sd_deg\n20,5,5,4\n10,5,x,4\n' > "$dir/bad.csv"
@@ -236,7 +236,7 @@ expect_error "^synth: -o = $dir/isdir: is a directory" timing --linkage "$fixtur
 written_into() {  # written_into NAME NODE: the node is written into and stays what it was
   local name=$1 node=$2 kind
   kind=$(stat -c %F "$node")
-  if "$synth" timing -q --linkage "$fixture" -o "$node" > /dev/null 2>"$dir/stderr" && [ "$(stat -c %F "$node")" = "$kind" ] && [ ! -e "$node.tmp" ]; then
+  if "$synth" timing -q --linkage "$fixture" -o "$node" > /dev/null 2>"$dir/stderr" && [ "$(stat -c %F "$node")" = "$kind" ] && ! compgen -G "$dir/.$(basename "$node").synth-*" > /dev/null; then
     pass=$((pass+1))
   else
     echo "FAIL (-o onto a $name): exit or node changed: $(stat -c %F "$node")"; cat "$dir/stderr"; fail=$((fail+1))
@@ -259,7 +259,7 @@ multi() {  # multi NEEDLE ARGS...: exit 2, NEEDLE on stderr, none of out.json, m
   rm -f "$dir/out.json" "$dir/m.dxf" "$dir/m.csv" "$dir/m.html"
   "$synth" "$@" >/dev/null 2>"$dir/stderr"
   local rc=$?
-  if [ $rc -ne 2 ] || ! grep -q -- "$needle" "$dir/stderr" || ls "$dir"/out.json "$dir"/m.* "$dir"/*.tmp > /dev/null 2>&1; then
+  if [ $rc -ne 2 ] || ! grep -q -- "$needle" "$dir/stderr" || ls "$dir"/out.json "$dir"/m.* "$dir"/.*.synth-* > /dev/null 2>&1; then
     echo "FAIL (all or nothing: $needle): exit $rc"; cat "$dir/stderr"; ls "$dir"; fail=$((fail+1))
   else pass=$((pass+1)); fi
 }
@@ -501,7 +501,7 @@ expect_error "^synth: --shard = 0/2: expected K/N" tradeoff --shard 0/2
 expect_error "^synth: --jobs = 0: must be in \[1, 1024\]" tradeoff --jobs 0
 expect_error "^synth: --report = $dir/r.html: needs the whole grid" tradeoff --shard 1/2 --report "$dir/r.html"
 expect_error "^synth: --alpha = 1:2: expected degrees" tradeoff --alpha 1:2
-expect_error "^synth: --alpha = $(seq -s, 1 1 80): with --size-bounds gives 1040 designs: at most 1000" tradeoff --alpha "$(seq -s, 1 1 80)" \
+expect_error "^synth: --alpha = 1,2,3,[0-9,]*\.\.\. (230 bytes): with --size-bounds gives 1040 designs: at most 1000" tradeoff --alpha "$(seq -s, 1 1 80)" \
   --size-bounds 0.1,0.2,0.3,0.4,0.5,0.6,0.7,0.8,0.9,1,1.1,1.2,1.3
 expect_error "^synth: --set: cam.direction = sideways: must be cw, ccw or either" tradeoff --alpha 50 --size-bounds 0.5 --set cam.direction=sideways
 expect_error "^synth: --alpha: is an option of synth tradeoff, not of tradeoff merge" tradeoff --alpha 50 merge "$dir/sh1.json"

@@ -34,7 +34,7 @@ check() {  # check OUT CAUGHT
   else
     echo "FAIL: $out holds $n of the 3 design files"; ls -la "$out"; fail=1
   fi
-  if [ "$caught" = yes ] && [ -d "$out" ] && [ -n "$(find "$out" -name '.synth-staging-*' -o -name '*.tmp')" ]; then
+  if [ "$caught" = yes ] && [ -d "$out" ] && [ -n "$(find "$out" -name '.synth-staging-*' -o -name '.*.synth-*')" ]; then
     echo "FAIL: $out: leftovers after a caught signal:"; find "$out"; fail=1
   fi
 }

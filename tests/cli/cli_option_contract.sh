@@ -21,14 +21,14 @@ contract() {
   for v in "${values[@]}"; do
     if [[ " $skip " == *" ${v:-''} "* ]]; then skipped=$((skipped+1)); continue; fi
     out="$dir/out"
-    rm -rf "$out" "$out.tmp"
+    rm -rf "$out" "$dir"/.out.synth-*
     # shellcheck disable=SC2086
     timeout 20 "$synth" $cmd -q "$@" "$option" "$v" -o "$out" >"$dir/stdout" 2>"$dir/stderr"
     rc=$?
     if [ $rc -ne 2 ]; then echo "FAIL ($cmd $option '$v'): exit $rc"; head -2 "$dir/stderr"; fail=$((fail+1)); continue; fi
     if [ "$(wc -l < "$dir/stderr")" -ne 1 ]; then echo "FAIL ($cmd $option '$v'): not one line"; cat "$dir/stderr"; fail=$((fail+1)); continue; fi
     if ! grep -q -- "$option" "$dir/stderr"; then echo "FAIL ($cmd $option '$v'): does not name $option:"; cat "$dir/stderr"; fail=$((fail+1)); continue; fi
-    if [ -e "$out" ] || [ -e "$out.tmp" ]; then echo "FAIL ($cmd $option '$v'): output written"; fail=$((fail+1)); continue; fi
+    if [ -e "$out" ] || compgen -G "$dir/.out.synth-*" > /dev/null; then echo "FAIL ($cmd $option '$v'): output written"; fail=$((fail+1)); continue; fi
     pass=$((pass+1))
   done
 }

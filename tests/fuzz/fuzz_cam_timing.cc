@@ -6,8 +6,9 @@
 #include "problems/timing/timing_json.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  const nlohmann::json j = nlohmann::json::parse(synth::fuzz::text(data, size), nullptr, false);
-  if (j.is_discarded()) return 0;
+  const std::optional<nlohmann::json> doc = synth::fuzz::json_document(data, size);
+  if (!doc) return 0;
+  const nlohmann::json& j = *doc;
   return synth::fuzz::expect_input_errors_only([&] {
     const synth::problems::TimingDocument t = synth::problems::timing_document_from_json(j, "fuzz");
     synth::problems::cam_profile(t, synth::problems::CamProfile::Source::kTiming);

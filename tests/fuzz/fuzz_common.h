@@ -4,6 +4,7 @@
 // exception, crash or sanitizer report is a finding.
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -11,10 +12,21 @@
 #include <nlohmann/json.hpp>
 
 #include "common/input_error.h"
+#include "common/read_json.h"
 
 namespace synth::fuzz {
 
 inline std::string text(const uint8_t* data, size_t size) { return std::string(reinterpret_cast<const char*>(data), size); }
+
+// The input as synth reads every JSON document (depth limit, repeated keys
+// refused); none if it refuses it.
+inline std::optional<nlohmann::json> json_document(const uint8_t* data, size_t size) {
+  try {
+    return synth::parse_json_text(text(data, size), "fuzz", "");
+  } catch (const synth::InputError&) {
+    return std::nullopt;
+  }
+}
 
 // A JSON input as shard files: an array of up to 16 documents, or one.
 inline std::vector<std::pair<std::string, nlohmann::json>> shard_files(const nlohmann::json& j) {

@@ -6,7 +6,8 @@
 #include "synth/commands/sweep_command.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  const nlohmann::json j = nlohmann::json::parse(synth::fuzz::text(data, size), nullptr, false);
-  if (j.is_discarded()) return 0;
+  const std::optional<nlohmann::json> doc = synth::fuzz::json_document(data, size);
+  if (!doc) return 0;
+  const nlohmann::json& j = *doc;
   return synth::fuzz::expect_input_errors_only([&] { synth::merge_sweep_shards(synth::fuzz::shard_files(j)); });
 }

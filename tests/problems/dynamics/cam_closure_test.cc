@@ -53,7 +53,9 @@ TEST(CamClosure, TheDesignedSpringKeepsTheRollerOnTheCamAndHalfItsPreloadDoesNot
     EXPECT_NEAR(c.contact_force[k] * f.spec.follower_length * std::cos(at.pressure_angle) - c.spring_torque[k], -torque[k],
                 1e-9 * (1 + c.spring_torque[k]));
     // The spring's torque is at least 1.25 times the drive's wherever the crank needs driving.
-    if (torque[k] > 0) EXPECT_GE(c.spring_torque[k], 1.25 * torque[k] - 1e-9);
+    if (torque[k] > 0) {
+      EXPECT_GE(c.spring_torque[k], 1.25 * torque[k] - 1e-9);
+    }
     largest_drive = std::max(largest_drive, torque[k]);
   }
   EXPECT_GT(largest_drive, 1.0);

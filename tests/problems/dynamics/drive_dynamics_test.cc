@@ -334,8 +334,12 @@ TEST(TimingAssembly, ItsPowerIsTheRateOfItsPotentialAndTheCounterweightCancelsIt
         EXPECT_NEAR(d.timing_power[k], rate, 1e-4 + 1e-4 * std::abs(rate)) << x;
         peak = std::max(peak, std::abs(d.timing_power[k]));
       }
-      if (!weight && stationary) EXPECT_NEAR(peak, kGravity * s.timing->static_moment_kg_m * kTwoPi / s.cycle_time_s, 1e-3 * peak);
-      if (weight && stationary) EXPECT_LT(peak, 1e-9);
+      if (!weight && stationary) {
+        EXPECT_NEAR(peak, kGravity * s.timing->static_moment_kg_m * kTwoPi / s.cycle_time_s, 1e-3 * peak);
+      }
+      if (weight && stationary) {
+        EXPECT_LT(peak, 1e-9);
+      }
     }
   }
 }
