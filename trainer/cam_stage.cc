@@ -84,9 +84,7 @@ problems::CamSpec cam_options_spec(const CamStageOptions& o) {
   spec.cam_direction = direction;
   spec.cross_check = o.cross_check;
   require_in_range("shaft_radius_m", o.shaft_radius_m, 0.0, 10.0, "m");
-  if (o.alpha_max_deg && !(*o.alpha_max_deg > 0 && *o.alpha_max_deg < 90)) {
-    throw InputError("alpha_max_deg", number_text(*o.alpha_max_deg), "must be between 0 and 90 deg (exclusive), or auto");
-  }
+  if (o.alpha_max_deg) problems::require_alpha_max("alpha_max_deg", *o.alpha_max_deg);
   require_in_range("max_pivot_distance_m", o.max_pivot_distance_m, 1e-3, 100.0, "m");
   cam_profile_source(o.profile);
   return spec;

@@ -66,6 +66,15 @@ problems::PivotRegion parse_region(const std::string& text, double lowest_y) {
 std::string height_range() { return "must be between 0.5 and 2.5 m"; }
 std::string segment_range() { return "must be between 0.1 and 1.0 m"; }
 
+void require_leg_of_a_patient(const geometry::LegLengths& leg, const std::string& field) {
+  const double h = problems::height_from_leg(leg);
+  if (h < kMinHeightM || h > kMaxHeightM) {
+    throw InputError(field, number_text(leg.thigh) + " + " + number_text(leg.shank) + " m",
+                     "is the leg of a patient " + number_text(h) + " m tall (thigh + shank = " +
+                         number_text(problems::kThighOverHeight + problems::kShankOverHeight) + " H): the height " + height_range());
+  }
+}
+
 problems::SynthesisSpec linkage_spec(const LinkageStageOptions& o, std::string* description) {
   if (o.starts < 1) throw InputError("starts", std::to_string(o.starts), "must be at least 1");
   if (o.refine < 1) throw InputError("refine", std::to_string(o.refine), "must be at least 1");
@@ -118,6 +127,7 @@ problems::SynthesisSpec linkage_spec(const LinkageStageOptions& o, std::string* 
         if (v < kMinSegmentM || v > kMaxSegmentM) throw InputError(name, number_text(v), segment_range());
       }
       leg = {*o.thigh_m, *o.shank_m};
+      require_leg_of_a_patient(leg, "thigh_m");
       what << "thigh " << leg.thigh << " m, shank " << leg.shank << " m";
     } else {
       const double h = o.height_m.value_or(1.75);

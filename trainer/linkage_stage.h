@@ -25,6 +25,9 @@ constexpr double kMaxSizeOverHeight = 1.2;
 constexpr double kDefaultReachMarginM = 0.0, kMaxReachMarginM = 0.05;
 std::string height_range();   // "must be between 0.5 and 2.5 m" (kept with the constants)
 std::string segment_range();  // "must be between 0.1 and 1.0 m"
+// A measured leg is the leg of a patient within the heights (thigh + shank
+// over Winter's 0.491 H): an InputError naming `field` otherwise.
+void require_leg_of_a_patient(const geometry::LegLengths& leg, const std::string& field);
 
 struct LinkageStageOptions {
   std::optional<double> height_m, thigh_m, shank_m;

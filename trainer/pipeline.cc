@@ -29,9 +29,7 @@ problems::CamProxy cam_proxy_of(const DesignConfig& c) {
   if (!c.cam.alpha_max_deg) {
     throw InputError("cam.alpha_max_deg", "null", "must be given" + why + " (the linkage is designed for one limit)");
   }
-  if (!(*c.cam.alpha_max_deg > 0 && *c.cam.alpha_max_deg < 90)) {
-    throw InputError("cam.alpha_max_deg", number_text(*c.cam.alpha_max_deg), "must be in (0, 90) deg");
-  }
+  problems::require_alpha_max("cam.alpha_max_deg", *c.cam.alpha_max_deg);
   if (c.timing.crank_angles != "design") {
     throw InputError("timing.crank_angles", c.timing.crank_angles,
                      "must be \"design\"" + why + ": the cam is designed for the linkage's own crank angles");

@@ -6,11 +6,17 @@
 
 #include "common/input_error.h"
 #include "common/number_text.h"
+#include "common/option_range.h"
 #include "common/units.h"
 #include "problems/cam/cam_center.h"
 #include "problems/cam/cam_figures.h"
 
 namespace synth::problems {
+
+void require_alpha_max(const std::string& field, double alpha_max_deg) {
+  require_above_up_to(field, alpha_max_deg, 0.0, kMaxAlphaMaxDeg, "deg");
+}
+
 namespace {
 
 using geometry::FollowerState;
@@ -21,8 +27,9 @@ constexpr int kMaxRounds = 6;
 constexpr int kBisections = 24;
 
 void check_spec(const CamSpec& spec) {
-  if (!(spec.alpha_max > 0.0 && spec.alpha_max < kPi / 2)) {
-    throw InputError("alpha_max_deg", number_text(rad_to_deg(spec.alpha_max)), "must be between 0 and 90 deg (exclusive)");
+  // In radians first: a limit given as 85 deg is deg_to_rad(85) exactly.
+  if (!(spec.alpha_max > 0.0 && spec.alpha_max <= deg_to_rad(kMaxAlphaMaxDeg))) {
+    require_alpha_max("alpha_max_deg", rad_to_deg(spec.alpha_max));
   }
   if (!(spec.follower_length > 0.0) || !std::isfinite(spec.follower_length)) {
     throw InputError("follower_length_m", number_text(spec.follower_length), "must be a positive length in m");
@@ -65,12 +72,12 @@ double half_amplitude(const CamSamples& samples) {
 }
 
 // The smallest alpha_max with a non-empty region, from the computation
-// itself (bisection on the exact region); none below 89.9 deg: nullopt.
+// itself (bisection on the exact region); none up to kMaxAlphaMaxDeg: nullopt.
 std::optional<double> smallest_feasible_alpha(const UnitCamProblem& p, const CamSamples& samples) {
   const auto feasible = [&](double alpha) {
     return geometry::permissible_region(1.0, p.sigma, alpha, samples.state, p.box, p.target).feasible;
   };
-  double a_lo = p.alpha_max, a_hi = deg_to_rad(89.9);
+  double a_lo = p.alpha_max, a_hi = deg_to_rad(kMaxAlphaMaxDeg);
   if (!feasible(a_hi)) return std::nullopt;
   for (int it = 0; it < kBisections; ++it) {
     const double mid = 0.5 * (a_lo + a_hi);
@@ -82,7 +89,7 @@ std::optional<double> smallest_feasible_alpha(const UnitCamProblem& p, const Cam
 void explain_empty_region(const UnitCamProblem& p, const CamSamples& samples, CamDesign* d) {
   const std::optional<double> alpha = smallest_feasible_alpha(p, samples);
   if (!alpha) {
-    d->outcome = Outcome::infeasible("no cam exists for any alpha_max below 89.9 deg");
+    d->outcome = Outcome::infeasible("no cam exists for any alpha_max up to " + number_text(kMaxAlphaMaxDeg) + " deg");
     return;
   }
   d->outcome = Outcome::missed("alpha_max_deg", rad_to_deg(p.alpha_max), rad_to_deg(*alpha),

@@ -29,6 +29,14 @@ namespace synth::problems {
 enum class CamObjective { kPrimeRadius, kPivotDistance };
 const char* to_string(CamObjective o);
 
+// The pressure-angle limits a cam is designed for: (0, kMaxAlphaMaxDeg]
+// deg. Beyond 85 deg only undercut bounds the cam, tan(alpha) makes the
+// problem ill-conditioned, and the undercut-free solve fails (it did from
+// 88 deg); oscillating followers are built below 45-50 deg. An InputError
+// naming `field` otherwise.
+constexpr double kMaxAlphaMaxDeg = 85.0;
+void require_alpha_max(const std::string& field, double alpha_max_deg);
+
 struct CamSpec {
   CamProfile follower;                // P(x_c), deg, over one cam turn
   int crank_direction = 1;            // d: +1 CCW, -1 CW

@@ -35,9 +35,12 @@ bool has_column(const CsvTable& t, const std::string& name) {
 }
 
 // Angle column: `<name>_counts` (encoder counts, unwrapped if the counter
-// rolls over) or `<name>_deg`.
+// rolls over) or `<name>_deg`, not both (which one to believe?).
 std::vector<double> angles(const CsvTable& t, const std::string& name, double cpr, const std::string& origin) {
   std::vector<double> out;
+  if (has_column(t, name + "_counts") && has_column(t, name + "_deg")) {
+    throw InputError(origin + ": header", name + "_counts, " + name + "_deg", "give the " + name + " angle once: counts or degrees");
+  }
   if (has_column(t, name + "_counts")) {
     const size_t c = t.column(name + "_counts", origin);
     double offset = 0, previous = NAN;
@@ -107,6 +110,16 @@ std::vector<problems::RecordingSample> recording_samples(const CsvTable& t, doub
       s.omega4_true = value("omega4_true");
     }
     samples.push_back(s);
+  }
+  // An accelerometer in the sagittal plane reads gravity at least: one
+  // that reads (0, 0) at every sample is not connected.
+  for (size_t a = 0; a < rc.size(); a += 2) {
+    bool silent = true;
+    for (size_t i = 0; i < t.rows.size() && silent; ++i) silent = t.rows[i][rc[a]] == 0 && t.rows[i][rc[a + 1]] == 0;
+    if (silent) {
+      throw InputError(origin + ": columns " + kReadings[a] + ", " + kReadings[a + 1], "0 at every sample",
+                       "an accelerometer reads gravity at least (1 g): is it connected?");
+    }
   }
   // Seconds, at 1 Hz to 1 MHz: milliseconds or nanoseconds read as seconds
   // would give rates off by 10^3 or 10^9.

@@ -86,6 +86,7 @@ std::vector<DesignCase> parse_patients_csv(const std::string& text, const std::s
       }
     }
     if (measured) {
+      require_leg_of_a_patient({c.thigh, c.shank}, line + " columns thigh_m, shank_m");
       c.height = problems::height_from_leg({c.thigh, c.shank});
     } else {
       const geometry::LegLengths leg = problems::leg_from_height(c.height);

@@ -31,7 +31,9 @@ struct AlphaRange {
 AlphaRange parse_alpha_range(const std::string& text) {
   const std::vector<double> v = parse_number_list(text, ':', 3, "--alpha", "A:B:STEP in degrees");
   const AlphaRange r{v[0], v[1], v[2]};
-  if (!(r.from > 0 && r.to < 90 && r.from <= r.to)) throw InputError("--alpha", text, "needs 0 < A <= B < 90");
+  problems::require_alpha_max("--alpha", r.from);
+  problems::require_alpha_max("--alpha", r.to);
+  if (!(r.from <= r.to)) throw InputError("--alpha", text, "needs A <= B");
   if (!(r.step > 0) || (r.to - r.from) / r.step > 10000) throw InputError("--alpha", text, "STEP must be > 0 (at most 10000 rows)");
   return r;
 }

@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -59,7 +60,10 @@ std::vector<double> parse_alphas(const std::string& text) {
     } catch (const InputError&) {
       throw InputError("--alpha", text, "expected degrees separated by commas, e.g. 35,40,50");
     }
-    if (!(a > 0 && a < 90)) throw InputError("--alpha", text, "every limit must be in (0, 90) deg, got " + number_text(a));
+    problems::require_alpha_max("--alpha", a);
+    if (std::find(out.begin(), out.end(), a) != out.end()) {
+      throw InputError("--alpha", text, number_text(a) + " deg is given twice: each limit once (a cell would be designed twice)");
+    }
     out.push_back(a);
   }
   if (out.empty() || text.back() == ',') throw InputError("--alpha", text, "expected degrees separated by commas, e.g. 35,40,50");
@@ -86,6 +90,9 @@ std::vector<std::pair<double, double>> parse_size_bounds(const std::string& text
     }
     if (!(base > 0 && base < pivot)) {
       throw InputError("--size-bounds", text, "a base radius bound must be in (0, the pivot bound " + number_text(pivot) + ") m, got " + number_text(base));
+    }
+    if (std::find(out.begin(), out.end(), std::make_pair(pivot, base)) != out.end()) {
+      throw InputError("--size-bounds", text, number_text(pivot) + "/" + number_text(base) + " m is given twice: each bound once");
     }
     out.emplace_back(pivot, base);
   }
@@ -244,7 +251,8 @@ void check_grid(const json& input, const std::string& file) {
   }
   const auto within = [](const json& v, double lo, double hi) { return v.is_number() && v.get<double>() > lo && v.get<double>() < hi; };
   for (const json& v : a) {
-    if (!within(v, 0, 90)) throw InputError(file + ": input.alpha_deg", v.dump().substr(0, 40), "must be a limit in (0, 90) deg");
+    if (!v.is_number()) throw InputError(file + ": input.alpha_deg", v.dump(), "must be a limit in deg");
+    problems::require_alpha_max(file + ": input.alpha_deg", v.get<double>());
   }
   for (const json& v : s) {
     if (!v.is_array() || v.size() != 2 || !within(v[0], 0, kMaxPivotBound * (1 + 1e-12)) || !within(v[1], 0, kMaxPivotBound)) {

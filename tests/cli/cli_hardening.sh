@@ -239,6 +239,17 @@ refused "--csv = twice.fifo: is also the file of -o" cam -q --timing timing.json
 rc=$(cat rc)
 one_line_exit2 "ulimit -f 10: simulate-recording -o big.csv" "-o = big.csv: write failed: File too large"
 [ ! -e big.csv ] || { echo "FAIL: ulimit -f left big.csv"; fail=$((fail+1)); }
+# The semantic edge cases: refused with the bound that was missed.
+refused "--alpha-max = 89: must be in (0, 85] deg" cam -q --timing timing.json --alpha-max 89
+refused "--set: cam.alpha_max_deg = 89.9: must be in (0, 85] deg" design -q --set cam.alpha_max_deg=89.9 -o out
+refused "--alpha = 50,50: 50 deg is given twice" tradeoff -q --alpha 50,50
+refused "--thigh = 0.1 + 0.1 m: is the leg of a patient 0.407332 m tall" linkage -q --thigh 0.1 --shank 0.1
+printf 'id,thigh_m,shank_m\nA,1.0,1.0\n' > long-legs.csv
+refused "long-legs.csv:2 columns thigh_m, shank_m = 1 + 1 m: is the leg of a patient 4.07332 m tall" sweep patients -q long-legs.csv
+awk -F, 'BEGIN { OFS = "," } NR > 1 { $4 = 0; $5 = 0 } { print }' rec.csv > silent.csv
+refused "silent.csv: columns a_c1x, a_c1y = 0 at every sample: an accelerometer reads gravity at least" kinematics -q --recording silent.csv
+awk -F, 'BEGIN { OFS = "," } NR == 1 { print $0 ",crank_deg"; next } { print $0 "," $2 * 360 / 2048 }' rec.csv > two-cranks.csv
+refused "two-cranks.csv: header = crank_counts, crank_deg: give the crank angle once" kinematics -q --recording two-cranks.csv
 # A message quoting a long value stays one short line, the reason kept.
 refused "... (20008 bytes): cannot open file" linkage -q --gait "$(printf 'g%.0s' $(seq 20008))"
 if [ -z "$(find . -name '.synth-staging-*' -o -name '.*.synth-*')" ]; then pass=$((pass+1)); else
