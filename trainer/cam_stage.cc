@@ -61,7 +61,7 @@ problems::CamProfile::Source cam_profile_source(const std::string& s) {
 }
 
 problems::CamSpec cam_geometry_spec(const std::string& objective, double follower_length, double roller_ratio,
-                                    bool allow_undercut, int samples) {
+                                    bool allow_undercut, double min_pitch_radius_ratio, int samples) {
   problems::CamSpec spec;
   spec.objective = objective_of(objective);
   // L and the roller within physical sizes (the roller ratio's own bound [0, 1) is the design's).
@@ -70,6 +70,9 @@ problems::CamSpec cam_geometry_spec(const std::string& objective, double followe
   spec.follower_length = follower_length;
   spec.roller_ratio = roller_ratio;
   spec.allow_undercut = allow_undercut;
+  // Above 1: at 1 the profile comes to a point where the pitch curve is sharpest.
+  require_above_up_to("min_pitch_radius_ratio", min_pitch_radius_ratio, 1.0, kMaxPitchRadiusRatio, "");
+  spec.undercut_margin_ratio = min_pitch_radius_ratio - 1.0;
   if (samples < kMinCamSamples || samples > kMaxCamSamples) {
     throw InputError("samples", std::to_string(samples),
                      "must be in [" + std::to_string(kMinCamSamples) + ", " + std::to_string(kMaxCamSamples) + "]");
@@ -80,7 +83,8 @@ problems::CamSpec cam_geometry_spec(const std::string& objective, double followe
 
 problems::CamSpec cam_options_spec(const CamStageOptions& o) {
   const int direction = cam_direction_sign(o.direction);
-  problems::CamSpec spec = cam_geometry_spec(o.objective, o.follower_length_m, o.roller_ratio, o.allow_undercut, o.samples);
+  problems::CamSpec spec = cam_geometry_spec(o.objective, o.follower_length_m, o.roller_ratio, o.allow_undercut,
+                                             o.min_pitch_radius_ratio, o.samples);
   spec.cam_direction = direction;
   spec.cross_check = o.cross_check;
   require_in_range("shaft_radius_m", o.shaft_radius_m, 0.0, 10.0, "m");
@@ -138,6 +142,7 @@ CamStage cam_stage(const CamStageOptions& o, const problems::TimingDocument& t, 
                   {"direction", o.direction},
                   {"follower_length_m", o.follower_length_m}, {"roller_ratio", o.roller_ratio},
                   {"objective", o.objective}, {"profile", o.profile}, {"allow_undercut", o.allow_undercut},
+                  {"min_pitch_radius_ratio", o.min_pitch_radius_ratio},
                   {"shaft_radius_m", o.shaft_radius_m}, {"samples", o.samples}};
   doc["cam"] = problems::cam_to_json(spec, d);
   doc["alpha_choice"] = {{"mode", o.alpha_max_deg ? "given" : "auto"},

@@ -28,6 +28,10 @@ struct CamStageOptions {
   std::string objective = "prime-radius";
   std::string profile = "timing";  // timing: P = x - Y(x) + shift; refit: the follower fit
   bool allow_undercut = false;
+  // The convex pitch curve's least radius of curvature over the roller
+  // radius (k: the profile's own is (k - 1) R_r). 1.1 keeps the profile
+  // from a point; practice is 2-3 (docs/stages.md).
+  double min_pitch_radius_ratio = 1.1;
   double shaft_radius_m = 0.015;
   // Least clearance between the turning cam and the main input shaft (m);
   // unset: none asked (the cam may sweep over the shaft in a plane of its own).
@@ -42,9 +46,12 @@ int cam_direction_sign(const std::string& direction);
 // "timing" or "refit"; throws InputError naming `profile`.
 problems::CamProfile::Source cam_profile_source(const std::string& profile);
 // What every cam problem shares (the pressure sweep's too), each value
-// checked (throws InputError naming the option's key): objective, L, roller, undercut, samples.
+// checked (throws InputError naming the option's key): objective, L,
+// roller, undercut and the pitch radius ratio, samples.
 problems::CamSpec cam_geometry_spec(const std::string& objective, double follower_length, double roller_ratio,
-                                    bool allow_undercut, int samples);
+                                    bool allow_undercut, double min_pitch_radius_ratio, int samples);
+// The largest min_pitch_radius_ratio accepted.
+constexpr double kMaxPitchRadiusRatio = 10.0;
 
 // The cam's specification from the options alone, every value checked
 // (throws InputError naming the option); the follower motion is unset.

@@ -54,6 +54,7 @@ problems::CamProxy cam_proxy_of(const DesignConfig& c) {
   }
   p.follower_length = c.cam.follower_length_m;
   p.roller_ratio = c.cam.roller_ratio;
+  p.undercut_margin_ratio = c.cam.min_pitch_radius_ratio - 1.0;
   p.max_pivot_distance = c.cam.max_pivot_distance_m;
   if (c.cam.max_base_radius_m) p.max_prime_radius = *c.cam.max_base_radius_m + c.cam.roller_ratio * c.cam.follower_length_m;
   if (c.cam.min_shaft_clearance_m) p.min_shaft_clearance = *c.cam.min_shaft_clearance_m;
@@ -187,6 +188,11 @@ void run_timing_and_cam(const DesignConfig& config, TimingStageOptions timing_op
   c->require("cam", "max_pressure_angle_deg", rad_to_deg(d.max_pressure_angle), rad_to_deg(alpha) + 0.01,
              d.max_pressure_angle <= alpha + deg_to_rad(0.01));
   c->require("cam", "undercut", d.undercut ? 1 : 0, 0, config.cam.allow_undercut || !d.undercut);
+  if (!config.cam.allow_undercut) {
+    // The design keeps the ratio on 10x its samples; 1e-6 is the solve's tolerance.
+    const double ratio = d.min_convex_pitch_rho / d.roller_radius, k = config.cam.min_pitch_radius_ratio;
+    c->require("cam", "min_pitch_radius_ratio", ratio, k, ratio >= k * (1 - 1e-6));
+  }
   c->require("cam", "base_radius_m", d.base_radius, 0, d.positive_base);
   c->require("cam", "pivot_distance_m", d.pivot_distance, config.cam.max_pivot_distance_m,
              d.pivot_distance <= config.cam.max_pivot_distance_m);

@@ -10,6 +10,7 @@
 #include "common/units.h"
 #include "problems/cam/cam_center.h"
 #include "problems/cam/cam_figures.h"
+#include "problems/cam/cam_peaks.h"
 
 namespace synth::problems {
 
@@ -98,10 +99,10 @@ void explain_empty_region(const UnitCamProblem& p, const CamSamples& samples, Ca
                                    " deg (half the follower amplitude: " + number_text(rad_to_deg(d->half_amplitude)) + " deg)");
 }
 
-bool undercuts(const UnitCamProblem& p, Point2 c, const CamSamples& samples) {
+bool undercuts(const UnitCamProblem& p, Point2 c, const CamProfile& follower, const CamSamples& samples) {
   const geometry::CamSetup cam = p.cam(c);
-  return std::any_of(samples.state.begin(), samples.state.end(),
-                     [&](const FollowerState& s) { return geometry::pitch_curvature(cam, s) > p.kappa_max; });
+  const std::vector<CamPeak> peaks = curvature_peaks(cam, follower, samples);
+  return std::any_of(peaks.begin(), peaks.end(), [&](const CamPeak& k) { return k.value > p.kappa_max; });
 }
 
 // The curvature rows that come near the bound at c.
@@ -163,8 +164,8 @@ bool solve_undercut_free(const UnitCamProblem& p, const CamSamples& pressure, co
 
 // Adds the fine samples that c violates (pressure, and curvature when it is
 // imposed) to the constraint sets; false when there are none.
-bool add_fine_violations(const UnitCamProblem& p, Point2 c, const CamSamples& fine, bool curvature_imposed,
-                         CamSamples* pressure, CamSamples* curvature) {
+bool add_fine_violations(const UnitCamProblem& p, Point2 c, const CamProfile& follower, const CamSamples& fine,
+                         bool curvature_imposed, CamSamples* pressure, CamSamples* curvature) {
   const geometry::CamSetup cam = p.cam(c);
   bool added = false;
   for (size_t i = 0; i < fine.state.size(); ++i) {
@@ -177,6 +178,21 @@ bool add_fine_violations(const UnitCamProblem& p, Point2 c, const CamSamples& fi
       added = true;
     }
   }
+  // And the extremes between the samples.
+  for (const CamPeak& k : pressure_peaks(cam, follower, fine)) {
+    if (k.value > p.alpha_max + kAlphaTolerance) {
+      pressure->add(k.theta, k.state);
+      added = true;
+    }
+  }
+  if (curvature_imposed) {
+    for (const CamPeak& k : curvature_peaks(cam, follower, fine)) {
+      if (k.value > p.kappa_max * (1 + 1e-9)) {
+        curvature->add(k.theta, k.state);
+        added = true;
+      }
+    }
+  }
   return added;
 }
 
@@ -185,8 +201,9 @@ bool add_fine_violations(const UnitCamProblem& p, Point2 c, const CamSamples& fi
 // re-checked on the fine sampling until nothing is violated (at most
 // kMaxRounds). Region, rounds and which problem was solved go to d;
 // nullopt, with the reason, when there is no cam.
-std::optional<Point2> refined_center(const UnitCamProblem& p, bool allow_undercut, const CamSamples& base,
-                                     const CamSamples& fine, CamSamples* pressure, CamSamples* curvature, CamDesign* d) {
+std::optional<Point2> refined_center(const UnitCamProblem& p, bool allow_undercut, const CamProfile& follower,
+                                     const CamSamples& base, const CamSamples& fine, CamSamples* pressure,
+                                     CamSamples* curvature, CamDesign* d) {
   bool curvature_seeded = false;
   Point2 c;
   for (d->refinement_rounds = 0;; ++d->refinement_rounds) {
@@ -198,14 +215,15 @@ std::optional<Point2> refined_center(const UnitCamProblem& p, bool allow_undercu
     d->region_optimum = d->region.closest.point;
     c = d->region_optimum;
     d->same_problem = true;
-    const bool curvature_imposed = !allow_undercut && undercuts(p, c, fine);
+    const bool curvature_imposed = !allow_undercut && undercuts(p, c, follower, fine);
     if (curvature_imposed) {
       d->same_problem = false;
       if (!curvature_seeded) seed_curvature(p, c, base, curvature);
       curvature_seeded = true;
       if (!solve_undercut_free(p, *pressure, *curvature, &c, d)) return std::nullopt;
     }
-    if (!add_fine_violations(p, c, fine, curvature_imposed, pressure, curvature) || d->refinement_rounds + 1 >= kMaxRounds) {
+    if (!add_fine_violations(p, c, follower, fine, curvature_imposed, pressure, curvature) ||
+        d->refinement_rounds + 1 >= kMaxRounds) {
       return c;
     }
   }
@@ -255,10 +273,10 @@ CamDesign design_cam(const CamSpec& spec) {
   const CamSamples fine = sample_follower(spec.follower, spec.samples * spec.check_factor);
   d.half_amplitude = half_amplitude(fine);
   CamSamples pressure = base, curvature;
-  const std::optional<Point2> c = refined_center(p, spec.allow_undercut, base, fine, &pressure, &curvature, &d);
+  const std::optional<Point2> c = refined_center(p, spec.allow_undercut, spec.follower, base, fine, &pressure, &curvature, &d);
   if (!c) return d;
   if (d.same_problem && spec.cross_check) cross_check(p, pressure, *c, &d);
-  measure_cam(p, fine, *c, L, spec.crank_direction, &d);
+  measure_cam(p, spec.follower, fine, *c, L, spec.crank_direction, &d);
   d.active = binding_constraints(p, d.region, d.same_problem, pressure, curvature, *c);
   draw_cam(p, base, *c, L, spec.crank_direction, &d);
   d.outcome = Outcome::success();

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/units.h"
+#include "problems/cam/cam_peaks.h"
 
 namespace synth::problems {
 namespace {
@@ -30,7 +31,8 @@ std::vector<CamActive> one_per_place(const std::vector<CamActive>& active) {
 
 }  // namespace
 
-void measure_cam(const UnitCamProblem& p, const CamSamples& fine, Point2 c, double L, int crank_direction, CamDesign* d) {
+void measure_cam(const UnitCamProblem& p, const CamProfile& follower, const CamSamples& fine, Point2 c, double L,
+                 int crank_direction, CamDesign* d) {
   const geometry::CamSetup cam = p.cam(c);
   const double rr = p.roller_ratio;
   d->center_design = {c.x * L, c.y * L};
@@ -58,6 +60,18 @@ void measure_cam(const UnitCamProblem& p, const CamSamples& fine, Point2 c, doub
     if (rho >= 0 && rho < d->min_convex_pitch_rho) {  // convex, or where the pitch curve stops
       d->min_convex_pitch_rho = rho;
       d->min_convex_pitch_at_deg = wrap_deg(fine.theta[i]);
+    }
+  }
+  for (const CamPeak& k : pressure_peaks(cam, follower, fine)) {
+    if (k.value > d->max_pressure_angle) {
+      d->max_pressure_angle = k.value;
+      d->max_pressure_at_deg = wrap_deg(k.theta);
+    }
+  }
+  for (const CamPeak& k : curvature_peaks(cam, follower, fine)) {
+    if (k.value > 0 && 1 / k.value < d->min_convex_pitch_rho) {
+      d->min_convex_pitch_rho = 1 / k.value;
+      d->min_convex_pitch_at_deg = wrap_deg(k.theta);
     }
   }
   d->min_convex_profile_rho = d->min_convex_pitch_rho - rr;

@@ -9,10 +9,11 @@
 
 namespace synth::problems {
 
-// Centre, sizes, extreme radii, pressure angle and convex pitch radius,
-// undercut and base-circle flags (metres, physical frame where CamDesign says so).
-void measure_cam(const UnitCamProblem& problem, const CamSamples& fine, geometry::Point2 center, double follower_length,
-                 int crank_direction, CamDesign* d);
+// Centre, sizes, extreme radii, pressure angle and convex pitch radius
+// (those two at the cam's own extremes between the fine samples), undercut
+// and base-circle flags (metres, physical frame where CamDesign says so).
+void measure_cam(const UnitCamProblem& problem, const CamProfile& follower, const CamSamples& fine,
+                 geometry::Point2 center, double follower_length, int crank_direction, CamDesign* d);
 
 // The pressure, undercut and clip-box constraints active at the centre, one
 // per kind and place. With `same_problem` they are the exact region

@@ -196,7 +196,9 @@ int run_design(const DesignCommandOptions& o, std::ostream& out, std::ostream& e
   out << std::setprecision(4) << "  cam (" << (cam.spec.cam_direction > 0 ? "ccw" : "cw") << ", alpha_max " << std::setprecision(1)
       << rad_to_deg(cam.spec.alpha_max) << (config.cam.alpha_max_deg ? " deg" : " deg, auto") << std::setprecision(4)
       << "): pivot distance " << d.pivot_distance << " m, prime radius " << d.prime_radius << " m, base radius "
-      << d.base_radius << " m\n";
+      << d.base_radius << " m; least convex profile radius " << std::setprecision(1) << d.min_convex_profile_rho * 1e3
+      << " mm (pitch " << std::setprecision(2) << d.min_convex_pitch_rho / d.roller_radius << " x the roller)\n"
+      << std::setprecision(4);
   out << "  simulation: crank error " << std::scientific << std::setprecision(2) << sim.max_crank_error_deg << std::fixed
       << " deg, phase " << sim.phase_shift_percent << " %, outside +-1 SD " << outside << ", shaft clearance "
       << std::setprecision(4) << sim.shaft_clearance_m << " m\n";

@@ -136,6 +136,9 @@ void add_cam_command(CLI::App& app, synth::CamCommandOptions& o) {
       ->check(CLI::IsMember({"timing", "refit"}))
       ->capture_default_str();
   c->add_flag("--allow-undercut", o.allow_undercut, "Drop the no-undercut condition");
+  c->add_option("--min-pitch-radius-ratio", o.min_pitch_radius_ratio,
+                "Least convex pitch radius of curvature over the roller radius, k > 1 (practice: 2-3)")
+      ->capture_default_str();
   c->add_option("--shaft-radius", o.shaft_radius_m, "Radius of the main input shaft on the carrier axis, m")
       ->capture_default_str();
   c->add_option("--samples", o.samples, "Cam angles sampled (re-checked on 10x as many)")->capture_default_str();
@@ -218,6 +221,9 @@ void add_sweep_command(CLI::App& app, synth::SweepPressureOptions& o, synth::Swe
       ->capture_default_str();
   c->add_option("--profile", o.profile, "timing | refit")->check(CLI::IsMember({"timing", "refit"}))->capture_default_str();
   c->add_flag("--allow-undercut", o.allow_undercut, "Drop the no-undercut condition");
+  c->add_option("--min-pitch-radius-ratio", o.min_pitch_radius_ratio,
+                "Least convex pitch radius of curvature over the roller radius, k > 1 (practice: 2-3)")
+      ->capture_default_str();
   c->add_flag("--unit-length", o.unit_length, "Lengths in units of L instead of metres");
   c->add_option("--samples", o.samples, "Cam angles sampled")->capture_default_str();
   c->add_option("-o,--output", o.output_file, "Write the rows as JSON to this file");

@@ -48,6 +48,7 @@ const FlagTable& flags() {
       {{"cam", "objective"}, "--objective"},
       {{"cam", "profile"}, "--profile"},
       {{"cam", "allow_undercut"}, "--allow-undercut"},
+      {{"cam", "min_pitch_radius_ratio"}, "--min-pitch-radius-ratio"},
       {{"cam", "shaft_radius_m"}, "--shaft-radius"},
       {{"cam", "samples"}, "--samples"},
       {{"cam", "cross_check"}, "--no-cross-check"},

@@ -47,7 +47,8 @@ int sweep_pressure(const SweepPressureOptions& o, std::ostream& out, std::ostrea
   } else {
     dirs = {cam_direction_sign(o.direction)};
   }
-  problems::CamSpec base = cam_geometry_spec(o.objective, o.follower_length_m, o.roller_ratio, o.allow_undercut, o.samples);
+  problems::CamSpec base = cam_geometry_spec(o.objective, o.follower_length_m, o.roller_ratio, o.allow_undercut,
+                                             o.min_pitch_radius_ratio, o.samples);
   base.cross_check = false;
   const problems::TimingDocument t = problems::timing_document_from_json(load_timing_json(o.timing_file), o.timing_file);
   base.follower = problems::cam_profile(t, cam_profile_source(o.profile));
@@ -82,6 +83,7 @@ int sweep_pressure(const SweepPressureOptions& o, std::ostream& out, std::ostrea
   doc["input"] = {{"timing_file", o.timing_file}, {"alpha", o.alpha}, {"direction", o.direction},
                   {"follower_length_m", o.follower_length_m}, {"roller_ratio", o.roller_ratio},
                   {"objective", o.objective}, {"profile", o.profile}, {"allow_undercut", o.allow_undercut},
+                  {"min_pitch_radius_ratio", o.min_pitch_radius_ratio},
                   {"length_unit", o.unit_length ? "L" : "m"}};
   doc["rows"] = rows;
   const std::string text = doc.dump(1) + "\n";

@@ -46,12 +46,12 @@ done
 contract timing --p0-slope "-1 0 1e-308" --linkage "$linkage"       # any slope within +-100 deg/deg
 contract timing --pin-start-weight "0 1e-308" --linkage "$linkage"  # 0: off; any weight >= 0
 # synth cam and sweep pressure
-for o in --alpha-max --max-pivot-distance --follower-length --samples; do
+for o in --alpha-max --max-pivot-distance --follower-length --samples --min-pitch-radius-ratio; do
   contract cam $o "" --timing "$dir/timing.json"
 done
 contract cam --roller-ratio "0 1e-308" --timing "$dir/timing.json"  # a knife edge or a thin roller
 contract cam --shaft-radius "0 1e-308" --timing "$dir/timing.json"  # no shaft or a thin one
-for o in --alpha --follower-length --samples; do
+for o in --alpha --follower-length --samples --min-pitch-radius-ratio; do
   contract "sweep pressure" $o "" --timing "$dir/timing.json"
 done
 contract "sweep pressure" --roller-ratio "0 1e-308" --timing "$dir/timing.json"

@@ -259,6 +259,72 @@ TEST(CamDesign, NoUndercutByDefault) {
   EXPECT_LE(d.max_pressure_angle, spec.alpha_max + deg_to_rad(0.01));
 }
 
+// The shipped linkage's timing profile, cam CCW, no Ipopt cross-check.
+problems::CamSpec fixture_ccw_spec() {
+  const problems::TimingDocument t = fixture_timing();
+  problems::CamSpec spec;
+  spec.follower = problems::cam_profile(t, problems::CamProfile::Source::kTiming);
+  spec.crank_direction = t.direction;
+  spec.cam_direction = 1;
+  spec.cross_check = false;
+  return spec;
+}
+
+// The least radius where a closed curve is convex, from its points alone:
+// the circle through each point and its neighbours.
+double least_convex_radius(const std::vector<geometry::Point2>& p) {
+  double area = 0;
+  for (size_t i = 0; i < p.size(); ++i) area += p[i].x * p[(i + 1) % p.size()].y - p[(i + 1) % p.size()].x * p[i].y;
+  double least = INFINITY;
+  for (size_t i = 0; i < p.size(); ++i) {
+    const geometry::Point2 a = p[(i + p.size() - 1) % p.size()], b = p[i], c = p[(i + 1) % p.size()];
+    const double cross = (b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x);
+    if (cross * area <= 0) continue;  // concave or straight
+    const double ab = std::hypot(b.x - a.x, b.y - a.y), bc = std::hypot(c.x - b.x, c.y - b.y), ca = std::hypot(a.x - c.x, a.y - c.y);
+    least = std::min(least, ab * bc * ca / (2 * std::abs(cross)));
+  }
+  return least;
+}
+
+TEST(CamDesign, ThePitchRadiusRatioHoldsOnThePitchCurveAndCostsCamSize) {
+  problems::CamSpec spec = fixture_ccw_spec();
+  spec.alpha_max = deg_to_rad(66.0);
+  double previous = 0;
+  for (double k : {1.1, 2.0, 3.0}) {
+    spec.undercut_margin_ratio = k - 1;
+    const problems::CamDesign d = problems::design_cam(spec);
+    ASSERT_TRUE(d.feasible()) << k << ": " << d.outcome.reason;
+    EXPECT_GE(d.min_convex_pitch_rho, k * d.roller_radius * (1 - 1e-6)) << k;
+    // The pitch curve from positions alone (no curvature formula), 100 times
+    // as finely as the design samples it: the nose of a sharp cam spans a
+    // few of the drawing's 3600 points.
+    const double L = spec.follower_length;
+    const geometry::Point2 c = problems::to_physical(d.center, spec.crank_direction);
+    const geometry::CamSetup cam{1.0, spec.roller_ratio, -spec.crank_direction * spec.cam_direction, {c.x / L, c.y / L}};
+    std::vector<geometry::Point2> pitch;
+    const int n = 360000;
+    for (int i = 0; i < n; ++i) {
+      const double theta = kTwoPi * i / n;
+      pitch.push_back(geometry::pitch_point(cam, theta, problems::follower_state(spec.follower, theta)));
+    }
+    const double rho = least_convex_radius(pitch) * L;
+    // The pressure limit holds as finely too, not only on the design's samples.
+    double alpha = 0;
+    for (int i = 0; i < n; ++i) {
+      alpha = std::max(alpha, std::abs(geometry::pressure_angle(cam, problems::follower_state(spec.follower, kTwoPi * i / n))));
+    }
+    EXPECT_LE(alpha, spec.alpha_max + 1e-7) << k;
+    EXPECT_NEAR(alpha, d.max_pressure_angle, 1e-9) << k;
+    EXPECT_GE(rho, k * d.roller_radius * (1 - 1e-4)) << k;
+    EXPECT_NEAR(rho, d.min_convex_pitch_rho, 1e-3 * d.min_convex_pitch_rho) << k;
+    // The drawing's own points never show a sharper profile than that.
+    EXPECT_GE(least_convex_radius(d.profile), (k - 1) * d.roller_radius * (1 - 1e-3)) << k;
+    // A blunter cam is a larger one.
+    EXPECT_GE(d.prime_radius, previous * (1 - 1e-9)) << k;
+    previous = d.prime_radius;
+  }
+}
+
 TEST(CamDesign, InfeasibleLimitReportsTheSmallestFeasible) {
   const problems::CamSpec spec = cosine_spec(60.0, 29.0);
   const problems::CamDesign d = problems::design_cam(spec);
@@ -323,12 +389,7 @@ TEST(CamDesign, UndercutFreeCamIsFoundWhereTheRegionOptimumUndercuts) {
   // CCW on the shipped linkage's profile: from about 56 deg the smallest
   // pressure-feasible cam undercuts, and from the region optimum alone Ipopt
   // found no undercut-free cam at 62, 66, 68 and 70 deg.
-  const problems::TimingDocument t = fixture_timing();
-  problems::CamSpec spec;
-  spec.follower = problems::cam_profile(t, problems::CamProfile::Source::kTiming);
-  spec.crank_direction = t.direction;
-  spec.cam_direction = 1;
-  spec.cross_check = false;
+  problems::CamSpec spec = fixture_ccw_spec();
   double previous = INFINITY;
   for (double alpha : {58.0, 62.0, 66.0, 70.0}) {
     spec.alpha_max = deg_to_rad(alpha);
