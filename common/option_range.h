@@ -13,7 +13,7 @@ namespace synth {
 inline double require_in_range(const std::string& option, double v, double lo, double hi, const std::string& unit) {
   if (!std::isfinite(v)) throw InputError(option, number_text(v), "must be a finite number");
   if (v < lo || v > hi) {
-    throw InputError(option, number_text(v), "must be in [" + number_text(lo) + ", " + number_text(hi) + "]" + (unit.empty() ? "" : " " + unit));
+    throw InputError(option, exact_number_text(v), "must be in [" + number_text(lo) + ", " + number_text(hi) + "]" + (unit.empty() ? "" : " " + unit));
   }
   return v;
 }
@@ -22,7 +22,7 @@ inline double require_in_range(const std::string& option, double v, double lo, d
 inline double require_above_up_to(const std::string& option, double v, double lo, double hi, const std::string& unit) {
   if (!std::isfinite(v)) throw InputError(option, number_text(v), "must be a finite number");
   if (!(v > lo) || v > hi) {
-    throw InputError(option, number_text(v), "must be in (" + number_text(lo) + ", " + number_text(hi) + "]" + (unit.empty() ? "" : " " + unit));
+    throw InputError(option, exact_number_text(v), "must be in (" + number_text(lo) + ", " + number_text(hi) + "]" + (unit.empty() ? "" : " " + unit));
   }
   return v;
 }

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The test suite built once with AddressSanitizer + UndefinedBehaviorSanitizer
-# (g++, -O1); the unit tests and the short run of every command (the labels
-# unit and smoke) run under it, and any report fails them. The long CLI
+# (g++, -O1); the unit tests, the short run of every command and the
+# hostile-input cases (the labels unit, smoke and hardening) run under it,
+# and any report fails them. The long CLI
 # tests run once, in the Release build (docs/testing.md). Called by
 # `bootstrap.sh test`.
 set -euo pipefail
@@ -15,4 +16,4 @@ cmake --build build-asan -j"$jobs"
 # MUMPS) would be reported, and they are not ours to fix.
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-ctest --test-dir build-asan --output-on-failure -j"$jobs" --no-tests=error -L 'unit|smoke'
+ctest --test-dir build-asan --output-on-failure -j"$jobs" --no-tests=error -L 'unit|smoke|hardening'

@@ -89,7 +89,9 @@ set_tests_properties(layers docs_examples PROPERTIES LABELS static)
 add_test(NAME cli_smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_smoke.sh $<TARGET_FILE:synth>)
 set_tests_properties(cli_smoke PROPERTIES LABELS smoke)
 # The long CLI tests run once, in the Release build (docs/testing.md).
-set_tests_properties(cli_errors report_browser cli_sweep cli_sweep_similar cli_tradeoff cli_codesign cli_cam_unreached cli_interrupt cli_determinism cli_sizes cli_adjustable cli_sweep_family cli_option_contract cli_parallel slurm_shards cli_safety cli_dynamics cli_hardening PROPERTIES LABELS cli)
+set_tests_properties(cli_errors report_browser cli_sweep cli_sweep_similar cli_tradeoff cli_codesign cli_cam_unreached cli_interrupt cli_determinism cli_sizes cli_adjustable cli_sweep_family cli_option_contract cli_parallel slurm_shards cli_safety cli_dynamics PROPERTIES LABELS cli)
+# The hostile-input cases also run under the sanitizers (scripts/sanitize.sh).
+set_tests_properties(cli_hardening PROPERTIES LABELS "cli;hardening")
 # Their seconds in Release (docs/testing.md), so that a parallel run starts
 # the longest first instead of ending on one of them.
 set_tests_properties(report_browser PROPERTIES COST 81)

@@ -54,7 +54,8 @@ AlphaChoice smallest_alpha_within(const CamSpec& spec, double max_pivot_distance
   if (!fits(full, k)) k = solvers::first_true_near(k_screen + 1, k_hi, [&](int j) { return fits(full, j); });
   if (k > k_hi) {
     std::ostringstream m;
-    m << " without undercut (at " << rad_to_deg(k_hi * step) << " deg it is " << last_size << " m)";
+    m << " with a convex pitch radius of at least " << 1 + full.undercut_margin_ratio << " x the roller's (at "
+      << rad_to_deg(k_hi * step) << " deg it is " << last_size << " m)";
     return fail(m.str(), last_size);
   }
   choice.outcome = Outcome::success();

@@ -15,7 +15,7 @@
 namespace synth::problems {
 
 void require_alpha_max(const std::string& field, double alpha_max_deg) {
-  require_above_up_to(field, alpha_max_deg, 0.0, kMaxAlphaMaxDeg, "deg");
+  require_in_range(field, alpha_max_deg, kMinAlphaMaxDeg, kMaxAlphaMaxDeg, "deg");
 }
 
 namespace {
@@ -29,7 +29,7 @@ constexpr int kBisections = 24;
 
 void check_spec(const CamSpec& spec) {
   // In radians first: a limit given as 85 deg is deg_to_rad(85) exactly.
-  if (!(spec.alpha_max > 0.0 && spec.alpha_max <= deg_to_rad(kMaxAlphaMaxDeg))) {
+  if (!(spec.alpha_max >= deg_to_rad(kMinAlphaMaxDeg) && spec.alpha_max <= deg_to_rad(kMaxAlphaMaxDeg))) {
     require_alpha_max("alpha_max_deg", rad_to_deg(spec.alpha_max));
   }
   if (!(spec.follower_length > 0.0) || !std::isfinite(spec.follower_length)) {

@@ -29,12 +29,12 @@ namespace synth::problems {
 enum class CamObjective { kPrimeRadius, kPivotDistance };
 const char* to_string(CamObjective o);
 
-// The pressure-angle limits a cam is designed for: (0, kMaxAlphaMaxDeg]
-// deg. Beyond 85 deg only undercut bounds the cam, tan(alpha) makes the
+// The pressure-angle limits a cam is designed for: [kMinAlphaMaxDeg,
+// kMaxAlphaMaxDeg] deg (the lower end is the auto choice's grid step). Beyond 85 deg only undercut bounds the cam, tan(alpha) makes the
 // problem ill-conditioned, and the undercut-free solve fails (it did from
 // 88 deg); oscillating followers are built below 45-50 deg. An InputError
 // naming `field` otherwise.
-constexpr double kMaxAlphaMaxDeg = 85.0;
+constexpr double kMinAlphaMaxDeg = 0.1, kMaxAlphaMaxDeg = 85.0;
 void require_alpha_max(const std::string& field, double alpha_max_deg);
 
 struct CamSpec {

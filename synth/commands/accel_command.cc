@@ -227,7 +227,7 @@ int run_sensors(const SensorsCommandOptions& o, std::ostream& out, std::ostream&
   const std::vector<double> precision = parse_list(o.precision, "--precision");
   for (double v : precision) {
     if (!(v > 0)) throw InputError("--precision", number_text(v), "must be a percentage > 0");
-    require_in_range("--precision", v, 0.0, 100.0, "percent");
+    require_in_range("--precision", v, 1e-6, 100.0, "percent");
   }
   // The placement's options, checked before the error analysis runs.
   std::vector<double> band;

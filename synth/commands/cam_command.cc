@@ -66,8 +66,9 @@ int run_cam(const CamCommandOptions& o, std::ostream& out, std::ostream& err) {
   out << "  centre (" << d.center.x << ", " << d.center.y << ") m; max pressure angle "
       << rad_to_deg(d.max_pressure_angle) << " deg at cam " << d.max_pressure_at_deg << " deg\n";
   out << "  least convex radius of curvature: pitch curve " << d.min_convex_pitch_rho * 1e3 << " mm ("
-      << d.min_convex_pitch_rho / d.roller_radius << " x the roller's " << d.roller_radius * 1e3 << " mm; at least "
-      << o.min_pitch_radius_ratio << " x), profile " << d.min_convex_profile_rho * 1e3 << " mm at cam "
+      << d.min_convex_pitch_rho / d.roller_radius << " x the roller's " << d.roller_radius * 1e3 << " mm; "
+      << (o.allow_undercut ? std::string("no bound: --allow-undercut") : "at least " + number_text(o.min_pitch_radius_ratio) + " x")
+      << "), profile " << d.min_convex_profile_rho * 1e3 << " mm at cam "
       << d.min_convex_pitch_at_deg << " deg: " << (d.undercut ? "UNDERCUT" : "no undercut") << "\n";
   if (!d.positive_base) {
     out << "  CANNOT BE MADE: the roller (" << d.roller_radius << " m) is larger than the prime circle (" << d.prime_radius

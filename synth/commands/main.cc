@@ -137,7 +137,7 @@ void add_cam_command(CLI::App& app, synth::CamCommandOptions& o) {
       ->capture_default_str();
   c->add_flag("--allow-undercut", o.allow_undercut, "Drop the no-undercut condition");
   c->add_option("--min-pitch-radius-ratio", o.min_pitch_radius_ratio,
-                "Least convex pitch radius of curvature over the roller radius, k > 1 (practice: 2-3)")
+                "Least convex pitch radius of curvature over the roller radius, in (1, 10] (practice: 2-3; --allow-undercut drops it)")
       ->capture_default_str();
   c->add_option("--shaft-radius", o.shaft_radius_m, "Radius of the main input shaft on the carrier axis, m")
       ->capture_default_str();
@@ -222,7 +222,7 @@ void add_sweep_command(CLI::App& app, synth::SweepPressureOptions& o, synth::Swe
   c->add_option("--profile", o.profile, "timing | refit")->check(CLI::IsMember({"timing", "refit"}))->capture_default_str();
   c->add_flag("--allow-undercut", o.allow_undercut, "Drop the no-undercut condition");
   c->add_option("--min-pitch-radius-ratio", o.min_pitch_radius_ratio,
-                "Least convex pitch radius of curvature over the roller radius, k > 1 (practice: 2-3)")
+                "Least convex pitch radius of curvature over the roller radius, in (1, 10] (practice: 2-3; --allow-undercut drops it)")
       ->capture_default_str();
   c->add_flag("--unit-length", o.unit_length, "Lengths in units of L instead of metres");
   c->add_option("--samples", o.samples, "Cam angles sampled")->capture_default_str();

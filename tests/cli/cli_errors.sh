@@ -481,16 +481,16 @@ expect_error "^synth: accel subcommand = sideways: unknown" accel sideways
 # A stage's bad value is named by where it came from (the file and key, --set and key, or the flag).
 printf '{"cam": {"samples": 3}}' > "$dir/samples.json"
 expect_error "^synth: $dir/samples.json: cam.samples = 3: must be in \[36, 36000\]" design --config "$dir/samples.json"
-expect_error "^synth: --set: cam.alpha_max_deg = 95: must be in (0, 85\] deg" design --set linkage.cam_aware=false --set cam.alpha_max_deg=95
+expect_error "^synth: --set: cam.alpha_max_deg = 95: must be in \[0.1, 85\] deg" design --set linkage.cam_aware=false --set cam.alpha_max_deg=95
 expect_error "^synth: --set: cam.follower_length_m = -1: must be in \[0.001, 10\] m" design --set linkage.cam_aware=false --set cam.follower_length_m=-1
 expect_error "^synth: --set: timing.continuity = 7: must be 1, 2 or 3" design --set timing.continuity=7
 expect_error "^synth: --set: linkage.height_m = 3: must be between 0.5 and 2.5 m" design --set linkage.height_m=3
 expect_error "^synth: --height = 3: must be between 0.5 and 2.5 m" design --height 3
-expect_error "^synth: --set: cam.alpha_max_deg = 95: must be in (0, 85\] deg" design --set cam.alpha_max_deg=95
+expect_error "^synth: --set: cam.alpha_max_deg = 95: must be in \[0.1, 85\] deg" design --set cam.alpha_max_deg=95
 expect_error "^synth: --set: linkage.starts = 0" sweep heights --from 1.75 --to 1.75 --set linkage.starts=0
 
 # synth tradeoff: the grid and the shards, refused by option before any design runs.
-expect_error "^synth: --alpha = 90: must be in (0, 85\] deg" tradeoff --alpha 35,90
+expect_error "^synth: --alpha = 90: must be in \[0.1, 85\] deg" tradeoff --alpha 35,90
 expect_error "^synth: --alpha = 35,,40: expected degrees" tradeoff --alpha 35,,40
 expect_error "^synth: --alpha = 40,: expected degrees" tradeoff --alpha 40,
 expect_error "^synth: --alpha = nan: expected degrees" tradeoff --alpha nan

@@ -231,6 +231,10 @@ refused "-o = regular: exists and is not a directory" design -q -o regular
 refused "--height = 0x1.cp0: must be a decimal number" linkage -q --height 0x1.cp0
 refused "--starts = 0x10: must be a decimal number" linkage -q --starts 0x10
 refused "--config = $dir: is a directory, not a file" design --config "$dir" --print-config
+refused "--alpha-max = 0x32: expected a number of degrees or auto" cam -q --timing timing.json --alpha-max 0x32
+refused "--alpha = 0x32:0x33:1: expected A:B:STEP in degrees" sweep pressure -q --timing timing.json --alpha 0x32:0x33:1
+refused "--precision = 0x3: expected comma-separated numbers" sensors -q --precision 0x3,5
+refused "--min-pitch-radius-ratio = 10.0000000001: must be in (1, 10]" cam -q --timing timing.json --min-pitch-radius-ratio 10.0000000001
 printf 'hip_mean_deg,hip_sd_deg,knee_mean_deg,knee_sd_deg\n0x10,1,2,3\n' > hex.csv
 refused "hex.csv:2 column hip_mean_deg = 0x10: must be a finite number" linkage -q --gait hex.csv
 mkfifo twice.fifo
@@ -240,8 +244,8 @@ rc=$(cat rc)
 one_line_exit2 "ulimit -f 10: simulate-recording -o big.csv" "-o = big.csv: write failed: File too large"
 [ ! -e big.csv ] || { echo "FAIL: ulimit -f left big.csv"; fail=$((fail+1)); }
 # The semantic edge cases: refused with the bound that was missed.
-refused "--alpha-max = 89: must be in (0, 85] deg" cam -q --timing timing.json --alpha-max 89
-refused "--set: cam.alpha_max_deg = 89.9: must be in (0, 85] deg" design -q --set cam.alpha_max_deg=89.9 -o out
+refused "--alpha-max = 89: must be in [0.1, 85] deg" cam -q --timing timing.json --alpha-max 89
+refused "--set: cam.alpha_max_deg = 89.9: must be in [0.1, 85] deg" design -q --set cam.alpha_max_deg=89.9 -o out
 refused "--alpha = 50,50: 50 deg is given twice" tradeoff -q --alpha 50,50
 refused "--thigh = 0.1 + 0.1 m: is the leg of a patient 0.407332 m tall" linkage -q --thigh 0.1 --shank 0.1
 printf 'id,thigh_m,shank_m\nA,1.0,1.0\n' > long-legs.csv
