@@ -54,7 +54,11 @@ std::vector<CamPeak> peaks(const CamProfile& follower, const CamSamples& s, cons
   std::vector<CamPeak> out;
   for (size_t i = 0; i < n; ++i) {
     const double before = v[(i + n - 1) % n], after = v[(i + 1) % n];
-    if (!(v[i] >= before && v[i] > after) || !std::isfinite(v[i])) continue;
+    if (std::isinf(v[i])) {  // the pitch curve stops here: the extreme itself, nothing to refine
+      out.push_back({s.theta[i], s.state[i], v[i]});
+      continue;
+    }
+    if (!(v[i] >= before && v[i] > after) || std::isnan(v[i])) continue;
     CamPeak p = refined(follower, f, s.theta[i] - step, s.theta[i] + step);
     if (!(p.value >= v[i])) p = {s.theta[i], s.state[i], v[i]};  // never report less than the sample
     out.push_back(p);

@@ -21,6 +21,8 @@ struct CamPeak {
 };
 
 // The samples must be equally spaced over the whole turn (sample_follower).
+// A sample whose value is infinite (the pitch curve stops there) is a peak
+// as it stands, so no sampled violation is ever lost to the refinement.
 // |pressure angle| at each of its local maxima over `samples`, refined.
 std::vector<CamPeak> pressure_peaks(const geometry::CamSetup& cam, const CamProfile& follower, const CamSamples& samples);
 // Convex pitch curvature (1 / L, positive) at each of its local maxima, refined.
