@@ -27,8 +27,9 @@ struct Machine {
     spec.crank_direction = timing.direction;
     spec.alpha_max = deg_to_rad(58);
     spec.cross_check = false;
-    cam = problems::design_cam(spec);
-    layout = problems::machine_layout(timing, spec, cam, 0.015);
+    const problems::CamSpec free = spec;
+    cam = problems::cam_on_gears(free, problems::design_cam(free), 2e-3, 1.0, &spec);
+    layout = problems::machine_layout(timing, spec, cam, 0.015, 2e-3, "module");
   }
 };
 const Machine& machine() {

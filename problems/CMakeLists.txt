@@ -27,6 +27,7 @@ add_library(synth_problems STATIC
   cam/cam_design.cc
   cam/cam_figures.cc
   cam/cam_peaks.cc
+  cam/cam_on_circle.cc
   cam/cam_alpha_choice.cc
   cam/cam_simulation.cc
   cam/cam_json.cc

@@ -16,6 +16,8 @@
 #include "problems/cam/cam_design.h"
 #include "problems/cam/cam_json.h"
 #include "problems/cam/cam_simulation.h"
+#include "problems/machine/machine_layout.h"
+#include "problems/timing/gear_train.h"
 
 namespace synth {
 namespace {
@@ -41,9 +43,13 @@ constexpr int kMinCamSamples = 36, kMaxCamSamples = 36000;
 void simulate(const CamStageOptions& o, const problems::TimingDocument& t, CamStage* stage) {
   stage->outcome = outcome_of([&] {
     stage->simulation = problems::simulate_cam(t, stage->spec, stage->design, o.shaft_radius_m);
-    stage->machine = problems::machine_layout(t, stage->spec, stage->design, o.shaft_radius_m);
+    stage->machine = problems::machine_layout(t, stage->spec, stage->design, o.shaft_radius_m, 1e-3 * o.gear_module_mm,
+                                              "gear_module_mm");
   });
-  if (stage->outcome.solved()) stage->doc["simulation"] = problems::simulation_to_json(stage->simulation);
+  if (stage->outcome.solved()) {
+    stage->doc["simulation"] = problems::simulation_to_json(stage->simulation);
+    stage->doc["gear_train"] = problems::gear_train_to_json(stage->machine.gears);
+  }
 }
 
 }  // namespace
@@ -90,6 +96,7 @@ problems::CamSpec cam_options_spec(const CamStageOptions& o) {
   require_in_range("shaft_radius_m", o.shaft_radius_m, 0.0, 10.0, "m");
   if (o.alpha_max_deg) problems::require_alpha_max("alpha_max_deg", *o.alpha_max_deg);
   require_in_range("max_pivot_distance_m", o.max_pivot_distance_m, 1e-3, 100.0, "m");
+  problems::require_iso54_module("gear_module_mm", o.gear_module_mm);
   cam_profile_source(o.profile);
   return spec;
 }
@@ -116,6 +123,15 @@ CamStage cam_stage(const CamStageOptions& o, const problems::TimingDocument& t, 
   }
   if (!o.quiet) err << "synth cam: " << origin << ", alpha_max " << rad_to_deg(spec.alpha_max) << " deg, " << o.direction << "\n";
   stage.design = problems::design_cam(spec);
+  if (stage.design.feasible()) {
+    const problems::CamSpec free_spec = spec;
+    const problems::CamDesign free = stage.design;
+    stage.design = problems::cam_on_gears(free_spec, free, 1e-3 * o.gear_module_mm, o.max_pivot_distance_m, &spec);
+    if (!o.quiet && spec.pivot_distance > 0) {
+      err << "synth cam: " << origin << ": sun and planet in direct mesh (module " << o.gear_module_mm
+          << " mm): the cam solved again at " << spec.pivot_distance << " m (free: " << free.pivot_distance << " m)\n";
+    }
+  }
   const problems::CamDesign& d = stage.design;
   if (!d.feasible()) {
     stage.outcome = d.outcome;
@@ -143,7 +159,7 @@ CamStage cam_stage(const CamStageOptions& o, const problems::TimingDocument& t, 
                   {"follower_length_m", o.follower_length_m}, {"roller_ratio", o.roller_ratio},
                   {"objective", o.objective}, {"profile", o.profile}, {"allow_undercut", o.allow_undercut},
                   {"min_pitch_radius_ratio", o.min_pitch_radius_ratio},
-                  {"shaft_radius_m", o.shaft_radius_m}, {"samples", o.samples}};
+                  {"shaft_radius_m", o.shaft_radius_m}, {"gear_module_mm", o.gear_module_mm}, {"samples", o.samples}};
   doc["cam"] = problems::cam_to_json(spec, d);
   doc["alpha_choice"] = {{"mode", o.alpha_max_deg ? "given" : "auto"},
                          {"alpha_max_deg", rad_to_deg(spec.alpha_max)},

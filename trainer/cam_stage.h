@@ -31,8 +31,11 @@ struct CamStageOptions {
   // The convex pitch curve's least radius of curvature over the roller
   // radius (k: the profile's own is (k - 1) R_r). 1.1 keeps the profile
   // from a point; practice is 2-3 (docs/stages.md).
-  double min_pitch_radius_ratio = 1.1;
+  double min_pitch_radius_ratio = 2.0;
   double shaft_radius_m = 0.015;
+  // The gears' module, mm (ISO 54 first choice). Sun and planet in direct
+  // mesh are m z apart: the cam is solved again at that pivot distance.
+  double gear_module_mm = 2.0;
   // Least clearance between the turning cam and the main input shaft (m);
   // unset: none asked (the cam may sweep over the shaft in a plane of its own).
   std::optional<double> min_shaft_clearance_m;

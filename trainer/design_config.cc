@@ -125,7 +125,7 @@ const std::vector<std::pair<std::string, std::vector<Field>>>& sections() {
         SYNTH_FIELD(cam, "objective", objective), SYNTH_FIELD(cam, "profile", profile),
         SYNTH_FIELD(cam, "allow_undercut", allow_undercut),
         SYNTH_FIELD(cam, "min_pitch_radius_ratio", min_pitch_radius_ratio), SYNTH_FIELD(cam, "shaft_radius_m", shaft_radius_m),
-        SYNTH_FIELD(cam, "min_shaft_clearance_m", min_shaft_clearance_m),
+        SYNTH_FIELD(cam, "gear_module_mm", gear_module_mm), SYNTH_FIELD(cam, "min_shaft_clearance_m", min_shaft_clearance_m),
         SYNTH_FIELD(cam, "samples", samples), SYNTH_FIELD(cam, "cross_check", cross_check)}},
       {"tolerance",
        {SYNTH_FIELD(tolerance, "length_m", length_m), SYNTH_FIELD(tolerance, "machines", machines),

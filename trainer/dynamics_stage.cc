@@ -88,13 +88,11 @@ json machine_json(const DynamicsOptions& o, const DynamicsStage& s) {
 
 // The gear meshes of the train (massless): each carries the cam's torque over the planet's pitch radius.
 json gears_json(const problems::CamClosure& c, const problems::MachineLayout& layout) {
-  double planet = 0;
-  for (const problems::GearPitch& g : layout.gears) {
-    if (g.name == "planet") planet = g.pitch_radius;
-  }
+  const problems::GearTrain& t = layout.gears;
+  const double planet = t.gears.back().pitch_radius;
   json meshes = json::array();
-  for (size_t k = 0; k + 1 < layout.gears.size(); ++k) {
-    meshes.push_back({{"mesh", layout.gears[k].name + "-" + layout.gears[k + 1].name},
+  for (size_t k = 0; k + 1 < t.gears.size(); ++k) {
+    meshes.push_back({{"mesh", t.gears[k].name + "-" + t.gears[k + 1].name},
                       {"max_tangential_force_n", planet > 0 ? c.max_cam_torque / planet : 0.0}});
   }
   return {{"max_cam_torque_nm", c.max_cam_torque}, {"meshes", meshes}};

@@ -12,6 +12,7 @@
 #include "common/units.h"
 #include "problems/linkage/linkage_evaluation.h"
 #include "problems/machine/machine_extent.h"
+#include "problems/timing/gear_train.h"
 #include "problems/linkage/path_synthesis_search.h"
 #include "trainer/design_config.h"
 
@@ -85,6 +86,21 @@ struct CheckList {
     return ok();
   }
 };
+
+// The whole-tooth train as the machine holds it: each mesh at its
+// standard centre distance, the planet on the centre the cam turns about
+// (the simulation's), the timing ratio exact, no undercut teeth, no tips
+// touching.
+void check_gears(const CamStage& cam, CheckList* c) {
+  const problems::GearTrain& t = cam.machine.gears;
+  const problems::GearTrainFit f = problems::gear_train_fit(t, problems::cam_gear_option(cam.spec), cam.machine.cam_centre);
+  c->require("gears", "module_mm", 1e3 * t.module, 1e3 * t.module, problems::is_iso54_module(t.module));
+  c->require("gears", "mesh_error_m", f.mesh_error, 1e-9, f.mesh_error <= 1e-9);
+  c->require("gears", "planet_offset_m", f.planet_offset, 1e-6, f.planet_offset <= 1e-6);
+  c->require("gears", "ratio_error", f.ratio_error, 0, f.ratio_error == 0);
+  c->require("gears", "min_teeth", f.min_teeth, problems::kMinGearTeeth, f.min_teeth >= problems::kMinGearTeeth);
+  if (std::isfinite(f.tip_clearance)) c->require("gears", "tip_clearance_m", f.tip_clearance, 0, f.tip_clearance > 0);
+}
 
 void check_linkage_stage(const LinkageStage& linkage, CheckList* c) {
   const problems::LinkageEvaluation& ev = linkage.result.evaluation;
@@ -196,6 +212,7 @@ void run_timing_and_cam(const DesignConfig& config, TimingStageOptions timing_op
   c->require("cam", "base_radius_m", d.base_radius, 0, d.positive_base);
   c->require("cam", "pivot_distance_m", d.pivot_distance, config.cam.max_pivot_distance_m,
              d.pivot_distance <= config.cam.max_pivot_distance_m);
+  check_gears(run->cam, c);
   if (config.cam.max_base_radius_m) {
     c->require("cam", "base_radius_max_m", d.base_radius, *config.cam.max_base_radius_m,
                d.base_radius <= *config.cam.max_base_radius_m);
@@ -275,17 +292,12 @@ constexpr int kMachineSamples = 3600;  // crank angles and gait times for the fo
 
 // The room one leg's mechanism takes, with the cam's size next to it.
 json machine_json(const problems::MachineLayout& m, const problems::MachineExtent& e, const problems::CamSimulation& sim) {
-  json gears = json::array();
-  for (const problems::GearPitch& g : m.gears) {
-    gears.push_back({{"gear", g.name}, {"from_pivot_m", g.from_pivot}, {"pitch_radius_m", g.pitch_radius}});
-  }
   return {{"footprint_m", {{"x_min", e.x_min}, {"x_max", e.x_max}, {"y_min", e.y_min}, {"y_max", e.y_max}}},
           {"width_m", e.width()},
           {"height_m", e.height()},
           {"cam_max_radius_m", e.cam_max_radius},
           {"cam_swept_radius_m", e.cam_swept_radius},
-          {"shaft_clearance_m", sim.shaft_clearance_m},
-          {"gears", gears}};
+          {"shaft_clearance_m", sim.shaft_clearance_m}};
 }
 
 // The cam-aware search ranks its designs; the exact stages judge them in

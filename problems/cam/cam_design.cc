@@ -10,6 +10,7 @@
 #include "common/units.h"
 #include "problems/cam/cam_center.h"
 #include "problems/cam/cam_figures.h"
+#include "problems/cam/cam_on_circle.h"
 #include "problems/cam/cam_peaks.h"
 
 namespace synth::problems {
@@ -40,6 +41,9 @@ void check_spec(const CamSpec& spec) {
   }
   if (spec.cam_direction != 1 && spec.cam_direction != -1) {
     throw InputError("direction", number_text(spec.cam_direction), "must be cw or ccw");
+  }
+  if (!(spec.pivot_distance >= 0) || !std::isfinite(spec.pivot_distance)) {
+    throw InputError("pivot_distance_m", number_text(spec.pivot_distance), "must be 0 (free) or a length in m");
   }
   if (spec.samples < 36 || spec.check_factor < 1) throw InputError("samples", number_text(spec.samples), "too few");
 }
@@ -196,14 +200,51 @@ bool add_fine_violations(const UnitCamProblem& p, Point2 c, const CamProfile& fo
   return added;
 }
 
+constexpr int kArcSteps = 128;
+
+// The centre on the circle |C| = r (L = 1) in the region, nearest the
+// direction of the roller at zero displacement; when it undercuts (and
+// undercutting is not allowed), moved along its arc away from there to the
+// first point that does not, by steps and then bisection. nullopt, with
+// the reason in d, when the circle misses the region or no point of its
+// arcs is free of undercut.
+std::optional<Point2> centre_on_circle(const UnitCamProblem& p, bool allow_undercut, const CamProfile& follower,
+                                       const CamSamples& fine, double r, CamDesign* d) {
+  std::vector<CircleArc> arcs = arcs_in_region(d->region, r);
+  const double toward = std::atan2(p.b0.y, p.b0.x);
+  const auto sharp = [&](Point2 c) { return !allow_undercut && undercuts(p, c, follower, fine); };
+  while (!arcs.empty()) {
+    const ArcPoint start = *nearest_on_arcs(arcs, toward);
+    if (!sharp(start.arc.at(start.angle))) return start.arc.at(start.angle);
+    // Away from `toward` on both sides of the start, nearest first.
+    for (int k = 1; k <= kArcSteps; ++k) {
+      for (double end : {start.arc.to, start.arc.from}) {
+        const double step = (end - start.angle) / kArcSteps;
+        if (!(std::abs(step) > 0) || !(!sharp(start.arc.at(start.angle + k * step)))) continue;
+        double bad = start.angle + (k - 1) * step, good = start.angle + k * step;
+        for (int it = 0; it < 2 * kBisections; ++it) {
+          const double mid = 0.5 * (bad + good);
+          (sharp(start.arc.at(mid)) ? bad : good) = mid;
+        }
+        return start.arc.at(good);
+      }
+    }
+    arcs.erase(std::find_if(arcs.begin(), arcs.end(), [&](const CircleArc& a) { return a.from == start.arc.from; }));
+  }
+  d->outcome = Outcome::infeasible("no cam centre at the fixed pivot distance (" + number_text(r) +
+                                   " follower lengths) meets the pressure-angle limit" +
+                                   (allow_undercut ? "" : " and the pitch radius bound"));
+  return std::nullopt;
+}
+
 // The cam centre on the growing constraint sets: the exact region's
 // optimum, moved by Ipopt onto the undercut bound when it undercuts,
 // re-checked on the fine sampling until nothing is violated (at most
 // kMaxRounds). Region, rounds and which problem was solved go to d;
 // nullopt, with the reason, when there is no cam.
-std::optional<Point2> refined_center(const UnitCamProblem& p, bool allow_undercut, const CamProfile& follower,
-                                     const CamSamples& base, const CamSamples& fine, CamSamples* pressure,
-                                     CamSamples* curvature, CamDesign* d) {
+std::optional<Point2> refined_center(const UnitCamProblem& p, bool allow_undercut, double fixed_radius,
+                                     const CamProfile& follower, const CamSamples& base, const CamSamples& fine,
+                                     CamSamples* pressure, CamSamples* curvature, CamDesign* d) {
   bool curvature_seeded = false;
   Point2 c;
   for (d->refinement_rounds = 0;; ++d->refinement_rounds) {
@@ -215,6 +256,17 @@ std::optional<Point2> refined_center(const UnitCamProblem& p, bool allow_undercu
     d->region_optimum = d->region.closest.point;
     c = d->region_optimum;
     d->same_problem = true;
+    if (fixed_radius > 0) {
+      const std::optional<Point2> on = centre_on_circle(p, allow_undercut, follower, fine, fixed_radius, d);
+      if (!on) return std::nullopt;
+      c = *on;
+      d->same_problem = false;
+      if (!add_fine_violations(p, c, follower, fine, !allow_undercut, pressure, curvature) ||
+          d->refinement_rounds + 1 >= kMaxRounds) {
+        return c;
+      }
+      continue;
+    }
     const bool curvature_imposed = !allow_undercut && undercuts(p, c, follower, fine);
     if (curvature_imposed) {
       d->same_problem = false;
@@ -273,7 +325,8 @@ CamDesign design_cam(const CamSpec& spec) {
   const CamSamples fine = sample_follower(spec.follower, spec.samples * spec.check_factor);
   d.half_amplitude = half_amplitude(fine);
   CamSamples pressure = base, curvature;
-  const std::optional<Point2> c = refined_center(p, spec.allow_undercut, spec.follower, base, fine, &pressure, &curvature, &d);
+  const std::optional<Point2> c = refined_center(p, spec.allow_undercut, spec.pivot_distance / L, spec.follower, base, fine, &pressure,
+                                                  &curvature, &d);
   if (!c) return d;
   if (d.same_problem && spec.cross_check) cross_check(p, pressure, *c, &d);
   measure_cam(p, spec.follower, fine, *c, L, spec.crank_direction, &d);

@@ -47,6 +47,10 @@ struct CamSpec {
   CamObjective objective = CamObjective::kPrimeRadius;
   bool allow_undercut = false;
   double undercut_margin_ratio = 0.1;  // convex pitch radius >= R_r (1 + this)
+  // > 0: the cam centre at this distance from the follower pivot, m (the
+  // gears' centre distance); the nearest such centre to the target's
+  // direction that meets every condition. 0: free.
+  double pivot_distance = 0;
   int samples = 3600;
   int check_factor = 10;               // re-check on samples * check_factor
   double box_half_width_ratio = 1000;  // clip box half width in L

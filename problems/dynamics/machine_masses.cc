@@ -97,14 +97,13 @@ MachineMasses machine_masses(const MachineLayout& layout, const MachineMaterial&
   out.rocker = link_inertia(rocker, {0, 0}, {1, 0});
   // The carrier in its frame, the cam centre at layout.cam_centre.
   const Point2 c = layout.cam_centre;
-  const double d = std::hypot(c.x, c.y);
   std::vector<PlanarMass> carrier{bar_mass({0, 0}, c, w, t, rho)};
   out.parts = {{"crank and follower arm", crank_bar.mass}, {"roller", roller.mass}, {"coupler", bc.mass + bp.mass},
                {"rocker", rocker.mass}, {"carrier", carrier[0].mass}};
-  for (const GearPitch& gp : layout.gears) {
+  for (const TrainGear& gp : layout.gears.gears) {
     if (gp.name == "sun") continue;  // fixed on the frame, about the shaft
-    const double f = d > 0 ? gp.from_pivot / d : 0.0;
-    carrier.push_back(disc_mass({f * c.x, f * c.y}, gp.pitch_radius, m.gear_thickness, m.steel_density));
+    // A disc of its pitch circle, the train's face width thick.
+    carrier.push_back(disc_mass(gear_centre(gp, c), gp.pitch_radius, layout.gears.face_width, m.steel_density));
     out.parts.push_back({gp.name + " gear", carrier.back().mass});
   }
   out.carrier = combined(carrier);

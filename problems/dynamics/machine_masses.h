@@ -21,7 +21,6 @@ struct MachineMaterial {
   double plate_thickness = 0.015;  // m
   double link_width = 0.04;        // m
   double steel_density = 7850;     // kg/m^3: the roller and the gears
-  double gear_thickness = 0.01;    // m
   double roller_width = 0.02;      // m
 };
 

@@ -33,7 +33,11 @@ bool machine_extent(const MachineLayout& m, int samples, MachineExtent* out) {
       const geometry::Point2 c = cam_point(pose, q);
       include(c.x, c.y);
     }
-    for (const Circle& g : pose.gears) include(g.centre.x, g.centre.y, g.radius);
+  }
+  // The carrier turns once a cycle: each gear sweeps a ring about the crank pivot.
+  for (const TrainGear& g : m.gears.gears) {
+    const geometry::Point2 c = gear_centre(g, m.cam_centre);
+    include(fb.pivot_x(), fb.pivot_y(), std::hypot(c.x, c.y) + g.pitch_radius);
   }
   e.cam_max_radius = m.cam_max_radius;
   for (const geometry::Point2& q : m.cam_profile) e.cam_max_radius = std::max(e.cam_max_radius, std::hypot(q.x, q.y));

@@ -17,7 +17,8 @@ struct MachineExtent {
 // turn the crank and rocker joints, the coupler point and the roller (a disc
 // at the follower length along the crank; the arm runs from the pivot to
 // it), and at `samples` gait times over the cycle the cam profile where the
-// carrier has it and the gears' pitch circles. The cam stays within
+// carrier has it; the gears' pitch circles as the rings they sweep about
+// the crank pivot (the carrier turns once a cycle). The cam stays within
 // cam_swept_radius of the crank pivot. False if the loop fails to close.
 bool machine_extent(const MachineLayout& m, int samples, MachineExtent* out);
 

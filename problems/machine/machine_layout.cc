@@ -1,16 +1,55 @@
 #include "problems/machine/machine_layout.h"
 
 #include <cmath>
+#include <optional>
+#include <vector>
 
 #include "common/input_error.h"
+#include "common/number_text.h"
 #include "geometry/rotate.h"
 
 namespace synth::problems {
 
 using geometry::rotate;
 
+GearOption cam_gear_option(const CamSpec& spec) {
+  for (const GearOption& g : gear_options(spec.crank_direction)) {
+    if (g.cam_relative == spec.cam_direction) return g;
+  }
+  throw InfeasibleError("machine: no gear train turns the cam in its direction");
+}
+
+CamDesign cam_on_gears(const CamSpec& spec, const CamDesign& free, double module, double max_pivot_distance,
+                       CamSpec* geared) {
+  *geared = spec;
+  const double d = free.pivot_distance;
+  if (train_pivot_distance(cam_gear_option(spec), d, module) == d) return free;
+  const double below = module * std::floor(d / module), above = below + module;
+  const bool below_first = d - below <= above - d;
+  std::optional<CamDesign> nearer;  // the nearer distance's failure
+  for (double at : below_first ? std::vector<double>{below, above} : std::vector<double>{above, below}) {
+    if (at > max_pivot_distance || at < module * kMinGearTeeth) continue;
+    CamSpec s = spec;
+    s.pivot_distance = at;
+    s.cross_check = false;  // Ipopt's free centre is not this problem's
+    CamDesign out = design_cam(s);
+    if (out.feasible()) {
+      *geared = s;
+      return out;
+    }
+    if (!nearer) nearer = std::move(out);
+  }
+  CamDesign none = free;
+  none.outcome = Outcome::infeasible("no cam at a pivot distance of whole teeth (module " + number_text(1e3 * module) +
+                                     " mm, sun and planet in direct mesh: " + number_text(below) + " or " +
+                                     number_text(above) + " m, within the bound " + number_text(max_pivot_distance) +
+                                     " m; the free cam's is " + number_text(d) + " m)" +
+                                     (nearer ? ": " + nearer->outcome.reason : ""));
+  return none;
+}
+
 MachineLayout machine_layout(const TimingDocument& timing, const CamSpec& spec, const CamDesign& design,
-                             double shaft_radius) {
+                             double shaft_radius, double module, const std::string& module_field) {
   MachineLayout m;
   m.linkage = timing.context.linkage;
   m.motion = carrier_motion(timing, spec);
@@ -20,10 +59,7 @@ MachineLayout machine_layout(const TimingDocument& timing, const CamSpec& spec, 
   m.shaft_radius = shaft_radius;
   m.cam_profile = design.profile;
   m.cam_max_radius = design.max_profile_radius;
-  for (const GearOption& g : gear_options(spec.crank_direction)) {
-    if (g.cam_relative == spec.cam_direction) m.gears = gear_layout(g, design.pivot_distance);
-  }
-  if (m.gears.empty()) throw InfeasibleError("machine: no gear train turns the cam in its direction");
+  m.gears = gear_train(cam_gear_option(spec), design.pivot_distance, module, module_field);
   return m;
 }
 
@@ -35,10 +71,9 @@ MachinePose machine_pose(const MachineLayout& m, double x_deg, double crank) {
   p.cam_centre = {p.pivot.x + c.x, p.pivot.y + c.y};
   p.cam_angle = p.carrier + m.motion.cam_turn(x_deg);
   p.roller = {p.pivot.x + m.follower_length * std::cos(crank), p.pivot.y + m.follower_length * std::sin(crank)};
-  const double d = std::hypot(m.cam_centre.x, m.cam_centre.y);
-  for (const GearPitch& g : m.gears) {
-    const double t = d > 0 ? g.from_pivot / d : 0.0;
-    p.gears.push_back({{p.pivot.x + t * c.x, p.pivot.y + t * c.y}, g.pitch_radius});
+  for (const TrainGear& g : m.gears.gears) {
+    const geometry::Point2 q = rotate(p.carrier, gear_centre(g, m.cam_centre));
+    p.gears.push_back({{p.pivot.x + q.x, p.pivot.y + q.y}, g.pitch_radius});
   }
   return p;
 }

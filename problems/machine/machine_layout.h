@@ -7,6 +7,7 @@
 // point of the cam body q (about its centre, at zero turn) is at
 // A + Rot(carrier) (C + Rot(cam_turn) q). The roller is on the crank line,
 // at the follower length from the crank pivot (crank = carrier + arm).
+#include <string>
 #include <vector>
 
 #include "geometry/fourbar.h"
@@ -22,13 +23,25 @@ struct MachineLayout {
   double follower_length = 0, roller_radius = 0, shaft_radius = 0;  // m
   std::vector<geometry::Point2> cam_profile;  // cam body about its centre, zero turn
   double cam_max_radius = 0;                  // m: the profile's largest radius, on the design's fine sampling
-  std::vector<GearPitch> gears;               // along the carrier line from the crank pivot to the cam centre
+  GearTrain gears;  // sun at the crank pivot, planet at the cam centre
 };
 
-// The layout of a designed cam: the gear option of its direction relative
-// to the carrier, laid out by gear_layout.
+// The layout of a designed cam: the whole-tooth train (`module`, m; named
+// by `module_field` when it is not ISO 54's) of the gear option of its
+// direction relative to the carrier, at the cam's pivot distance.
 MachineLayout machine_layout(const TimingDocument& timing, const CamSpec& spec, const CamDesign& design,
-                             double shaft_radius);
+                             double shaft_radius, double module, const std::string& module_field);
+// The gear option that turns the cam of `spec` in its direction.
+GearOption cam_gear_option(const CamSpec& spec);
+
+// The cam of `spec` at a pivot distance its gears (`module`, m) can have:
+// `free` itself with an idler (which holds any distance); in direct mesh,
+// designed again at the whole-tooth distances m z on either side of
+// free's, the nearer first, those above `max_pivot_distance` skipped. The
+// spec of the design returned goes to *geared. Infeasible, naming both
+// distances, when neither has a cam.
+CamDesign cam_on_gears(const CamSpec& spec, const CamDesign& free, double module, double max_pivot_distance,
+                       CamSpec* geared);
 
 struct Circle {
   geometry::Point2 centre;

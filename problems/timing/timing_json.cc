@@ -393,4 +393,21 @@ json gears_to_json(const std::vector<GearOption>& gears) {
   return out;
 }
 
+json gear_train_to_json(const GearTrain& t) {
+  json gears = json::array(), meshes = json::array();
+  for (const TrainGear& g : t.gears) {
+    gears.push_back({{"gear", g.name}, {"teeth", g.teeth}, {"pitch_radius_m", g.pitch_radius},
+                     {"tip_radius_m", g.tip_radius}, {"root_radius_m", g.root_radius},
+                     {"from_pivot_m", g.along}, {"across_m", g.across}});
+  }
+  for (size_t k = 0; k < t.centre_distances.size(); ++k) {
+    meshes.push_back({{"mesh", t.gears[k].name + "-" + t.gears[k + 1].name},
+                      {"centre_distance_m", t.centre_distances[k]},
+                      {"min_backlash_m", t.min_backlash[k]}});
+  }
+  return {{"module_mm", 1e3 * t.module}, {"pressure_angle_deg", kGearPressureAngleDeg}, {"face_width_m", t.face_width},
+          {"pivot_distance_m", t.pivot_distance}, {"placement", t.placement}, {"ratio_sun_over_planet", t.ratio()},
+          {"cam_play_deg", t.cam_play_deg}, {"gears", gears}, {"meshes", meshes}};
+}
+
 }  // namespace synth::problems

@@ -53,5 +53,7 @@ TimingDocument timing_document(const TimingContext& ctx, const TimingResult& tim
 nlohmann::json timing_to_json(const TimingResult& t, const TimingOptions& o);
 nlohmann::json follower_to_json(const FollowerResult& f, const FollowerOptions& o);
 nlohmann::json gears_to_json(const std::vector<GearOption>& gears);
+// A whole-tooth train: module, placement, each gear and each mesh (docs/stages.md).
+nlohmann::json gear_train_to_json(const GearTrain& t);
 
 }  // namespace synth::problems

@@ -11,6 +11,7 @@
 #include "common/number_text.h"
 #include "common/read_json.h"
 #include "common/units.h"
+#include "problems/timing/gear_train.h"
 #include "synth/io/atomic_file.h"
 #include "synth/report/cam_drawing.h"
 #include "synth/commands/stage_flags.h"
@@ -84,6 +85,7 @@ int run_cam(const CamCommandOptions& o, std::ostream& out, std::ostream& err) {
            "(synth linkage --max-lag-range)\n"
         << std::setprecision(4);
   }
+  out << "gears: " << problems::gear_train_summary(stage.machine.gears) << "\n";
   if (d.same_problem) out << "  CGAL vs Ipopt centre: " << std::scientific << d.cgal_ipopt_difference << std::fixed << " L\n";
   out << "simulation: crank error " << std::scientific << std::setprecision(2) << sim.max_crank_error_deg << std::fixed
       << " deg against the cam's design, " << sim.max_timing_error_deg << " deg against the timing function\n";

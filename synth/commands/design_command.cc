@@ -15,6 +15,7 @@
 #include "common/read_json.h"
 #include "common/number_text.h"
 #include "common/units.h"
+#include "problems/timing/gear_train.h"
 #include "problems/linkage/linkage_evaluation.h"
 #include "problems/machine/machine_extent.h"
 #include "synth/io/atomic_file.h"
@@ -199,6 +200,7 @@ int run_design(const DesignCommandOptions& o, std::ostream& out, std::ostream& e
       << d.base_radius << " m; least convex profile radius " << std::setprecision(1) << d.min_convex_profile_rho * 1e3
       << " mm (pitch " << std::setprecision(2) << d.min_convex_pitch_rho / d.roller_radius << " x the roller)\n"
       << std::setprecision(4);
+  out << "  gears: " << problems::gear_train_summary(cam.machine.gears) << "\n";
   out << "  simulation: crank error " << std::scientific << std::setprecision(2) << sim.max_crank_error_deg << std::fixed
       << " deg, phase " << sim.phase_shift_percent << " %, outside +-1 SD " << outside << ", shaft clearance "
       << std::setprecision(4) << sim.shaft_clearance_m << " m\n";

@@ -116,7 +116,8 @@ int run_dynamics(const DynamicsCommandOptions& o, std::ostream& out, std::ostrea
   DynamicsStage stage;
   try {
     stage = dynamics_stage(config.dynamics, config.linkage.height_m, timing, spec, cam,
-                           problems::machine_layout(timing, spec, cam, config.cam.shaft_radius_m));
+                           problems::machine_layout(timing, spec, cam, config.cam.shaft_radius_m,
+                                                    1e-3 * config.cam.gear_module_mm, "cam.gear_module_mm"));
   } catch (const InfeasibleError& e) {
     return unsolved_exit(Outcome::infeasible(e.what()), err);
   }

@@ -141,6 +141,9 @@ void add_cam_command(CLI::App& app, synth::CamCommandOptions& o) {
       ->capture_default_str();
   c->add_option("--shaft-radius", o.shaft_radius_m, "Radius of the main input shaft on the carrier axis, m")
       ->capture_default_str();
+  c->add_option("--gear-module", o.gear_module_mm,
+                "Module of the planetary gears, mm (ISO 54 first choice: 1, 1.25, 1.5, 2, 2.5, 3, 4, 5, 6, 8, 10)")
+      ->capture_default_str();
   c->add_option("--samples", o.samples, "Cam angles sampled (re-checked on 10x as many)")->capture_default_str();
   c->add_flag("!--no-cross-check", o.cross_check, "Skip the Ipopt cross-check of the exact optimum");
   c->add_option("--dxf", o.dxf_file, "Write the drawing (profile, pitch curve, base circle, pivots) as DXF, mm");

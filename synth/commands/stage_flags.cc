@@ -50,6 +50,7 @@ const FlagTable& flags() {
       {{"cam", "allow_undercut"}, "--allow-undercut"},
       {{"cam", "min_pitch_radius_ratio"}, "--min-pitch-radius-ratio"},
       {{"cam", "shaft_radius_m"}, "--shaft-radius"},
+      {{"cam", "gear_module_mm"}, "--gear-module"},
       {{"cam", "samples"}, "--samples"},
       {{"cam", "cross_check"}, "--no-cross-check"},
   };

@@ -73,7 +73,7 @@ struct SweepPressureOptions {
   std::string objective = "prime-radius";
   std::string profile = "timing";
   bool allow_undercut = false;
-  double min_pitch_radius_ratio = 1.1;  // as CamStageOptions
+  double min_pitch_radius_ratio = 2.0;  // as CamStageOptions
   bool unit_length = false;  // report lengths in units of L
   int samples = 3600;
   std::string output_file, csv_file, report_file;

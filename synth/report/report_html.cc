@@ -115,7 +115,10 @@ const char* kScript = R"JS(
     ['cam largest radius / swept about the crank pivot (m)', fmt(Mj.cam_max_radius_m, 3) + ' / ' + fmt(Mj.cam_swept_radius_m, 3)],
     ['follower arm / roller radius (m)', fmt(D.cam.cam.follower_length_m, 3) + ' / ' + fmt(D.cam.cam.roller_radius_m, 3)],
     ['shaft clearance (m)', fmt(Mj.shaft_clearance_m, 4)],
-    ...Mj.gears.map(g => [g.gear + ' gear: pitch radius, centre from the crank pivot (m)', fmt(g.pitch_radius_m, 4) + ', ' + fmt(g.from_pivot_m, 4)])]);
+    ['gears: module (mm), face width (m), placement', fmt(D.cam.gear_train.module_mm, 2) + ', ' + fmt(D.cam.gear_train.face_width_m, 3) + ', ' + D.cam.gear_train.placement],
+    ...D.cam.gear_train.gears.map(g => [g.gear + ' gear: teeth, pitch radius (m), centre along / across the carrier line (m)',
+      g.teeth + ', ' + fmt(g.pitch_radius_m, 4) + ', ' + fmt(g.from_pivot_m, 4) + ' / ' + fmt(g.across_m, 4)]),
+    ['cam play from the least backlash (deg)', fmt(D.cam.gear_train.cam_play_deg, 3)]]);
   // Tables.
   table('checks', ['stage', 'check', 'value', 'bound', 'result'],
         D.checks.map(c => [c.stage, c.check, fmt(c.value, 6), fmt(c.bound, 6), c.pass ? '<span class="pass">pass</span>' : c.enforced ? '<span class="fail">FAIL</span>' : '<span class="warn">not met (reported)</span>']));

@@ -98,6 +98,8 @@ expect_error "source_linkage: missing" cam --timing "$fixture"
 expect_error "--direction" cam --timing "$timing" --direction up
 expect_error "--alpha-max = fast" cam --timing "$timing" --alpha-max fast
 expect_error "--max-pivot-distance = -1" cam --timing "$timing" --max-pivot-distance -1
+expect_error "--gear-module = 2.2: must be an ISO 54 first-choice module" cam --timing "$timing" --gear-module 2.2
+expect_error "cam.gear_module_mm = 0: must be an ISO 54" design --set cam.gear_module_mm=0
 expect_error "--alpha = 60:50:1" sweep pressure --timing "$timing" --alpha 60:50:1
 expect_error "--alpha = 50:60" sweep pressure --timing "$timing" --alpha 50:60
 
@@ -110,15 +112,17 @@ elif ! grep -q "smallest feasible is 49" "$dir/stderr"; then echo "FAIL (infeasi
 elif [ -e "$dir/out.json" ] || [ -e "$dir/cam.dxf" ]; then echo "FAIL (infeasible cam): output written"; fail=$((fail+1));
 else pass=$((pass+1)); fi
 # A cam larger than the size bound: exit 3, the bound and the alpha_max that meets it named;
-# that alpha_max then gives a cam within the bound, and 0.1 deg less does not.
-"$synth" cam -q --timing "$timing" --alpha-max 50 -o "$dir/out.json" >"$dir/stdout" 2>"$dir/stderr"
+# that alpha_max then gives a cam within the bound, and 0.1 deg less does not (at the
+# old pitch radius floor 1.1: at 2 this cam-free linkage has no cam within 0.5 m).
+blunt=(--min-pitch-radius-ratio 1.1)
+"$synth" cam -q "${blunt[@]}" --timing "$timing" --alpha-max 50 -o "$dir/out.json" >"$dir/stdout" 2>"$dir/stderr"
 rc=$?
 named=$(sed -n 's/.*exceeds the bound 0.5 m on the pivot distance; the smallest alpha_max within it is \([0-9.]*\) deg.*/\1/p' "$dir/stderr")
 below=$(awk -v a="${named:-0}" 'BEGIN { printf "%.1f", a - 0.1 }')
 if [ $rc -ne 3 ] || [ -z "$named" ] || [ -e "$dir/out.json" ]; then
   echo "FAIL (cam over the size bound): exit $rc"; cat "$dir/stderr"; fail=$((fail+1))
-elif ! "$synth" cam -q --no-cross-check --timing "$timing" --alpha-max "$named" > /dev/null 2>&1 ||
-     "$synth" cam -q --no-cross-check --timing "$timing" --alpha-max "$below" > /dev/null 2>&1; then
+elif ! "$synth" cam -q "${blunt[@]}" --no-cross-check --timing "$timing" --alpha-max "$named" > /dev/null 2>&1 ||
+     "$synth" cam -q "${blunt[@]}" --no-cross-check --timing "$timing" --alpha-max "$below" > /dev/null 2>&1; then
   echo "FAIL (cam over the size bound): $named deg is not the smallest alpha_max within 0.5 m"; fail=$((fail+1))
 else pass=$((pass+1)); fi
 

@@ -23,7 +23,7 @@ linkage="$here/../data/linkage-H1.75.json"
 cat > cheap.json <<'JSON'
 {"linkage": {"starts": 20, "refine": 1, "cam_aware": false}, "timing": {"degree": 24},
  "cam": {"alpha_max_deg": 60, "max_pivot_distance_m": 0.6, "max_base_radius_m": null, "samples": 720,
-         "cross_check": false}}
+         "cross_check": false, "min_pitch_radius_ratio": 1.1}}
 JSON
 fixture() { "$synth" "$@" > /dev/null 2> fixture.err || { echo "FAIL: fixture synth $*"; cat fixture.err; exit 1; }; }
 fixture timing -q --linkage "$linkage" -o timing.json
@@ -104,7 +104,7 @@ stdout_lost design --print-config
 stdout_lost design -q --height 1.75 --config cheap.json -o jd --json
 stdout_lost linkage -q --height 1.75 --starts 20 --refine 1 --json
 stdout_lost timing -q --linkage "$linkage" --json
-stdout_lost cam -q --timing timing.json --alpha-max 60 --no-cross-check --samples 720 --json
+stdout_lost cam -q --timing timing.json --alpha-max 60 --min-pitch-radius-ratio 1.1 --no-cross-check --samples 720 --json
 stdout_lost sweep pressure -q --timing timing.json --alpha 60:60:1 --direction cw --samples 720 --json
 stdout_lost sweep heights -q --from 1.75 --to 1.75 --step 0.1 --config cheap.json --json
 stdout_lost sweep patients -q patients.csv --config cheap.json --json
@@ -144,7 +144,7 @@ through_links() {  # through_links OPTION COMMAND ARGS...: OPTION's file is give
 }
 through_links -o timing -q --linkage "$linkage"
 through_links -o linkage -q --height 1.75 --starts 20 --refine 1
-for o in -o --dxf --csv; do through_links $o cam -q --timing timing.json --alpha-max 60 --no-cross-check --samples 720; done
+for o in -o --dxf --csv; do through_links $o cam -q --timing timing.json --alpha-max 60 --min-pitch-radius-ratio 1.1 --no-cross-check --samples 720; done
 for o in -o --csv --report; do through_links $o sweep pressure -q --timing timing.json --alpha 60:60:1 --direction cw --samples 720; done
 for o in -o --csv --report; do through_links $o sweep merge -q shard.json; done
 for o in -o --csv --report; do through_links $o tradeoff merge -q cell.json; done

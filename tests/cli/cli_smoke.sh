@@ -12,7 +12,7 @@ fail=0; pass=0
 cat > "$dir/cheap.json" <<'JSON'
 {"linkage": {"starts": 20, "refine": 1, "cam_aware": false}, "timing": {"degree": 24},
  "cam": {"alpha_max_deg": 60, "max_pivot_distance_m": 0.6, "max_base_radius_m": null, "samples": 720,
-         "cross_check": false}}
+         "cross_check": false, "min_pitch_radius_ratio": 1.1}}
 JSON
 ok() {  # ok OUTPUT COMMAND ARGS...: exit 0 and OUTPUT written (- for none)
   local want=$1; shift
@@ -33,7 +33,7 @@ ok design/design.json design -q --height 1.75 --config cheap.json -o design
 ok dynamics.csv dynamics --design design/design.json --set dynamics.friction=0.05 -o dynamics.json --csv dynamics.csv
 ok linkage.json linkage -q --height 1.75 --starts 20 --refine 1 -o linkage.json
 ok timing.json timing -q --linkage "$here/../data/linkage-H1.75.json" -o timing.json
-ok cam.dxf cam -q --timing timing.json --alpha-max 60 --no-cross-check -o cam.json --dxf cam.dxf --csv cam.csv
+ok cam.dxf cam -q --timing timing.json --alpha-max 60 --min-pitch-radius-ratio 1.1 --no-cross-check -o cam.json --dxf cam.dxf --csv cam.csv
 ok pressure.json sweep pressure -q --timing timing.json --alpha 55:60:5 --direction cw -o pressure.json
 ok sweep.json sweep heights -q --from 1.6 --to 1.9 --step 0.3 --config cheap.json -o sweep.json --report sweep.html
 printf 'id,height_m\nP1,1.70\n' > patients.csv

@@ -71,7 +71,7 @@ TEST(DesignConfig, EveryStageOptionHasItsCommandsFlag) {
       }
     }
   }
-  EXPECT_EQ(flagged, 16 + 9 + 12);  // linkage, timing, cam: every option but the design-only ones
+  EXPECT_EQ(flagged, 16 + 9 + 13);  // linkage, timing, cam: every option but the design-only ones
 }
 
 // A stage names its option by key; the stage command renames it to its

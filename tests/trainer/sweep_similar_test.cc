@@ -16,13 +16,16 @@ namespace synth {
 namespace {
 
 // The stages one after the other, a short search (as tests/cli_sweep.sh).
+// The cam-free linkage's timing has no cam within 0.5 m at the default
+// pitch radius ratio 2 (it needs 0.64 m): these tests are about
+// similarity, so they keep the old floor 1.1.
 DesignConfig cheap_config(double height, const std::vector<std::string>& more = {}) {
   DesignConfig c;
   std::vector<std::string> settings = {"linkage.cam_aware=false", "linkage.objective=sum", "linkage.starts=20",
                                        "linkage.refine=2", "timing.crank_angles=matched", "timing.basis=polynomial",
                                        "timing.degree=null", "cam.alpha_max_deg=null", "cam.max_pivot_distance_m=0.5",
                                        "cam.max_base_radius_m=null", "cam.direction=cw", "cam.cross_check=false",
-                                       "cam.samples=1800"};
+                                       "cam.samples=1800", "cam.min_pitch_radius_ratio=1.1"};
   settings.insert(settings.end(), more.begin(), more.end());
   load_design_config("", settings, &c);
   c.linkage.height_m = height;
@@ -155,9 +158,10 @@ TEST(CarriedDesign, CamAwareDesignMatchesTheSearchAtAnotherLeg) {
   DesignConfig c;
   c.cam.cross_check = false;
   c.linkage.quiet = c.timing.quiet = c.cam.quiet = true;
-  // With the reach held at every crank angle the carried design lands 1.6 %
-  // above the search's (0.0610 against 0.0600 m).
-  expect_carried_matches_search(c, 0.02);
+  // With the reach held at every crank angle and the cam's pitch radius at
+  // least twice the roller's, the carried design lands 3.6 % above the
+  // search's (0.0629 against 0.0607 m; 1.6 % at the old floor 1.1).
+  expect_carried_matches_search(c, 0.04);
   // Each cam-aware design of the search names the cam-free design it was walked from.
   std::ostringstream err;
   const problems::SearchResult r = run_pipeline(with_leg(c, 0.245 * 1.75, 0.246 * 1.75), err).linkage.result;

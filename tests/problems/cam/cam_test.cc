@@ -325,6 +325,39 @@ TEST(CamDesign, ThePitchRadiusRatioHoldsOnThePitchCurveAndCostsCamSize) {
   }
 }
 
+// The cam at a fixed pivot distance (the gears'), against the free optimum
+// of the same problem: at the free optimum's own distance it is that cam
+// (a 1-D search along a circle against CGAL's nearest point and Ipopt's
+// undercut-free centre); elsewhere it holds every condition, sits at the
+// distance asked to rounding, and is no smaller than the free cam.
+TEST(CamDesign, AFixedPivotDistanceHoldsEveryConditionAndTheFreeOptimumIsItsOwn) {
+  for (bool blunt : {false, true}) {
+    problems::CamSpec spec = fixture_ccw_spec();
+    spec.alpha_max = deg_to_rad(60.0);
+    spec.undercut_margin_ratio = blunt ? 1.0 : 0.1;
+    const problems::CamDesign free = problems::design_cam(spec);
+    ASSERT_TRUE(free.feasible()) << free.outcome.reason;
+    spec.pivot_distance = free.pivot_distance;
+    const problems::CamDesign same = problems::design_cam(spec);
+    ASSERT_TRUE(same.feasible()) << same.outcome.reason;
+    EXPECT_NEAR(same.prime_radius, free.prime_radius, 1e-6 * free.prime_radius) << blunt;
+    EXPECT_NEAR(std::hypot(same.center.x - free.center.x, same.center.y - free.center.y), 0.0, 1e-5 * free.pivot_distance) << blunt;
+    for (double dd : {-0.002, 0.002, 0.01}) {
+      spec.pivot_distance = free.pivot_distance + dd;
+      const problems::CamDesign d = problems::design_cam(spec);
+      if (!d.feasible()) {
+        EXPECT_LT(dd, 0) << blunt << " " << dd << ": " << d.outcome.reason;  // only nearer the pivot may no cam exist
+        continue;
+      }
+      EXPECT_NEAR(d.pivot_distance, spec.pivot_distance, 1e-12) << blunt << " " << dd;
+      EXPECT_LE(d.max_pressure_angle, spec.alpha_max + 1e-7) << blunt << " " << dd;
+      EXPECT_FALSE(d.undercut);
+      EXPECT_GE(d.min_convex_pitch_rho, (1 + spec.undercut_margin_ratio) * d.roller_radius * (1 - 1e-6)) << blunt << " " << dd;
+      EXPECT_GE(d.prime_radius, free.prime_radius * (1 - 1e-9)) << blunt << " " << dd;
+    }
+  }
+}
+
 TEST(CamDesign, InfeasibleLimitReportsTheSmallestFeasible) {
   const problems::CamSpec spec = cosine_spec(60.0, 29.0);
   const problems::CamDesign d = problems::design_cam(spec);

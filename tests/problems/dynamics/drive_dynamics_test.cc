@@ -298,9 +298,10 @@ TEST(TimingAssembly, ItsPowerIsTheRateOfItsPotentialAndTheCounterweightCancelsIt
   spec.cross_check = false;
   for (int dir : {-1, 1}) {
     spec.cam_direction = dir;
-    const CamDesign cam = design_cam(spec);
-    ASSERT_TRUE(cam.feasible());
-    const MachineLayout layout = machine_layout(t, spec, cam, 0.015);
+    CamSpec geared;
+    const CamDesign cam = cam_on_gears(spec, design_cam(spec), 2e-3, 1.0, &geared);
+    ASSERT_TRUE(cam.feasible()) << cam.outcome.reason;
+    const MachineLayout layout = machine_layout(t, geared, cam, 0.015, 2e-3, "module");
     const MachineMasses masses = machine_masses(layout, MachineMaterial{});
     const bool stationary = t.direction + dir == 0;
     for (bool weight : {false, true}) {

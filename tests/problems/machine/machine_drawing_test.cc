@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "common/input_error.h"
 #include "common/units.h"
 #include "problems/cam/cam_design.h"
 #include "problems/cam/cam_simulation.h"
@@ -37,24 +38,67 @@ double to_polyline(Point2 p, const std::vector<Point2>& pts) {
 
 Point2 point(const nlohmann::json& j) { return {j.at("x").get<double>(), j.at("y").get<double>()}; }
 
-TEST(GearLayout, NeighboursTouchAndTheRatioIsTheTrains) {
+// Every option, several modules and pivot distances: the train is whole
+// teeth of the module, its centres (rebuilt in the carrier frame of a cam
+// at some angle) are each mesh's standard centre distance apart, the
+// planet is on the cam centre, the ratio is Table 3.4's exactly, and no
+// tips touch.
+TEST(GearTrain, WholeTeethHoldThePivotDistanceAndTheRatio) {
   for (int crank : {1, -1}) {
     for (const problems::GearOption& g : problems::gear_options(crank)) {
-      const std::vector<problems::GearPitch> train = problems::gear_layout(g, 0.29);
-      ASSERT_GE(train.size(), 2u);
-      EXPECT_EQ(train.front().name, "sun");
-      EXPECT_DOUBLE_EQ(train.front().from_pivot, 0.0);  // on the input shaft
-      EXPECT_EQ(train.back().name, "planet");
-      EXPECT_DOUBLE_EQ(train.back().from_pivot, 0.29);  // carries the cam
-      EXPECT_NEAR(train.front().pitch_radius / train.back().pitch_radius, std::abs(g.ns_over_np), 1e-12);
-      // Same way relative to the carrier (ratio > 0): one idler; opposite: direct mesh.
-      EXPECT_EQ(train.size(), g.ns_over_np > 0 ? 3u : 2u);
-      for (size_t i = 0; i + 1 < train.size(); ++i) {
-        EXPECT_NEAR(train[i + 1].from_pivot - train[i].from_pivot, train[i].pitch_radius + train[i + 1].pitch_radius, 1e-12);
-        EXPECT_GT(train[i].pitch_radius, 0);
+      for (double module : {1e-3, 2e-3, 2.5e-3, 4e-3}) {
+        for (double free : {0.29, 0.2833, 0.1517}) {
+          const double d = problems::train_pivot_distance(g, free, module);
+          EXPECT_LE(std::abs(d - free), g.ns_over_np > 0 ? 0.0 : 0.5 * module + 1e-15);
+          const problems::GearTrain t = problems::gear_train(g, d, module, "module");
+          ASSERT_EQ(t.gears.size(), g.ns_over_np > 0 ? 3u : 2u);
+          EXPECT_EQ(t.gears.front().name, "sun");
+          EXPECT_EQ(t.gears.back().name, "planet");
+          EXPECT_EQ(t.gears.front().teeth, t.gears.back().teeth);
+          for (double angle : {0.0, 2.1}) {
+            const Point2 cam{d * std::cos(angle), d * std::sin(angle)};
+            const problems::GearTrainFit f = problems::gear_train_fit(t, g, cam);
+            EXPECT_LT(f.mesh_error, 1e-12);
+            EXPECT_LT(f.planet_offset, 1e-12);
+            EXPECT_EQ(f.ratio_error, 0.0);
+            EXPECT_GE(f.min_teeth, problems::kMinGearTeeth);
+            EXPECT_GT(f.tip_clearance, 0.0);
+            const Point2 sun = problems::gear_centre(t.gears.front(), cam);
+            EXPECT_NEAR(std::hypot(sun.x, sun.y), 0.0, 1e-15);  // on the input shaft
+            for (size_t k = 0; k + 1 < t.gears.size(); ++k) {
+              const Point2 a = problems::gear_centre(t.gears[k], cam), b = problems::gear_centre(t.gears[k + 1], cam);
+              EXPECT_NEAR(std::hypot(b.x - a.x, b.y - a.y), 0.5 * module * (t.gears[k].teeth + t.gears[k + 1].teeth), 1e-12);
+            }
+          }
+          for (const problems::TrainGear& gear : t.gears) {
+            EXPECT_NEAR(gear.pitch_radius, 0.5 * module * gear.teeth, 1e-15);
+            EXPECT_NEAR(gear.tip_radius - gear.root_radius, 2.25 * module, 1e-15);
+          }
+        }
       }
+      // A distance that is not whole teeth is refused in direct mesh; an idler holds it.
+      if (g.ns_over_np < 0) {
+        EXPECT_THROW(problems::gear_train(g, 0.2833, 2e-3, "module"), InfeasibleError);
+      } else {
+        EXPECT_EQ(problems::gear_train(g, 0.2833, 2e-3, "module").placement, "idler off the line of centres");
+        EXPECT_EQ(problems::gear_train(g, 0.284, 2e-3, "module").placement, "idler on the line of centres");
+      }
+      EXPECT_THROW(problems::gear_train(g, 0.29, 2.2e-3, "module"), InputError);  // not ISO 54
+      EXPECT_THROW(problems::gear_train(g, 0.02, 2e-3, "module"), InfeasibleError);  // fewer than 17 teeth
     }
   }
+}
+
+// ISO/TR 10064-2's least backlash, j = 2/3 (0.06 + 0.0005 a + 0.03 m) mm:
+// 0.11333 mm at a = 100 mm, m = 2 mm; the cam's play is each mesh's
+// transverse backlash over the planet's pitch radius.
+TEST(GearTrain, BacklashAndTheCamPlayItGives) {
+  const problems::GearOption direct = problems::gear_options(1)[0];
+  ASSERT_LT(direct.ns_over_np, 0);
+  const problems::GearTrain t = problems::gear_train(direct, 0.1, 2e-3, "module");
+  ASSERT_EQ(t.min_backlash.size(), 1u);
+  EXPECT_NEAR(t.min_backlash[0], 0.11333333e-3, 1e-11);
+  EXPECT_NEAR(t.cam_play_deg, rad_to_deg(t.min_backlash[0] / std::cos(deg_to_rad(20.0)) / 0.05), 1e-12);
 }
 
 // The shipped linkage's cam turning either way relative to the carrier, simulated and laid out.
@@ -67,10 +111,12 @@ class MachineDrawing : public ::testing::TestWithParam<int> {
     spec.cam_direction = GetParam();
     spec.alpha_max = deg_to_rad(58);
     spec.cross_check = false;
-    d = problems::design_cam(spec);
+    // At a distance of whole teeth of 2 mm, as the cam stage makes it.
+    const problems::CamSpec free = spec;
+    d = problems::cam_on_gears(free, problems::design_cam(free), 2e-3, 1.0, &spec);
     ASSERT_TRUE(d.feasible()) << d.outcome.reason;
     sim = problems::simulate_cam(t, spec, d, 0.015);
-    m = problems::machine_layout(t, spec, d, 0.015);
+    m = problems::machine_layout(t, spec, d, 0.015, 2e-3, "module");
   }
   problems::CamSpec spec;
   problems::CamDesign d;
@@ -108,7 +154,7 @@ TEST_P(MachineDrawing, EveryFrameIsTheMechanismTheSimulationRan) {
       // The carrier holds the cam centre at the pivot distance; the sun sits
       // on the input shaft, the planet under the cam; neighbours mesh.
       EXPECT_NEAR(distance(p.cam_centre, pivot), d.pivot_distance, 1e-12);
-      ASSERT_EQ(p.gears.size(), m.gears.size());
+      ASSERT_EQ(p.gears.size(), m.gears.gears.size());
       EXPECT_NEAR(distance(p.gears.front().centre, pivot), 0.0, 1e-12);
       EXPECT_NEAR(distance(p.gears.back().centre, p.cam_centre), 0.0, 1e-12);
       for (size_t i = 0; i + 1 < p.gears.size(); ++i) {
@@ -184,8 +230,10 @@ TEST_P(MachineDrawing, TheFootprintHoldsEveryDrawnPointAndNoMore) {
   EXPECT_NEAR(x1, e.x_max, 1e-4);
   EXPECT_NEAR(y0, e.y_min, 1e-4);
   EXPECT_NEAR(y1, e.y_max, 1e-4);
-  EXPECT_GE(x0, e.x_min - 1e-9);
-  EXPECT_LE(x1, e.x_max + 1e-9);
+  // The cam is placed at 3600 gait times: turning up to 0.2 deg between
+  // them, a point 0.6 m out reaches R d^2 / 8 ~ 1e-6 m further between samples.
+  EXPECT_GE(x0, e.x_min - 1e-6) << x0 - e.x_min;
+  EXPECT_LE(x1, e.x_max + 1e-6) << x1 - e.x_max;
 }
 
 INSTANTIATE_TEST_SUITE_P(BothCamDirections, MachineDrawing, ::testing::Values(-1, 1));

@@ -103,7 +103,7 @@ TEST(MachineExtent, HoldsTheRollerTheShaftAndTheGears) {
   // A planet of 0.4 m pitch radius carried at 1.2 m: out to 1.6 m.
   m = bare(fb);
   m.cam_centre = {0.0, 1.2};
-  m.gears = {{"sun", 0.0, 0.8}, {"planet", 1.2, 0.4}};
+  m.gears.gears = {{"sun", 1, 0.8, 0.8, 0.8, 0.0, 0.0}, {"planet", 1, 0.4, 0.4, 0.4, 1.2, 0.0}};
   ASSERT_TRUE(machine_extent(m, 3600, &e));
   EXPECT_NEAR(e.x_max, fb.pivot_x() + 1.6, 1e-6);
   EXPECT_NEAR(e.y_min, fb.pivot_y() - 1.6, 1e-6);
