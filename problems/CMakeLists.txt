@@ -45,6 +45,7 @@ add_library(synth_problems STATIC
   dynamics/drive_dynamics.cc
   dynamics/cam_closure.cc
   dynamics/machine_masses.cc
+  dynamics/bill_of_materials.cc
   # sensing/: accelerometers on a subject pedalling an ergometer
   sensing/pedalling_motion.cc
   sensing/sensor_error.cc

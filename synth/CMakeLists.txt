@@ -45,6 +45,7 @@ add_library(synth_app STATIC
   report/pressure_report.cc
   report/tradeoff_report.cc
   report/adjustable_report.cc
+  report/bom_csv.cc
   commands/unsolved_exit.cc
   commands/stage_flags.cc
   commands/linkage_command.cc

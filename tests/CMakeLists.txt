@@ -45,6 +45,8 @@ target_compile_definitions(linkage_tolerance_test PRIVATE SYNTH_TEST_DATA="${CMA
 synth_test(problems/linkage/motion_bands_test)
 synth_test(problems/dynamics/drive_dynamics_test)
 target_compile_definitions(drive_dynamics_test PRIVATE SYNTH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+synth_test(problems/dynamics/bill_of_materials_test)
+target_compile_definitions(bill_of_materials_test PRIVATE SYNTH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 synth_test(problems/dynamics/cam_closure_test)
 target_compile_definitions(cam_closure_test PRIVATE SYNTH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_compile_definitions(motion_bands_test PRIVATE SYNTH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

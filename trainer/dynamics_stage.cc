@@ -1,6 +1,7 @@
 #include "trainer/dynamics_stage.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <set>
 #include <string>
@@ -9,6 +10,7 @@
 #include "common/number_text.h"
 #include "common/option_range.h"
 #include "common/units.h"
+#include "problems/dynamics/bill_of_materials.h"
 #include "problems/dynamics/segment_table.h"
 #include "problems/gait/ankle_trajectory.h"
 
@@ -176,6 +178,31 @@ json stage_json(const DynamicsOptions& o, const DynamicsStage& s, const problems
           {"curves", curves_json(s)}};
 }
 
+// Both legs' parts, loaded as this stage found them; the moving ones weigh
+// what the drive moved (machine_mass_kg; 0 when the parts were massless).
+json bom_json(const DynamicsOptions& o, const DynamicsStage& s, const problems::MachineLayout& layout,
+              const problems::MachineMaterial& m) {
+  problems::BomLoads loads;
+  for (const std::array<double, problems::kNumTrainerPins>& at : s.drive.leg.pin_load) {
+    for (size_t p = 0; p < at.size(); ++p) loads.pin_n[p] = std::max(loads.pin_n[p], at[p]);
+  }
+  loads.roller_n = s.closure.max_force;
+  loads.spring_preload_nm = s.closure.spring.preload;
+  loads.spring_rate_nm_per_rad = s.closure.spring.rate;
+  const problems::TimingAssembly weighed =
+      s.timing ? *s.timing : problems::timing_assembly(layout, problems::machine_masses(layout, m), o.counterweight);
+  const problems::BillOfMaterials b = problems::bill_of_materials(layout, m, weighed.counterweight_kg, weighed.counterweight_radius_m,
+                                                                  o.pin_radius_m, loads);
+  json lines = json::array();
+  for (const problems::BomLine& l : b.lines) {
+    lines.push_back({{"part", l.part}, {"material", l.material}, {"thickness_m", l.thickness_m},
+                     {"mass_kg", l.mass_kg ? json(*l.mass_kg) : json(nullptr)}, {"quantity", l.quantity},
+                     {"moving", l.moving}, {"spec", l.spec}});
+  }
+  const double machine = o.machine_masses ? 2 * (s.masses.total() + s.timing->counterweight_kg) : 0.0;
+  return {{"lines", lines}, {"moving_mass_kg", b.moving_mass_kg()}, {"machine_mass_kg", machine}};
+}
+
 }  // namespace
 
 std::vector<DynamicsCheck> dynamics_checks(const DynamicsOptions& o, const DynamicsStage& s) {
@@ -225,12 +252,12 @@ DynamicsStage dynamics_stage(const DynamicsOptions& o, std::optional<double> hei
   s.patient_mass_kg = o.patient_mass_kg.value_or(kBodyMassIndex * height_m * height_m);
   s.plate_load_n = o.stance_weight_share * s.patient_mass_kg * problems::kGravity;
   s.inertia = problems::leg_inertia(s.patient_mass_kg, height_m, timing.context.leg);
+  problems::MachineMaterial m;
+  m.plate_density = o.plate_density_kg_m3;
+  m.plate_thickness = o.plate_thickness_m;
+  m.link_width = o.link_width_m;
+  m.roller_width = o.roller_width_m;
   if (o.machine_masses) {
-    problems::MachineMaterial m;
-    m.plate_density = o.plate_density_kg_m3;
-    m.plate_thickness = o.plate_thickness_m;
-    m.link_width = o.link_width_m;
-    m.roller_width = o.roller_width_m;
     s.masses = problems::machine_masses(layout, m);
     s.inertia.crank = s.masses.crank;
     s.inertia.coupler = s.masses.coupler;
@@ -272,6 +299,7 @@ DynamicsStage dynamics_stage(const DynamicsOptions& o, std::optional<double> hei
     if (s.peak_convergence <= kPeakConvergence) break;
   }
   s.doc = stage_json(o, s, layout);
+  s.doc["bill_of_materials"] = bom_json(o, s, layout, m);
   return s;
 }
 

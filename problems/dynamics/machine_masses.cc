@@ -98,17 +98,17 @@ MachineMasses machine_masses(const MachineLayout& layout, const MachineMaterial&
   // The carrier in its frame, the cam centre at layout.cam_centre.
   const Point2 c = layout.cam_centre;
   std::vector<PlanarMass> carrier{bar_mass({0, 0}, c, w, t, rho)};
-  out.parts = {{"crank and follower arm", crank_bar.mass}, {"roller", roller.mass}, {"coupler", bc.mass + bp.mass},
-               {"rocker", rocker.mass}, {"carrier", carrier[0].mass}};
+  out.parts = {{"crank and follower arm", crank_bar.mass, false, t}, {"roller", roller.mass, true, m.roller_width},
+               {"coupler", bc.mass + bp.mass, false, t}, {"rocker", rocker.mass, false, t}, {"carrier", carrier[0].mass, false, t}};
   for (const TrainGear& gp : layout.gears.gears) {
     if (gp.name == "sun") continue;  // fixed on the frame, about the shaft
     // A disc of its pitch circle, the train's face width thick.
     carrier.push_back(disc_mass(gear_centre(gp, c), gp.pitch_radius, layout.gears.face_width, m.steel_density));
-    out.parts.push_back({gp.name + " gear", carrier.back().mass});
+    out.parts.push_back({gp.name + " gear", carrier.back().mass, true, layout.gears.face_width});
   }
   out.carrier = combined(carrier);
   out.cam = polygon_mass(layout.cam_profile, t, rho);
-  out.parts.push_back({"cam", out.cam.mass});
+  out.parts.push_back({"cam", out.cam.mass, false, t});
   return out;
 }
 

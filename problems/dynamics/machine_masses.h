@@ -38,6 +38,8 @@ PlanarMass combined(const std::vector<PlanarMass>& parts);
 struct NamedMass {
   std::string part;
   double mass = 0;
+  bool steel = false;    // steel (roller, gears); else a plate of the link material
+  double thickness = 0;  // m: the plate's, the gear's face width, the roller's width
 };
 
 struct MachineMasses {

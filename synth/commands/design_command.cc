@@ -9,7 +9,10 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <iterator>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "common/input_error.h"
 #include "common/read_json.h"
@@ -22,6 +25,7 @@
 #include "synth/report/cam_drawing.h"
 #include "synth/io/interrupt_cleanup.h"
 #include "synth/report/report_figures.h"
+#include "synth/report/bom_csv.h"
 #include "synth/report/report_html.h"
 #include "synth/commands/unsolved_exit.h"
 
@@ -53,7 +57,9 @@ std::filesystem::path staging_path(const std::string& dir) {
   return std::filesystem::path(dir) / (kStagingPrefix + std::to_string(static_cast<long>(::getpid())));
 }
 
-const char* const kDesignFiles[] = {"design.json", "cam.dxf", "report.html"};
+// The last, the bill of materials, only for a patient's design (the
+// dynamics stage makes it); a stale one goes when it is not written.
+const char* const kDesignFiles[] = {"design.json", "cam.dxf", "report.html", "bom.csv"};
 
 // Before any stage runs: DIR is a folder synth may write into (or one it
 // may create), and each file it writes there is a regular file or absent.
@@ -69,7 +75,7 @@ void check_design_folder(const std::string& dir) {
       const fs::path p = fs::path(dir) / f;
       const fs::file_status fst = fs::symlink_status(p, ec);
       if (fs::exists(fst) && !fs::is_regular_file(fst)) {
-        throw InputError("-o", p.string(), "is not a regular file: synth design writes design.json, cam.dxf and report.html as files");
+        throw InputError("-o", p.string(), "is not a regular file: synth design writes design.json, cam.dxf, report.html and bom.csv as files");
       }
     }
     return;
@@ -161,14 +167,18 @@ int run_design(const DesignCommandOptions& o, std::ostream& out, std::ostream& e
   try {
     fs::create_directories(staging, ec);
     if (ec) throw InputError("-o", staging.string(), "cannot create the staging directory: " + ec.message());
+    const bool bom = doc.contains("dynamics") && doc["dynamics"].contains("bill_of_materials");
+    std::vector<std::string> files(std::begin(kDesignFiles), std::end(kDesignFiles) - (bom ? 0 : 1));
     std::vector<std::unique_ptr<RemoveOnInterrupt>> guards;
-    for (const char* f : kDesignFiles) guards.push_back(std::make_unique<RemoveOnInterrupt>((staging / f).string(), false));
-    write_file_atomically((staging / kDesignFiles[0]).string(), text);
-    write_cam_dxf((staging / kDesignFiles[1]).string(), d);
-    write_file_atomically((staging / kDesignFiles[2]).string(), report_html(doc, report_figures(linkage, timing, cam, extent)));
+    for (const std::string& f : files) guards.push_back(std::make_unique<RemoveOnInterrupt>((staging / f).string(), false));
+    write_file_atomically((staging / files[0]).string(), text);
+    write_cam_dxf((staging / files[1]).string(), d);
+    write_file_atomically((staging / files[2]).string(), report_html(doc, report_figures(linkage, timing, cam, extent)));
+    if (bom) write_file_atomically((staging / files[3]).string(), bom_csv(doc["dynamics"]["bill_of_materials"]));
     check_design_folder(o.output_dir);  // again: the run took a while
-    for (const char* f : kDesignFiles) guards.push_back(std::make_unique<RemoveOnInterrupt>((fs::path(o.output_dir) / f).string(), false));
-    for (const char* f : kDesignFiles) fs::rename(staging / f, fs::path(o.output_dir) / f);
+    for (const std::string& f : files) guards.push_back(std::make_unique<RemoveOnInterrupt>((fs::path(o.output_dir) / f).string(), false));
+    for (const std::string& f : files) fs::rename(staging / f, fs::path(o.output_dir) / f);
+    if (!bom) fs::remove(fs::path(o.output_dir) / kDesignFiles[3], ec);
     guards.clear();
   } catch (...) {
     undo();
@@ -187,7 +197,7 @@ int run_design(const DesignCommandOptions& o, std::ostream& out, std::ostream& e
   }
   out << "design: every " << (reported.empty() ? "" : "enforced ") << "check passed (" << checks.size() << " checks"
       << (reported.empty() ? "" : "; not met, reported only: " + reported) << "); written to " << o.output_dir
-      << "/ (design.json, report.html, cam.dxf)\n";
+      << "/ (design.json, report.html, cam.dxf" << (doc.contains("dynamics") ? ", bom.csv" : "") << ")\n";
   out << "  linkage: J " << ev.sum_distance << " m, crank " << fb.crank() << " m, transmission "
       << std::setprecision(1) << rad_to_deg(ev.transmission_min) << "-" << rad_to_deg(ev.transmission_max)
       << " deg, timing lag range " << rad_to_deg(ev.lag_range) << " deg\n";

@@ -13,8 +13,8 @@ synth=$1
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 "$synth" design -q --json -o "$dir/d" > "$dir/design.json" || { echo "FAIL: synth design (defaults)"; exit 1; }
-python3 - "$dir/design.json" <<'PY'
-import json, math, sys
+python3 - "$dir/design.json" "$dir/d/bom.csv" <<'PY'
+import csv, json, math, sys
 d = json.load(open(sys.argv[1]))
 cam, sim, fit = d["cam"]["cam"], d["cam"]["simulation"], d["linkage"]["fit"]
 checks = {(c["stage"], c["check"]): c for c in d["checks"]}
@@ -67,6 +67,15 @@ for (ax_, ay_), (bx, by), (qx, qy) in zip(pts[-1:] + pts[:-1], pts, pts[1:] + pt
 want(least >= 2 * cam["roller_radius_m"] * (1 - 1e-3), f"convex pitch radius {least} >= 2 x the roller's {cam['roller_radius_m']}")
 want(min(m["width_m"], m["height_m"]) >= 2 * m["cam_max_radius_m"], "the footprint holds the cam")
 want(abs(m["cam_swept_radius_m"] - cam["pivot_distance_m"] - cam["max_profile_radius_m"]) < 1e-12, "the cam stays within pivot distance + largest radius")
+# The bill of materials, read from bom.csv: both legs' moving parts weigh the machine the dynamics moved.
+rows = list(csv.DictReader(open(sys.argv[2])))
+moving = sum(float(r["mass_kg"]) * int(r["quantity"]) for r in rows if r["moving"] == "yes")
+one_leg = d["dynamics"]["machine"]["one_leg_kg"]
+want(abs(moving - 2 * one_leg) <= 1e-9 * moving, f"bom.csv moving mass {moving} kg = 2 x one leg's {one_leg} kg")
+want(len(rows) == len(d["dynamics"]["bill_of_materials"]["lines"]), "bom.csv has every line of design.json's")
+named = {r["part"] for r in rows}
+want({g["gear"] + " gear" for g in gears} <= named and {"cam", "coupler", "rocker", "spring"} <= named, "bom.csv names every gear and link")
+want(all(r["mass_kg"] or r["material"] == "bought" for r in rows), "every made part has a mass")
 print(f"J {fit['sum_distance_m']:.4f} m, cam {cam['direction']}: pivot {cam['pivot_distance_m']:.4f} m, "
       f"base {cam['base_radius_m']:.4f} m, max pressure angle {cam['max_pressure_angle_deg']:.3f} deg")
 if failures:

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # An interrupted `synth design` leaves no partial design: DIR holds the
-# whole design (design.json, report.html, cam.dxf, each complete) or none
+# whole design (design.json, report.html, cam.dxf, bom.csv, each complete) or none
 # of it, and after SIGINT/SIGTERM no staging folder or temporary file.
 # SIGKILL cannot be caught; its hidden staging folder is removed by the
 # next run into DIR. Kills are spread over the run, most near its end,
@@ -23,16 +23,17 @@ for k in 1 2; do
 done
 check() {  # check OUT CAUGHT
   local out=$1 caught=$2 n=0
-  for f in design.json report.html cam.dxf; do [ -e "$out/$f" ] && n=$((n+1)); done
-  if [ $n -eq 3 ]; then
+  for f in design.json report.html cam.dxf bom.csv; do [ -e "$out/$f" ] && n=$((n+1)); done
+  if [ $n -eq 4 ]; then
     tail -c 2 "$out/design.json" | grep -q '}' &&
     tail -c 8 "$out/report.html" | grep -q '</html>' &&
-    tail -n 1 "$out/cam.dxf" | grep -q 'EOF' || { echo "FAIL: $out: a design file is incomplete"; fail=1; }
+    tail -n 1 "$out/cam.dxf" | grep -q 'EOF' &&
+    cmp -s "$out/bom.csv" "$dir/full/bom.csv" || { echo "FAIL: $out: a design file is incomplete"; fail=1; }
     whole=$((whole+1))
   elif [ $n -eq 0 ]; then
     none=$((none+1))
   else
-    echo "FAIL: $out holds $n of the 3 design files"; ls -la "$out"; fail=1
+    echo "FAIL: $out holds $n of the 4 design files"; ls -la "$out"; fail=1
   fi
   if [ "$caught" = yes ] && [ -d "$out" ] && [ -n "$(find "$out" -name '.synth-staging-*' -o -name '.*.synth-*')" ]; then
     echo "FAIL: $out: leftovers after a caught signal:"; find "$out"; fail=1
