@@ -16,6 +16,7 @@
 #include "geometry/cam_region.h"
 #include "problems/cam/cam_alpha_choice.h"
 #include "problems/cam/cam_design.h"
+#include "problems/cam/cam_peaks.h"
 #include "problems/cam/cam_simulation.h"
 #include "problems/timing/follower_profile.h"
 #include "problems/timing/timing_function.h"
@@ -227,6 +228,33 @@ problems::CamSpec cosine_spec(double amplitude_deg, double alpha_deg) {
   spec.follower = cosine_profile(amplitude_deg);
   spec.alpha_max = deg_to_rad(alpha_deg);
   return spec;
+}
+
+// A centre on the roller at zero displacement: where the follower is at
+// rest there (the cosine's foot, cam angle 0) the pitch curve stops and its
+// curvature is infinite at that one sample, finite at its neighbours. That
+// sample is a peak of its own (it used to be skipped as not finite, so a
+// cusp could pass as no undercut); away from it the peaks are refined.
+TEST(CamPeaks, AnInfiniteCurvatureSampleIsAPeakAsItStands) {
+  const problems::CamProfile follower = cosine_profile(60.0);
+  const geometry::CamSetup cam{1.0, 0.2, 1, {1.0, 0.0}};
+  problems::CamSamples samples;
+  const int n = 360;
+  for (int i = 0; i < n; ++i) samples.add(kTwoPi * i / n, problems::follower_state(follower, kTwoPi * i / n));
+  ASSERT_TRUE(std::isinf(geometry::pitch_curvature(cam, samples.state[0])));
+  ASSERT_TRUE(std::isfinite(geometry::pitch_curvature(cam, samples.state[1])));
+  ASSERT_TRUE(std::isfinite(geometry::pitch_curvature(cam, samples.state[n - 1])));
+  const std::vector<problems::CamPeak> peaks = problems::curvature_peaks(cam, follower, samples);
+  bool cusp = false;
+  for (const problems::CamPeak& k : peaks) {
+    if (k.theta == 0.0) {
+      cusp = true;
+      EXPECT_TRUE(std::isinf(k.value));
+    } else {
+      EXPECT_TRUE(std::isfinite(k.value)) << k.theta;
+    }
+  }
+  EXPECT_TRUE(cusp);
 }
 
 TEST(CamDesign, CgalAndIpoptAgreeAndTheFineCheckHolds) {
