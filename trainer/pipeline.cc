@@ -291,7 +291,7 @@ std::string cam_unreached(const DesignConfig& config, const LinkageStage& linkag
 constexpr int kMachineSamples = 3600;  // crank angles and gait times for the footprint
 
 // The room one leg's mechanism takes, with the cam's size next to it.
-json machine_json(const problems::MachineLayout& m, const problems::MachineExtent& e, const problems::CamSimulation& sim) {
+json machine_json(const problems::MachineExtent& e, const problems::CamSimulation& sim) {
   return {{"footprint_m", {{"x_min", e.x_min}, {"x_max", e.x_max}, {"y_min", e.y_min}, {"y_max", e.y_max}}},
           {"width_m", e.width()},
           {"height_m", e.height()},
@@ -423,7 +423,7 @@ json design_document(const DesignConfig& config, const DesignRun& run, const pro
   if (!run.safety.doc.is_null()) doc["safety"] = run.safety.doc;
   if (!run.dynamics.doc.is_null()) doc["dynamics"] = run.dynamics.doc;
   doc["checks"] = checks_json(run.checks);
-  doc["machine"] = machine_json(run.cam.machine, extent, run.cam.simulation);
+  doc["machine"] = machine_json(extent, run.cam.simulation);
   doc["passed"] = true;
   return doc;
 }

@@ -331,6 +331,8 @@ CamDesign design_cam(const CamSpec& spec) {
   if (d.same_problem && spec.cross_check) cross_check(p, pressure, *c, &d);
   measure_cam(p, spec.follower, fine, *c, L, spec.crank_direction, &d);
   d.active = binding_constraints(p, d.region, d.same_problem, pressure, curvature, *c);
+  // At a fixed pivot distance the circle holds the centre too, wherever it sits on it.
+  if (spec.pivot_distance > 0) d.active.push_back({"pivot_distance", rad_to_deg(std::atan2(d.center.y, d.center.x))});
   draw_cam(p, base, *c, L, spec.crank_direction, &d);
   d.outcome = Outcome::success();
   return d;

@@ -60,7 +60,7 @@ struct CamSpec {
 };
 
 struct CamActive {
-  std::string kind;  // "pressure_rise", "pressure_return", "undercut", "clip_box"
+  std::string kind;  // "pressure_rise", "pressure_return", "undercut", "clip_box", "pivot_distance" (at: the centre's angle, physical)
   double cam_deg = 0;
 };
 
